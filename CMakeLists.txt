@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(ivrl VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IVRL_WERROR "Treat compiler warnings as errors" OFF)
+option(IVRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IVRL_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(ccache)
+include(warnings)
+include(sanitizers)
+include(dependencies)
+include(torch_pch)
+
+add_subdirectory(core)
+add_subdirectory(envs)
+add_subdirectory(networks)
+add_subdirectory(agents)
+add_subdirectory(tools)
+
+if(IVRL_BUILD_TESTS)
+  enable_testing()
+  include(ivrl_test)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+# IVRL_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer for every target (the `asan` preset).
+if(IVRL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

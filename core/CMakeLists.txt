@@ -1,0 +1,16 @@
+# ivrl_core: errors, config, RNG, logging, progress, CSV, files, run directories, thread pool. No torch.
+add_library(ivrl_core STATIC
+  allocator.cpp
+  config.cpp
+  csv_writer.cpp
+  files.cpp
+  json_writer.cpp
+  logging.cpp
+  progress.cpp
+  rng.cpp
+  run_dir.cpp
+  thread_pool.cpp
+)
+target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ivrl_core PUBLIC fmt::fmt Threads::Threads PRIVATE ${IVRL_YAML_TARGET})
+ivrl_set_warnings(ivrl_core)

@@ -1,0 +1,54 @@
+#include "core/files.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace ivrl {
+
+std::string read_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw IoError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(errno)));
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw IoError(fmt::format("{}: read failed", path));
+  return text.str();
+}
+
+namespace {
+[[noreturn]] void fail_write(const std::string& path, const std::string& tmp, int fd, int error) {
+  if (fd >= 0) ::close(fd);
+  ::unlink(tmp.c_str());
+  throw IoError(fmt::format("{}: cannot write: {}{}", path, std::strerror(error),
+                            error == ENOSPC ? " (free some disk space and rerun)" : ""));
+}
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail_write(path, tmp, -1, errno);
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail_write(path, tmp, fd, errno);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) fail_write(path, tmp, fd, errno);
+  if (::close(fd) != 0) fail_write(path, tmp, -1, errno);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, -1, errno);
+}
+
+}  // namespace ivrl

@@ -1,0 +1,30 @@
+#include "networks/device.h"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include "core/error.h"
+
+namespace ivrl::networks {
+
+torch::Device resolve_device(const std::string& name) {
+  if (name == "cpu") return torch::kCPU;
+  if (name == "cuda" || name == "auto") {
+    if (torch::cuda::is_available()) return torch::kCUDA;
+    if (name == "auto") return torch::kCPU;
+    throw Error(
+        fmt::format("--device cuda: no CUDA device is usable ({}); use --device cpu, or build ivrl "
+                    "against a CUDA LibTorch with -DCMAKE_PREFIX_PATH",
+                    torch::cuda::device_count() == 0 ? "this LibTorch build has no CUDA or no GPU is present"
+                                                     : "the GPU is not available"));
+  }
+  throw Error(fmt::format("--device {}: unknown device; choose one of: cpu, cuda, auto", name));
+}
+
+void configure_torch(int num_threads) {
+  if (num_threads < 1) throw Error(fmt::format("torch threads = {}: must be at least 1", num_threads));
+  torch::set_num_threads(num_threads);
+  at::globalContext().setFlushDenormal(true);
+}
+
+}  // namespace ivrl::networks

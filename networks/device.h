@@ -1,0 +1,17 @@
+#pragma once
+// Device selection and the torch runtime settings every executable applies.
+
+#include <torch/types.h>
+
+#include <string>
+
+namespace ivrl::networks {
+
+/// The device named by `name` ∈ {cpu, cuda, auto}; auto picks cuda when available. Throws ivrl::Error
+/// when cuda is asked for but this LibTorch build or machine has none, or the name is unknown.
+torch::Device resolve_device(const std::string& name);
+
+/// Sets torch's intra-op thread count to `num_threads` (≥ 1) and flushes denormals to zero.
+void configure_torch(int num_threads);
+
+}  // namespace ivrl::networks

@@ -1,0 +1,50 @@
+#include "core/files.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "tests/test_support.h"
+
+namespace ivrl {
+namespace {
+
+using ivrl::testing::ScratchDir;
+
+TEST(Files, AtomicWriteReplacesAndLeavesNoTemporary) {
+  ScratchDir dir;
+  const std::string path = dir.file("config.yaml");
+  write_file_atomic(path, "old");
+  write_file_atomic(path, "new contents\n");
+  EXPECT_EQ(read_file(path), "new contents\n");
+  int entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    ++entries;
+    EXPECT_EQ(entry.path().filename(), "config.yaml");
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(Files, AtomicWriteIntoMissingDirectoryIsAnIoErrorNamingThePath) {
+  try {
+    write_file_atomic("/nonexistent-dir/x.json", "{}");
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-dir/x.json: cannot write: No such file or directory");
+  }
+}
+
+TEST(Files, ReadingAMissingFileIsAnIoError) {
+  EXPECT_THROW(read_file("/nonexistent-dir/x"), IoError);
+}
+
+TEST(Files, BinaryContentSurvives) {
+  ScratchDir dir;
+  const std::string bytes("a\0b\xff", 4);
+  write_file_atomic(dir.file("blob"), bytes);
+  EXPECT_EQ(read_file(dir.file("blob")), bytes);
+}
+
+}  // namespace
+}  // namespace ivrl

@@ -1,0 +1,59 @@
+// Proves the hot path allocates nothing: this test binary replaces the global operator new with a counting
+// one and steps a VectorEnv (auto-resets included) with 1 and 2 threads.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "envs/cartpole.h"
+#include "envs/vector_env.h"
+
+#if !defined(__SANITIZE_ADDRESS__)
+namespace {
+std::atomic<long> g_allocations{0};  // test-only instrumentation of the global allocator
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace ivrl::envs {
+namespace {
+
+TEST(VectorEnvAllocations, StepAllocatesNothing) {
+  for (int threads : {1, 2}) {
+    VectorEnv env([](int) { return std::make_unique<CartPole>(); }, VectorEnvOptions{64, threads, 1});
+    std::vector<std::uint8_t> batch(env.batch_bytes());
+    std::vector<int> actions(64, 0);
+    env.reset(batch);
+    env.step(actions, batch);  // warm-up: threads started, first task dispatched
+    const long before = g_allocations.load();
+    int episodes = 0;
+    for (int t = 0; t < 5000; ++t) {
+      for (std::size_t i = 0; i < actions.size(); ++i) actions[i] = static_cast<int>((t + i) % 3 == 0);
+      env.step(actions, batch);
+      for (int i = 0; i < 64; ++i) episodes += env.done(i) ? 1 : 0;
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << "threads=" << threads;
+    EXPECT_GT(episodes, 100);  // auto-resets happened inside the measured window
+  }
+}
+
+}  // namespace
+}  // namespace ivrl::envs
+#else
+TEST(VectorEnvAllocations, SkippedUnderAddressSanitizer) {
+  GTEST_SKIP() << "ASan owns operator new";
+}
+#endif

@@ -1,0 +1,53 @@
+#include "networks/device.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "core/error.h"
+
+namespace ivrl::networks {
+namespace {
+
+TEST(Device, CpuAndAutoResolve) {
+  EXPECT_EQ(resolve_device("cpu"), torch::Device(torch::kCPU));
+  const torch::Device picked = resolve_device("auto");
+  EXPECT_EQ(picked.is_cuda(), torch::cuda::is_available());
+}
+
+TEST(Device, CudaWithoutAGpuIsAnErrorNamingTheBuild) {
+  if (torch::cuda::is_available()) GTEST_SKIP() << "a GPU is present";
+  try {
+    resolve_device("cuda");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("--device cuda"), std::string::npos) << message;
+    EXPECT_NE(message.find("LibTorch"), std::string::npos) << message;
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+}
+
+TEST(Device, UnknownNameIsAnError) {
+  try {
+    resolve_device("gpu");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--device gpu: unknown device; choose one of: cpu, cuda, auto");
+  }
+}
+
+TEST(Device, ConfigureTorchSetsThreads) {
+  configure_torch(1);
+  EXPECT_EQ(torch::get_num_threads(), 1);
+  EXPECT_THROW(configure_torch(0), Error);
+}
+
+TEST(Device, ResolvesAndComputes_CUDA) {
+  const torch::Device device = resolve_device("cuda");
+  EXPECT_TRUE(device.is_cuda());
+  const torch::Tensor x = torch::ones({4}, torch::TensorOptions().device(device));
+  EXPECT_FLOAT_EQ(x.sum().item<float>(), 4.F);
+}
+
+}  // namespace
+}  // namespace ivrl::networks

@@ -1,0 +1,100 @@
+// ivrl-bench's command-line contract: good runs write the JSON keys, bad input exits 2 with one line.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+const std::string kBench = IVRL_BENCH_PATH;
+
+class IvrlBench : public ::testing::Test {
+ protected:
+  CommandResult run(const std::string& args) { return run_command(kBench + " " + args, dir_); }
+
+  // Asserts the run failed as bad input: exit code 2 and exactly one line on stderr containing `needle`.
+  void expect_bad_input(const std::string& args, const std::string& needle) {
+    const CommandResult result = run(args);
+    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_NE(result.err.find(needle), std::string::npos) << result.err;
+  }
+
+  ScratchDir dir_;
+};
+
+TEST_F(IvrlBench, EnvWritesTheContractJson) {
+  const CommandResult result =
+      run("env --env cartpole --num-envs 8 --steps 20000 --repeats 3 --json " + dir_.file("bench.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("cartpole x8 envs, 1 thread, frame skip 1:"), std::string::npos) << result.out;
+  const std::string json = slurp(dir_.file("bench.json"));
+  EXPECT_NE(json.find("\"agent_steps_per_s\": "), std::string::npos) << json;
+  EXPECT_NE(json.find("\"frames_per_s\": "), std::string::npos) << json;
+  EXPECT_NE(json.find("\"num_envs\": 8,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"repeats\": 3,"), std::string::npos) << json;
+}
+
+TEST_F(IvrlBench, ConfigFileAndSetOverlayTheDefaults) {
+  write_text(dir_.file("bench.yaml"), "num_envs: 4\nenv:\n  cartpole:\n    max_steps: 50\n");
+  const CommandResult result =
+      run("env --env cartpole --config " + dir_.file("bench.yaml") + " --set num_envs=2 --steps 1000 --repeats 1");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("cartpole x2 envs"), std::string::npos) << result.out;
+}
+
+TEST_F(IvrlBench, NegativeThreadCountIsBadInput) {
+  expect_bad_input("env --env cartpole --threads -1",
+                   "--threads -1: threads = -1: expected an integer in [1, 1024] (threads stepping the envs");
+}
+
+TEST_F(IvrlBench, MoreThreadsThanEnvsIsBadInput) {
+  expect_bad_input("env --env cartpole --num-envs 2 --threads 4", "use at most --threads 2");
+}
+
+TEST_F(IvrlBench, TypoInConfigKeyIsBadInput) {
+  write_text(dir_.file("typo.yaml"), "num_envs: 4\nnum_thread: 2\n");
+  expect_bad_input("env --env cartpole --config " + dir_.file("typo.yaml"), "typo.yaml:2: unknown key 'num_thread'");
+}
+
+TEST_F(IvrlBench, WrongTypeInConfigIsBadInput) {
+  write_text(dir_.file("type.yaml"), "env:\n  cartpole:\n    max_steps: lots\n");
+  expect_bad_input("env --env cartpole --config " + dir_.file("type.yaml"),
+                   "type.yaml:3: env.cartpole.max_steps = 'lots': expected an integer ≥ 1");
+}
+
+TEST_F(IvrlBench, MissingConfigFileIsBadInput) {
+  expect_bad_input("env --env cartpole --config " + dir_.file("none.yaml"), "cannot open config file");
+}
+
+TEST_F(IvrlBench, UnknownEnvIsBadInput) {
+  expect_bad_input("env --env cartpol", "env 'cartpol' is unknown; did you mean 'cartpole'?");
+}
+
+TEST_F(IvrlBench, PixelFlagsOnCartPoleAreBadInput) {
+  expect_bad_input("env --env cartpole --frame-skip 4", "--frame-skip 4: applies to pixel environments only");
+}
+
+TEST_F(IvrlBench, UnknownFlagAndMissingSubcommandAreBadInput) {
+  expect_bad_input("env --env cartpole --bogus 1", "ivrl-bench: error:");
+  expect_bad_input("", "ivrl-bench: error:");
+}
+
+TEST_F(IvrlBench, UnwritableJsonIsBadInputAndNamesThePath) {
+  expect_bad_input("env --env cartpole --steps 100 --repeats 1 --json /nonexistent-dir/b.json",
+                   "/nonexistent-dir/b.json: cannot write");
+}
+
+TEST_F(IvrlBench, HelpExitsZero) {
+  const CommandResult result = run("env --help");
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_NE(result.out.find("--num-envs"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ivrl::testing

@@ -1,0 +1,18 @@
+// gtest main for torch test binaries: tests whose name ends in _CUDA run only where a CUDA device is
+// usable; elsewhere they are filtered out and the count is printed.
+
+#include <gtest/gtest.h>
+#include <torch/cuda.h>
+
+#include <cstdio>
+#include <string>
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (!torch::cuda::is_available()) {
+    std::string& filter = ::testing::GTEST_FLAG(filter);
+    filter += filter.find('-') == std::string::npos ? "-*_CUDA:*_CUDA/*" : ":*_CUDA:*_CUDA/*";
+    std::fprintf(stderr, "ivrl: no CUDA device; tests named *_CUDA are skipped\n");
+  }
+  return RUN_ALL_TESTS();
+}
