@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs what ivrl needs from Debian 12 packages (only what is missing; quiet when nothing is), then
+# configures and builds one preset (default: release).
+#   scripts/setup.sh [release|debug|asan]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-release}"
+
+packages=(
+  g++ cmake ninja-build pkg-config git
+  libtorch-dev libopenblas0-pthread
+  libopencv-dev libfmt-dev libyaml-cpp-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$package" 2>/dev/null || true)
+  [[ "$status" == "installed" ]] || missing+=("$package")
+done
+
+if ((${#missing[@]} > 0)); then
+  sudo=()
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null || { echo "setup.sh: run as root or install sudo to install: ${missing[*]}" >&2; exit 2; }
+    sudo=(sudo)
+  fi
+  echo "setup.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# CI (CI=true) treats warnings as errors; local builds only warn.
+werror=OFF
+[[ "${CI:-}" == "true" ]] && werror=ON
+cmake --preset "$preset" -DIVRL_WERROR="$werror" >/dev/null
+cmake --build --preset "$preset" -j "$(nproc)"
