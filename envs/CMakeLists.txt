@@ -1,10 +1,33 @@
-# ivrl_envs: EnvSpec, Env, VectorEnv, CartPole and the env registry. No torch.
+# ivrl_envs: EnvSpec, Env, VectorEnv, CartPole, the first-person game (game/) with its built-in scenarios
+# (scenarios/, compiled in), the env registry and throughput measurement. No torch.
+include(embed_scenarios)
+set(IVRL_SCENARIO_FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_center.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_line.yaml
+)
+ivrl_embed_scenarios(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp FILES ${IVRL_SCENARIO_FILES})
+
 add_library(ivrl_envs STATIC
   cartpole.cpp
   env_spec.cpp
+  episode_log.cpp
   registry.cpp
   throughput.cpp
   vector_env.cpp
+  video_writer.cpp
+  game/assets.cpp
+  game/buttons.cpp
+  game/combat.cpp
+  game/game.cpp
+  game/game_env.cpp
+  game/map.cpp
+  game/monster_ai.cpp
+  game/monster_class.cpp
+  game/player.cpp
+  game/renderer.cpp
+  game/scenario.cpp
+  game/yaml_reader.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
 )
-target_link_libraries(ivrl_envs PUBLIC ivrl_core)
+target_link_libraries(ivrl_envs PUBLIC ivrl_core PRIVATE ${IVRL_YAML_TARGET} opencv_core opencv_imgproc opencv_videoio)
 ivrl_set_warnings(ivrl_envs)

@@ -4,26 +4,51 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "envs/game/builtin_scenarios.h"
 
 namespace ivrl::envs {
 
 void EnvConfig::describe(ConfigSchema& schema) {
-  schema.add("name", &name, "environment: " + fmt::format("{}", fmt::join(builtin_env_names(), ", ")));
+  schema.add("name", &name,
+             fmt::format("environment: {}, or a path to a scenario .yaml", fmt::join(builtin_env_names(), ", ")));
   schema.section("cartpole", &cartpole, "CartPole settings");
+  schema.section("game", &game, "first-person game settings (scenarios)");
 }
 
 std::vector<std::string> builtin_env_names() {
-  return {"cartpole"};
+  std::vector<std::string> names = {"cartpole"};
+  for (const game::BuiltinScenario& scenario : game::builtin_scenarios()) names.push_back(scenario.name);
+  return names;
 }
+
+namespace {
+bool looks_like_path(const std::string& name) {
+  return name.find('/') != std::string::npos || (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);
+}
+
+std::shared_ptr<const game::Scenario> find_scenario(const std::string& name) {
+  for (const game::BuiltinScenario& scenario : game::builtin_scenarios()) {
+    if (scenario.name == name) return game::parse_scenario(scenario.text, "envs/scenarios/" + name + ".yaml");
+  }
+  if (looks_like_path(name)) return game::load_scenario_file(name);
+  return nullptr;
+}
+}  // namespace
 
 EnvFactory make_env_factory(const EnvConfig& config) {
   if (config.name == "cartpole") {
     const CartPoleConfig cartpole = config.cartpole;
     return [cartpole](int) { return std::make_unique<CartPole>(cartpole); };
   }
+  if (auto scenario = find_scenario(config.name)) {
+    auto assets = game::make_assets();
+    const game::GameEnvConfig settings = config.game;
+    game::render_options(settings);  // rejects bad settings before any env is built
+    return [scenario, assets, settings](int) { return std::make_unique<game::GameEnv>(scenario, assets, settings); };
+  }
   const std::vector<std::string> names = builtin_env_names();
   const std::string hint = closest_match(config.name, names);
-  throw EnvError(fmt::format("env '{}' is unknown{}; choose one of: {}", config.name,
+  throw EnvError(fmt::format("env '{}' is unknown{}; choose one of: {} (or a path to a scenario .yaml)", config.name,
                              hint.empty() ? "" : "; did you mean '" + hint + "'?", fmt::join(names, ", ")));
 }
 

@@ -22,3 +22,12 @@ ivrl_add_test(agents_innate_reward_test TORCH SOURCES agents/innate_reward_test.
 ivrl_add_test(tools_ivrl_bench_test SOURCES tools/ivrl_bench_test.cpp)
 target_compile_definitions(tools_ivrl_bench_test PRIVATE IVRL_BENCH_PATH="$<TARGET_FILE:ivrl-bench>")
 add_dependencies(tools_ivrl_bench_test ivrl-bench)
+
+ivrl_add_test(envs_game_buttons_test SOURCES envs/game/buttons_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_combat_test SOURCES envs/game/combat_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_game_env_test SOURCES envs/game/game_env_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_map_test SOURCES envs/game/map_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_player_test SOURCES envs/game/player_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_renderer_test SOURCES envs/game/renderer_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_scenario_rules_test SOURCES envs/game/scenario_rules_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_scenario_test SOURCES envs/game/scenario_test.cpp LIBS ivrl_envs)

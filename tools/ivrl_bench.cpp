@@ -13,6 +13,7 @@
 #include "envs/registry.h"
 #include "envs/throughput.h"
 #include "tools/cli.h"
+#include "tools/env_flags.h"
 
 namespace {
 
@@ -38,18 +39,16 @@ struct EnvBenchConfig {
 
 /// Command-line text of the flags, applied over the config in a fixed order.
 struct EnvBenchFlags {
-  std::string env, num_envs, threads, steps, repeats, seed, frame_skip, resolution, format, json, config;
+  tools::EnvFlags env;
+  std::string num_envs, threads, steps, repeats, seed, json, config;
   std::vector<std::string> sets;
 };
 
 void add_env_command(CLI::App& app, EnvBenchFlags& flags) {
   CLI::App* env = app.add_subcommand("env", "steps a VectorEnv under uniformly random actions");
-  env->add_option("--env", flags.env, "environment: cartpole")->required();
+  flags.env.add_to(*env, false);
   env->add_option("--num-envs", flags.num_envs, "envs stepped together (default 1)");
   env->add_option("--threads", flags.threads, "threads stepping them, the caller's included (default 1)");
-  env->add_option("--frame-skip", flags.frame_skip, "tics per agent step (pixel envs)");
-  env->add_option("--resolution", flags.resolution, "render resolution WxH (pixel envs)");
-  env->add_option("--format", flags.format, "gray|rgb (pixel envs)");
   env->add_option("--steps", flags.steps, "agent steps per timed repetition (default 1000000)");
   env->add_option("--repeats", flags.repeats, "timed repetitions, median reported (default 5)");
   env->add_option("--seed", flags.seed, "seed (default 0)");
@@ -68,29 +67,18 @@ struct FlagBinding {
 /// Overlays, in order: the --config file, the flags, then every --set.
 void apply_flags(ConfigSchema& schema, const EnvBenchFlags& flags) {
   if (!flags.config.empty()) load_yaml_file(flags.config, schema);
-  const FlagBinding bindings[] = {{&flags.env, "--env", "env.name"},        {&flags.num_envs, "--num-envs", "num_envs"},
-                                  {&flags.threads, "--threads", "threads"}, {&flags.steps, "--steps", "steps"},
-                                  {&flags.repeats, "--repeats", "repeats"}, {&flags.seed, "--seed", "seed"}};
+  flags.env.apply(schema, "env");
+  const FlagBinding bindings[] = {{&flags.num_envs, "--num-envs", "num_envs"},
+                                  {&flags.threads, "--threads", "threads"},
+                                  {&flags.steps, "--steps", "steps"},
+                                  {&flags.repeats, "--repeats", "repeats"},
+                                  {&flags.seed, "--seed", "seed"}};
   for (const FlagBinding& binding : bindings) {
     if (!binding.text->empty()) {
       set_field(schema, binding.key, *binding.text, fmt::format("{} {}", binding.flag, *binding.text));
     }
   }
   for (const std::string& assignment : flags.sets) apply_override(schema, assignment);
-}
-
-void reject_pixel_flags(const envs::EnvSpec& spec, const EnvBenchFlags& flags) {
-  if (spec.obs_type == envs::ObsType::kPixels) return;
-  const std::pair<const std::string*, const char*> pixel_flags[] = {
-      {&flags.frame_skip, "--frame-skip"}, {&flags.resolution, "--resolution"}, {&flags.format, "--format"}};
-  for (const auto& [value, name] : pixel_flags) {
-    if (!value->empty()) {
-      throw UsageError(
-          fmt::format("{} {}: applies to pixel environments only; '{}' has a vector observation, "
-                      "drop the flag",
-                      name, *value, spec.name));
-    }
-  }
 }
 
 int bench_env(const EnvBenchFlags& flags) {
@@ -104,7 +92,7 @@ int bench_env(const EnvBenchFlags& flags) {
   }
   envs::VectorEnv env(envs::make_env_factory(config.env),
                       envs::VectorEnvOptions{config.num_envs, config.threads, config.seed});
-  reject_pixel_flags(env.spec(), flags);
+  flags.env.check_applicable(env.spec());
 
   const envs::ThroughputResult result =
       envs::measure_throughput(env, envs::ThroughputOptions{config.steps, config.repeats, config.seed});

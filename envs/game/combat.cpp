@@ -1,0 +1,105 @@
+// Hitscan bullets, projectiles and damage rolls.
+
+#include <cmath>
+#include <limits>
+
+#include "envs/game/game.h"
+
+namespace ivrl::envs::game {
+
+int Game::roll(Damage damage) {
+  if (damage.multiplier <= 0) return 0;
+  return damage.multiplier * (1 + static_cast<int>(rng_.below(static_cast<std::uint32_t>(damage.dice))));
+}
+
+void Game::hitscan(Vec2 origin, double angle, double range, int damage, int shooter) {
+  const Vec2 dir = direction(angle);
+  double nearest = map().cast_ray(origin, dir, range, WallMask::kSolid).t;
+  int victim = std::numeric_limits<int>::min();  // none
+  if (shooter != kTargetPlayer && !player_.dead) {
+    const double t = ray_box(origin, dir, player_.pos, player_.radius);
+    if (t >= 0 && t < nearest) {
+      nearest = t;
+      victim = kTargetPlayer;
+    }
+  }
+  for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
+    if (i == shooter || !alive(i)) continue;
+    const Monster& m = monsters_[static_cast<std::size_t>(i)];
+    const double t = ray_box(origin, dir, m.pos, monster_class(m.kind).radius);
+    if (t >= 0 && t < nearest) {
+      nearest = t;
+      victim = i;
+    }
+  }
+  if (victim == kTargetPlayer) {
+    damage_player(damage, shooter);
+  } else if (victim >= 0) {
+    damage_monster(victim, damage, shooter);
+  }
+}
+
+void Game::spawn_projectile(int owner) {
+  const Monster& m = monsters_[static_cast<std::size_t>(owner)];
+  const MonsterClass& cls = monster_class(m.kind);
+  Projectile* slot = nullptr;
+  for (Projectile& p : projectiles_) {
+    if (!p.active) {
+      slot = &p;
+      break;
+    }
+  }
+  if (slot == nullptr) {
+    if (projectiles_.size() == projectiles_.capacity()) return;  // never reallocate mid-episode
+    slot = &projectiles_.emplace_back();
+  }
+  const double speed = scenario_->skill >= 5 ? cls.fast_projectile_speed : cls.projectile_speed;
+  const Vec2 dir = direction(angle_to(m.pos, target_pos(m)));
+  slot->pos = m.pos + dir * (speed * 0.5);  // P_CheckMissileSpawn's half step
+  slot->vel = dir * speed;
+  slot->radius = cls.projectile_radius;
+  slot->damage = cls.ranged_damage;
+  slot->owner = owner;
+  slot->kind = m.kind;
+  slot->active = true;
+}
+
+void Game::move_projectiles() {
+  for (Projectile& p : projectiles_) {
+    if (!p.active) continue;
+    const double step = length(p.vel);
+    const Vec2 dir = p.vel * (1.0 / step);
+    const RayHit wall = map().cast_ray(p.pos, dir, step + p.radius, WallMask::kSolid);
+    double nearest = wall.wall >= 0 ? wall.t : std::numeric_limits<double>::infinity();
+    int victim = std::numeric_limits<int>::min();
+    if (!player_.dead) {
+      const double t = ray_box(p.pos, dir, player_.pos, player_.radius + p.radius);
+      if (t >= 0 && t <= step && t < nearest) {
+        nearest = t;
+        victim = kTargetPlayer;
+      }
+    }
+    for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
+      if (i == p.owner || !alive(i)) continue;
+      const Monster& m = monsters_[static_cast<std::size_t>(i)];
+      const double t = ray_box(p.pos, dir, m.pos, monster_class(m.kind).radius + p.radius);
+      if (t >= 0 && t <= step && t < nearest) {
+        nearest = t;
+        victim = i;
+      }
+    }
+    if (victim == kTargetPlayer) {
+      p.active = false;
+      damage_player(roll(p.damage), p.owner);
+    } else if (victim >= 0) {
+      p.active = false;
+      damage_monster(victim, roll(p.damage), p.owner);
+    } else if (wall.wall >= 0) {
+      p.active = false;
+    } else {
+      p.pos += p.vel;
+    }
+  }
+}
+
+}  // namespace ivrl::envs::game

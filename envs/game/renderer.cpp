@@ -1,0 +1,321 @@
+#include "envs/game/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace ivrl::envs::game {
+
+namespace {
+constexpr double kEyeHeight = 41;
+constexpr double kNearPlane = 1.0;
+constexpr int kShadeLevels = 32;
+constexpr double kProjectileHeight = 32;  // z of a projectile's centre
+
+// Clips the segment [a, b] (camera space: x = depth, y = lateral) to the half-plane f ≥ 0 with f linear.
+template <class F>
+bool clip(Vec2& a, Vec2& b, F f) {
+  const double fa = f(a);
+  const double fb = f(b);
+  if (fa < 0 && fb < 0) return false;
+  if (fa < 0) a = a + (b - a) * (fa / (fa - fb));
+  if (fb < 0) b = b + (a - b) * (fb / (fb - fa));
+  return true;
+}
+
+// The plane of channel c of an image.
+const std::vector<std::uint8_t>& plane(const Image& image, int channels, int c) {
+  if (channels == 1) return image.gray;
+  return c == 0 ? image.red : (c == 1 ? image.green : image.blue);
+}
+
+std::uint8_t flat_channel(const Rgb& color, int channels, int c) {
+  if (channels == 1) return luma(color.r, color.g, color.b);
+  return c == 0 ? color.r : (c == 1 ? color.g : color.b);
+}
+}  // namespace
+
+Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& options)
+    : assets_(std::move(assets)), options_(options) {
+  if (options.width < 8 || options.height < 8 || options.width > 4096 || options.height > 4096) {
+    throw std::invalid_argument("Renderer: resolution must be between 8x8 and 4096x4096");
+  }
+  pixels_ = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
+  focal_ = options.width / 2.0;  // 90° horizontal field of view
+  horizon_ = options.height / 2.0;
+  const auto w = static_cast<std::size_t>(options.width);
+  column_offset_.resize(w);
+  for (int x = 0; x < options.width; ++x)
+    column_offset_[static_cast<std::size_t>(x)] = (x + 0.5 - options.width / 2.0) / focal_;
+  column_depth_.resize(w);
+  column_wall_.resize(w);
+  column_u_.resize(w);
+  sprites_.reserve(256);
+  for (int level = 0; level < kShadeLevels; ++level) {
+    for (int v = 0; v < 256; ++v) {
+      shade_[static_cast<std::size_t>(level)][static_cast<std::size_t>(v)] =
+          static_cast<std::uint8_t>((v * level + (kShadeLevels - 1) / 2) / (kShadeLevels - 1));
+    }
+  }
+  if (options.depth) depth_.resize(pixels_);
+  if (options.labels) labels_.resize(pixels_);
+}
+
+int Renderer::shade_level(double distance, int light) const {
+  // Doom-like diminishing light: full sector light up close, darker with distance, never black.
+  const double brightness = std::clamp(light / 255.0 * (1.3 - distance / 1500.0), 0.1, 1.0);
+  return static_cast<int>(std::lround(brightness * (kShadeLevels - 1)));
+}
+
+void Renderer::render(const Game& game, std::uint8_t* out) {
+  const Player& player = game.player();
+  Camera camera;
+  camera.pos = player.pos;
+  camera.forward = direction(player.angle);
+  camera.right = {camera.forward.y, -camera.forward.x};
+  camera.eye_z = game.map().surfaces().floor_height + kEyeHeight;
+  project_walls(game, camera);
+  collect_sprites(game, camera);
+  if (channels() == 3) {
+    draw<3>(game, camera, out);
+  } else {
+    draw<1>(game, camera, out);
+  }
+}
+
+void Renderer::project_walls(const Game& game, const Camera& camera) {
+  const Map& map = game.map();
+  const std::vector<Wall>& walls = map.walls();
+  if (wall_stamp_.size() != walls.size()) wall_stamp_.assign(walls.size(), 0);
+  if (++stamp_ == 0) {
+    std::fill(wall_stamp_.begin(), wall_stamp_.end(), 0);
+    stamp_ = 1;
+  }
+  std::fill(column_depth_.begin(), column_depth_.end(), std::numeric_limits<double>::infinity());
+  std::fill(column_wall_.begin(), column_wall_.end(), -1);
+
+  // The view triangle reaches the far side of the map; only walls in grid cells under it are visited.
+  const double reach = distance(map.min_corner(), map.max_corner());
+  const Vec2 left_far = camera.pos + (camera.forward - camera.right) * reach;
+  const Vec2 right_far = camera.pos + (camera.forward + camera.right) * reach;
+  const Vec2 lo = {std::min({camera.pos.x, left_far.x, right_far.x}),
+                   std::min({camera.pos.y, left_far.y, right_far.y})};
+  const Vec2 hi = {std::max({camera.pos.x, left_far.x, right_far.x}),
+                   std::max({camera.pos.y, left_far.y, right_far.y})};
+  const int width = options_.width;
+  map.visit_walls_in_box(lo, hi, [&](std::int32_t index) {
+    const auto w = static_cast<std::size_t>(index);
+    if (wall_stamp_[w] == stamp_) return;
+    wall_stamp_[w] = stamp_;
+    const Wall& wall = walls[w];
+    if (!wall.solid) return;
+    // Camera space: x = depth along forward, y = lateral (positive to the right).
+    const Vec2 ra = wall.a - camera.pos;
+    const Vec2 rb = wall.b - camera.pos;
+    Vec2 a = {dot(ra, camera.forward), dot(ra, camera.right)};
+    Vec2 b = {dot(rb, camera.forward), dot(rb, camera.right)};
+    if (!clip(a, b, [](Vec2 p) { return p.x - kNearPlane; })) return;
+    if (!clip(a, b, [](Vec2 p) { return p.x - p.y; })) return;
+    if (!clip(a, b, [](Vec2 p) { return p.x + p.y; })) return;
+    double xa = width / 2.0 + a.y / a.x * focal_;
+    double xb = width / 2.0 + b.y / b.x * focal_;
+    if (xa > xb) std::swap(xa, xb);
+    const int c0 = std::max(0, static_cast<int>(std::ceil(xa - 0.5)) - 1);
+    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(xb - 0.5)));
+    for (int c = c0; c <= c1; ++c) {
+      const auto col = static_cast<std::size_t>(c);
+      const Vec2 ray = camera.forward + camera.right * column_offset_[col];  // forward component 1: t = depth
+      double u = 0;
+      const double t = ray_segment(camera.pos, ray, wall.a, wall.b, &u);
+      if (t > 0 && t < column_depth_[col]) {
+        column_depth_[col] = t;
+        column_wall_[col] = index;
+        column_u_[col] = u;
+      }
+    }
+  });
+}
+
+template <int Channels>
+void Renderer::draw(const Game& game, const Camera& camera, std::uint8_t* out) {
+  draw_flats<Channels>(game, camera, out);
+  draw_walls<Channels>(game, camera, out);
+  for (const SpriteDraw& sprite : sprites_) draw_sprite<Channels>(sprite, camera, out);
+  if (options_.weapon) draw_weapon<Channels>(game, out);
+}
+
+template <int Channels>
+void Renderer::draw_flats(const Game& game, const Camera& camera, std::uint8_t* out) {
+  const MapSurfaces& surfaces = game.map().surfaces();
+  const auto width = static_cast<std::size_t>(options_.width);
+  const Rgb& floor = assets_->flats[static_cast<std::size_t>(surfaces.floor_texture)];
+  const Rgb& ceiling = assets_->flats[static_cast<std::size_t>(surfaces.ceiling_texture)];
+  for (int y = 0; y < options_.height; ++y) {
+    const double offset = y + 0.5 - horizon_;
+    const bool is_floor = offset > 0;
+    const double height = is_floor ? camera.eye_z - surfaces.floor_height : surfaces.ceiling_height - camera.eye_z;
+    const double dist = height * focal_ / std::abs(offset);
+    const auto& lut = shade_[static_cast<std::size_t>(shade_level(dist, surfaces.light))];
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    for (int c = 0; c < Channels; ++c) {
+      const std::uint8_t value = lut[flat_channel(is_floor ? floor : ceiling, Channels, c)];
+      std::memset(out + static_cast<std::size_t>(c) * pixels_ + row, value, width);
+    }
+    if (options_.depth) std::fill_n(depth_.begin() + static_cast<std::ptrdiff_t>(row), width, static_cast<float>(dist));
+    if (options_.labels) std::fill_n(labels_.begin() + static_cast<std::ptrdiff_t>(row), width, std::uint16_t{0});
+  }
+}
+
+template <int Channels>
+void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* out) {
+  const MapSurfaces& surfaces = game.map().surfaces();
+  const std::vector<Wall>& walls = game.map().walls();
+  const auto width = static_cast<std::size_t>(options_.width);
+  for (int x = 0; x < options_.width; ++x) {
+    const auto col = static_cast<std::size_t>(x);
+    if (column_wall_[col] < 0) continue;
+    const Wall& wall = walls[static_cast<std::size_t>(column_wall_[col])];
+    const Image& texture = assets_->walls[static_cast<std::size_t>(wall.texture)];
+    const double depth = column_depth_[col];
+    const double scale = focal_ / depth;
+    const double top = horizon_ - (surfaces.ceiling_height - camera.eye_z) * scale;
+    const double bottom = horizon_ + (camera.eye_z - surfaces.floor_height) * scale;
+    const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
+    const int y1 = std::min(options_.height, static_cast<int>(std::ceil(bottom - 0.5)));
+    if (y0 >= y1) continue;
+    const int u = static_cast<int>(std::floor(column_u_[col] * wall.length)) & (texture.width - 1);
+    const auto& lut = shade_[static_cast<std::size_t>(shade_level(depth, surfaces.light))];
+    const double v_step = 1.0 / scale;
+    const double v_start = (y0 + 0.5 - top) * v_step;  // texels below the ceiling
+    const std::size_t column_base = static_cast<std::size_t>(u) * static_cast<std::size_t>(texture.height);
+    const int v_mask = texture.height - 1;
+    for (int c = 0; c < Channels; ++c) {
+      const std::uint8_t* texels = plane(texture, Channels, c).data() + column_base;
+      std::uint8_t* dst = out + static_cast<std::size_t>(c) * pixels_ + static_cast<std::size_t>(y0) * width + col;
+      double v = v_start;
+      for (int y = y0; y < y1; ++y) {
+        *dst = lut[texels[static_cast<int>(v) & v_mask]];
+        dst += width;
+        v += v_step;
+      }
+    }
+    if (options_.depth) {
+      for (int y = y0; y < y1; ++y) depth_[static_cast<std::size_t>(y) * width + col] = static_cast<float>(depth);
+    }
+  }
+}
+
+void Renderer::collect_sprites(const Game& game, const Camera& camera) {
+  sprites_.clear();
+  const auto& monsters = game.monsters();
+  for (std::size_t i = 0; i < monsters.size(); ++i) {
+    const Monster& m = monsters[i];
+    if (!m.present || sprites_.size() == sprites_.capacity()) continue;
+    const double depth = dot(m.pos - camera.pos, camera.forward);
+    if (depth < kNearPlane) continue;
+    const bool corpse = m.state == MonsterState::kDead;
+    sprites_.push_back({&assets_->monsters[static_cast<std::size_t>(m.kind)], m.pos, 0.0, corpse ? 0.25 : 1.0, depth,
+                        static_cast<std::uint16_t>(1 + i)});
+  }
+  const auto& projectiles = game.projectiles();
+  for (std::size_t j = 0; j < projectiles.size(); ++j) {
+    const Projectile& p = projectiles[j];
+    if (!p.active || sprites_.size() == sprites_.capacity()) continue;
+    const double depth = dot(p.pos - camera.pos, camera.forward);
+    if (depth < kNearPlane) continue;
+    const Sprite* sprite = p.kind == MonsterKind::kHellKnight ? &assets_->knight_ball : &assets_->fireball;
+    sprites_.push_back({sprite, p.pos, kProjectileHeight - sprite->world_height / 2, 1.0, depth,
+                        static_cast<std::uint16_t>(kProjectileLabel + j)});
+  }
+  // Far to near (insertion sort: few sprites, no allocation, stable so ties keep a fixed order).
+  for (std::size_t i = 1; i < sprites_.size(); ++i) {
+    const SpriteDraw item = sprites_[i];
+    std::size_t k = i;
+    while (k > 0 && sprites_[k - 1].depth < item.depth) {
+      sprites_[k] = sprites_[k - 1];
+      --k;
+    }
+    sprites_[k] = item;
+  }
+}
+
+template <int Channels>
+void Renderer::draw_sprite(const SpriteDraw& draw, const Camera& camera, std::uint8_t* out) {
+  const Sprite& sprite = *draw.sprite;
+  const Image& image = sprite.image;
+  const double lateral = dot(draw.pos - camera.pos, camera.right);
+  const double scale = focal_ / draw.depth;
+  const double center_x = options_.width / 2.0 + lateral * scale;
+  const double half_width = sprite.world_width * 0.5 * scale;
+  const double height = sprite.world_height * draw.height_scale;
+  const double top = horizon_ - (draw.base_z + height - camera.eye_z) * scale;
+  const double bottom = horizon_ - (draw.base_z - camera.eye_z) * scale;
+  const int x0 = std::max(0, static_cast<int>(std::ceil(center_x - half_width - 0.5)));
+  const int x1 = std::min(options_.width, static_cast<int>(std::ceil(center_x + half_width - 0.5)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
+  const int y1 = std::min(options_.height, static_cast<int>(std::ceil(bottom - 0.5)));
+  if (x0 >= x1 || y0 >= y1) return;
+  const int level = sprite.bright ? kShadeLevels - 1 : shade_level(draw.depth, 255);
+  const auto& lut = shade_[static_cast<std::size_t>(level)];
+  const auto width = static_cast<std::size_t>(options_.width);
+  const double u_step = image.width / (2 * half_width);
+  const double v_step = image.height / (bottom - top);
+  for (int x = x0; x < x1; ++x) {
+    const auto col = static_cast<std::size_t>(x);
+    if (draw.depth >= column_depth_[col]) continue;  // behind the wall in this column
+    const int u = std::min(image.width - 1, static_cast<int>((x + 0.5 - (center_x - half_width)) * u_step));
+    const std::size_t base = static_cast<std::size_t>(u) * static_cast<std::size_t>(image.height);
+    for (int y = y0; y < y1; ++y) {
+      const int v = std::min(image.height - 1, static_cast<int>((y + 0.5 - top) * v_step));
+      if (image.alpha[base + static_cast<std::size_t>(v)] == 0) continue;
+      const std::size_t pixel = static_cast<std::size_t>(y) * width + col;
+      for (int c = 0; c < Channels; ++c) {
+        out[static_cast<std::size_t>(c) * pixels_ + pixel] =
+            lut[plane(image, Channels, c)[base + static_cast<std::size_t>(v)]];
+      }
+      if (options_.depth) depth_[pixel] = static_cast<float>(draw.depth);
+      if (options_.labels) labels_[pixel] = draw.label;
+    }
+  }
+}
+
+template <int Channels>
+void Renderer::draw_weapon(const Game& game, std::uint8_t* out) {
+  const Player& player = game.player();
+  if (player.dead) return;
+  const Image& image = player.weapon == Weapon::kPistol ? assets_->pistol : assets_->fist;
+  // Screen-space overlay: 1/8 of the width wide, standing on the bottom edge; drops while switching.
+  const double scale = options_.width / 8.0 / image.width;
+  const int w = std::max(1, static_cast<int>(image.width * scale));
+  const int h = std::max(1, static_cast<int>(image.height * scale));
+  int drop = 0;
+  if (player.phase == WeaponPhase::kLowering || player.phase == WeaponPhase::kRaising) {
+    const double fraction = player.frame_tics / 22.0;
+    drop = static_cast<int>(h * (player.phase == WeaponPhase::kLowering ? 1.0 - fraction : fraction));
+  }
+  const int x0 = options_.width / 2 - w / 2;
+  const int y0 = options_.height - h + drop;
+  const auto width = static_cast<std::size_t>(options_.width);
+  auto blit = [&](const Image& img, int bx, int by, int bw, int bh) {
+    for (int x = std::max(0, bx); x < std::min(options_.width, bx + bw); ++x) {
+      const int u = std::min(img.width - 1, (x - bx) * img.width / bw);
+      for (int y = std::max(0, by); y < std::min(options_.height, by + bh); ++y) {
+        const int v = std::min(img.height - 1, (y - by) * img.height / bh);
+        const std::size_t texel = img.index(u, v);
+        if (img.alpha[texel] == 0) continue;
+        const std::size_t pixel = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
+        for (int c = 0; c < Channels; ++c)
+          out[static_cast<std::size_t>(c) * pixels_ + pixel] = plane(img, Channels, c)[texel];
+      }
+    }
+  };
+  if (player.flash_tics > 0 && player.weapon == Weapon::kPistol) {
+    const int fw = std::max(1, w * 2 / 3);
+    blit(assets_->muzzle_flash, options_.width / 2 - fw / 2, y0 - fw * 3 / 4, fw, fw);
+  }
+  blit(image, x0, y0, w, h);
+}
+
+}  // namespace ivrl::envs::game

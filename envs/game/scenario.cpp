@@ -1,0 +1,273 @@
+#include "envs/game/scenario.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "envs/env.h"
+#include "envs/game/assets.h"
+#include "envs/game/buttons.h"
+#include "envs/game/yaml_reader.h"
+
+namespace ivrl::envs::game {
+
+namespace {
+
+constexpr double kMaxCoordinate = 1e6;
+
+int name_index(YamlReader& reader, const YAML::Node& at, const std::string& key, const std::string& name,
+               const std::vector<std::string>& names) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    reader.fail(at, key, fmt::format("'{}' is unknown; choose one of: {}", name, fmt::join(names, ", ")));
+  return static_cast<int>(it - names.begin());
+}
+
+// One entry of map.walls: a regular polygon, a closed loop, an open path or a single line.
+void read_wall_item(YamlReader& item, std::vector<Wall>& walls) {
+  Wall style;
+  const std::string texture = item.text("texture", "brick");
+  style.texture = name_index(item, YAML::Node(), "texture", texture, wall_texture_names());
+  style.solid = item.boolean("solid", true);
+  style.blocks_movement = item.boolean("blocks_movement", true);
+  if (!style.solid && !style.blocks_movement)
+    item.fail("a wall that is neither solid nor blocks_movement does nothing");
+  std::vector<Vec2> points;
+  bool closed = false;
+  int kinds = 0;
+  if (item.has("polygon")) {
+    ++kinds;
+    YamlReader polygon = item.section("polygon");
+    const Vec2 center = polygon.point("center", {0, 0});
+    const double radius = polygon.number("radius", 0, 1, kMaxCoordinate);
+    const int sides = polygon.integer("sides", 0, 3, 1024);
+    const double rotation = degrees_to_radians(polygon.number("rotation", 0, -360, 360));
+    polygon.finish();
+    for (int i = 0; i < sides; ++i) points.push_back(center + direction(rotation + 2 * kPi * i / sides) * radius);
+    closed = true;
+  }
+  for (const char* key : {"loop", "path", "line"}) {
+    if (!item.has(key)) continue;
+    ++kinds;
+    for (const YAML::Node& p : item.sequence(key)) points.push_back(item.parse_point(p, key));
+    closed = std::string(key) == "loop";
+    const std::size_t minimum = closed ? 3 : 2;
+    if (points.size() < minimum || (std::string(key) == "line" && points.size() != 2)) {
+      item.fail(fmt::format("'{}' needs {} points", key,
+                            std::string(key) == "line" ? "exactly 2" : fmt::format("at least {}", minimum)));
+    }
+  }
+  if (kinds != 1) item.fail("each wall entry needs exactly one of: polygon, loop, path, line");
+  item.finish();
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
+    Wall wall = style;
+    wall.a = points[i];
+    wall.b = points[(i + 1) % n];
+    if (wall.a == wall.b) item.fail(fmt::format("wall from ({}, {}) has zero length", wall.a.x, wall.a.y));
+    walls.push_back(wall);
+  }
+}
+
+std::shared_ptr<const Map> read_map(YamlReader& reader) {
+  YamlReader map = reader.section("map");
+  MapSurfaces surfaces;
+  surfaces.floor_height = map.number("floor_height", 0, -kMaxCoordinate, kMaxCoordinate);
+  surfaces.ceiling_height = map.number("ceiling_height", 128, -kMaxCoordinate, kMaxCoordinate);
+  if (surfaces.ceiling_height < surfaces.floor_height + 56) {
+    map.fail("ceiling_height must be at least 56 above floor_height (the player is 56 tall)");
+  }
+  surfaces.light = map.integer("light", 192, 0, 255);
+  surfaces.floor_texture =
+      name_index(map, YAML::Node(), "floor", map.text("floor", "gray_floor"), flat_texture_names());
+  surfaces.ceiling_texture =
+      name_index(map, YAML::Node(), "ceiling", map.text("ceiling", "dark_ceiling"), flat_texture_names());
+  std::vector<Wall> walls;
+  for (const YAML::Node& node : map.sequence("walls")) {
+    YamlReader item(node, reader.source(), map.path_of("walls[]"));
+    read_wall_item(item, walls);
+  }
+  map.finish();
+  return std::make_shared<const Map>(std::move(walls), surfaces);
+}
+
+// True when rays from `p` in 8 directions all meet a movement-blocking wall: p is enclosed.
+bool enclosed(const Map& map, Vec2 p) {
+  for (int k = 0; k < 8; ++k) {
+    if (map.cast_ray(p, direction(k * kPi / 4 + 0.1), 1e7, WallMask::kMovement).wall < 0) return false;
+  }
+  return true;
+}
+
+void check_placement(const YamlReader& reader, const Map& map, Vec2 p, double radius, const std::string& what) {
+  if (!enclosed(map, p)) reader.fail(fmt::format("{} at ({}, {}) is outside the map's walls", what, p.x, p.y));
+  if (map.blocking_wall(p, radius) >= 0) {
+    reader.fail(fmt::format("{} at ({}, {}) overlaps a wall (radius {})", what, p.x, p.y, radius));
+  }
+}
+
+RespawnRule read_respawn(YamlReader& reader) {
+  RespawnRule rule;
+  if (!reader.has("respawn")) return rule;
+  YamlReader r = reader.section("respawn");
+  rule.enabled = true;
+  rule.delay_tics = r.integer("delay", 0, 0, 1000000);
+  const std::string place = r.text("place", "same");
+  if (place == "ring") {
+    rule.place = RespawnPlace::kRing;
+    rule.ring_center = r.point("center", {0, 0});
+    rule.ring_radius = r.number("radius", 0, 1, kMaxCoordinate);
+  } else if (place != "same") {
+    r.fail(fmt::format("place '{}' is unknown; choose same or ring", place));
+  }
+  rule.health_growth = r.integer("health_growth", 0, 0, 100000);
+  r.finish();
+  return rule;
+}
+
+MonsterSpawn read_monster(YamlReader& m) {
+  MonsterSpawn spawn;
+  const std::string name = m.required_text("class");
+  const auto kind = monster_kind_from_name(name);
+  if (!kind) m.fail(fmt::format("class '{}' is unknown; choose one of: {}", name, monster_kind_names()));
+  spawn.kind = *kind;
+  const MonsterClass& cls = monster_class(spawn.kind);
+  if (m.has("polar")) {
+    YamlReader polar = m.section("polar");
+    const Vec2 center = polar.point("center", {0, 0});
+    const double radius = polar.number("radius", 0, 0, kMaxCoordinate);
+    const double angle = degrees_to_radians(polar.number("angle", 0, -360, 360));
+    polar.finish();
+    spawn.position = center + direction(angle) * radius;
+    if (m.has("position")) m.fail("give either position or polar, not both");
+  } else {
+    if (!m.has("position")) m.fail("required key 'position' (or 'polar') is missing");
+    spawn.position = m.point("position", {0, 0});
+  }
+  if (m.has("face")) {
+    spawn.angle = angle_to(spawn.position, m.point("face", {0, 0}));
+    if (m.has("angle")) m.fail("give either angle or face, not both");
+  } else {
+    spawn.angle = degrees_to_radians(m.number("angle", 0, -360, 360));
+  }
+  spawn.health = m.integer("health", cls.health, 1, 1000000);
+  spawn.speed = m.number("speed", cls.speed, 0, 1000);
+  spawn.respawn = read_respawn(m);
+  m.finish();
+  return spawn;
+}
+
+UtilityDef read_utility(YamlReader& u) {
+  UtilityDef def;
+  def.name = u.required_text("name");
+  const std::string quantity = u.required_text("quantity");
+  const std::vector<std::string> quantities = {"reward", "health", "ammo", "kills", "armor"};
+  def.quantity = static_cast<UtilityQuantity>(name_index(u, YAML::Node(), "quantity", quantity, quantities));
+  def.scale = u.number("scale", 1, 1e-9, 1e9);
+  def.doc = u.text("doc", "");
+  u.finish();
+  return def;
+}
+
+void read_rewards(YamlReader& reader, RewardRules& rules) {
+  YamlReader r = reader.section("rewards");
+  rules.per_kill = r.number("per_kill", 0, -1e6, 1e6);
+  rules.living_reward = r.number("living_reward", 0, -1e6, 1e6);
+  rules.death_penalty = r.number("death_penalty", 0, -1e6, 1e6);
+  if (r.has("per_class")) {
+    YamlReader per_class = r.section("per_class");
+    for (int k = 0; k < kNumMonsterKinds; ++k) {
+      const std::string name(monster_class(static_cast<MonsterKind>(k)).name);
+      rules.per_class[static_cast<std::size_t>(k)] = per_class.number(name, 0, -1e6, 1e6);
+    }
+    per_class.finish();
+  }
+  r.finish();
+}
+
+}  // namespace
+
+std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const std::string& source) {
+  const YAML::Node root = parse_yaml(text, source);
+  YamlReader reader(root, source, "");
+  auto scenario = std::make_shared<Scenario>();
+  scenario->name = reader.required_text("name");
+  scenario->doc = reader.text("doc", "");
+  scenario->skill = reader.integer("skill", 3, 1, 5);
+  scenario->episode_start_time = reader.integer("episode_start_time", 0, 0, 1000000);
+  scenario->episode_timeout = reader.integer("episode_timeout", 0, 0, 100000000);
+  if (scenario->episode_timeout > 0 && scenario->episode_timeout <= scenario->episode_start_time) {
+    reader.fail("episode_timeout must be 0 (none) or greater than episode_start_time");
+  }
+  scenario->buttons = reader.texts("buttons", {});
+  if (scenario->buttons.empty() || scenario->buttons.size() > 8) reader.fail("buttons: give 1 to 8 buttons");
+  for (const std::string& button : scenario->buttons) {
+    if (!is_known_button(button)) {
+      reader.fail(fmt::format("buttons: '{}' is unknown; choose from: {}", button, fmt::join(known_buttons(), ", ")));
+    }
+    if (std::count(scenario->buttons.begin(), scenario->buttons.end(), button) > 1) {
+      reader.fail(fmt::format("buttons: '{}' is listed twice", button));
+    }
+  }
+  scenario->game_variables = reader.texts("game_variables", {});
+  const std::vector<std::string> variables = {"HEALTH",     "AMMO2",      "KILLCOUNT", "ARMOR",
+                                              "POSITION_X", "POSITION_Y", "ANGLE"};
+  for (const std::string& v : scenario->game_variables)
+    name_index(reader, YAML::Node(), "game_variables", v, variables);
+  scenario->corpses_vanish = reader.boolean("corpses_vanish", false);
+  scenario->map = read_map(reader);
+
+  YamlReader player = reader.section("player");
+  scenario->player.position = player.point("position", {0, 0});
+  scenario->player.angle = degrees_to_radians(player.number("angle", 0, -360, 360));
+  scenario->player.health = player.integer("health", 100, 1, 1000);
+  scenario->player.armor = player.integer("armor", 0, 0, 200);
+  scenario->player.ammo = player.integer("ammo", 50, 0, 1000);
+  player.finish();
+  check_placement(reader, *scenario->map, scenario->player.position, 16, "the player");
+
+  YamlReader regen = reader.section("ammo_regen");
+  scenario->ammo_regen.amount = regen.integer("amount", 0, 0, 1000);
+  scenario->ammo_regen.period_tics = regen.integer("period_tics", 1, 1, 1000000);
+  scenario->ammo_regen.cap = regen.integer("cap", 200, 0, 1000);
+  regen.finish();
+  read_rewards(reader, scenario->rewards);
+
+  if (reader.has("monsters")) {
+    for (const YAML::Node& node : reader.sequence("monsters")) {
+      YamlReader m(node, source, fmt::format("monsters[{}]", scenario->monsters.size()));
+      scenario->monsters.push_back(read_monster(m));
+      const MonsterSpawn& spawn = scenario->monsters.back();
+      check_placement(m, *scenario->map, spawn.position, monster_class(spawn.kind).radius,
+                      std::string(monster_class(spawn.kind).name));
+    }
+  }
+  for (const YAML::Node& node : reader.sequence("utilities")) {
+    YamlReader u(node, source, fmt::format("utilities[{}]", scenario->utilities.size()));
+    scenario->utilities.push_back(read_utility(u));
+    const std::string& name = scenario->utilities.back().name;
+    for (std::size_t i = 0; i + 1 < scenario->utilities.size(); ++i) {
+      if (scenario->utilities[i].name == name) u.fail(fmt::format("utility name '{}' is used twice", name));
+    }
+  }
+  if (scenario->utilities.empty() || scenario->utilities.size() > static_cast<std::size_t>(kMaxUtilities)) {
+    reader.fail(fmt::format("utilities: give 1 to {} utilities", kMaxUtilities));
+  }
+  reader.finish();
+  return scenario;
+}
+
+std::shared_ptr<const Scenario> load_scenario_file(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const IoError& e) {
+    throw EnvError(fmt::format("{}: cannot read the scenario file; check the path", path));
+  }
+  return parse_scenario(text, path);
+}
+
+}  // namespace ivrl::envs::game

@@ -1,0 +1,102 @@
+#pragma once
+// A scenario: the map, the player's start, the monsters and their respawn rules, ammo rules, rewards,
+// buttons and the utility definition. Loaded from a YAML file (envs/scenarios/*.yaml; the format is
+// documented in docs/scenarios.md) and immutable afterwards, shared by every env that plays it.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "envs/game/geometry.h"
+#include "envs/game/map.h"
+#include "envs/game/monster_class.h"
+
+namespace ivrl::envs::game {
+
+/// Where a killed monster comes back.
+enum class RespawnPlace {
+  kSame,  ///< its original spawn point and angle
+  kRing,  ///< a uniformly random angle on a circle, facing the circle's centre
+};
+
+struct RespawnRule {
+  bool enabled = false;  ///< respawn at all
+  int delay_tics = 0;    ///< tics after the kill
+  RespawnPlace place = RespawnPlace::kSame;
+  Vec2 ring_center;        ///< kRing: the circle's centre
+  double ring_radius = 0;  ///< kRing: its radius
+  int health_growth = 0;   ///< added to the health of every respawn after the first life (1, 5, 9, ...)
+};
+
+struct MonsterSpawn {
+  MonsterKind kind = MonsterKind::kZombieMan;
+  Vec2 position;
+  double angle = 0;  ///< radians
+  int health = 0;    ///< health of the first life
+  double speed = 0;  ///< units per chase step
+  RespawnRule respawn;
+};
+
+struct PlayerStart {
+  Vec2 position;
+  double angle = 0;  ///< radians
+  int health = 100;
+  int armor = 0;
+  int ammo = 50;  ///< AMMO2 (bullets)
+};
+
+/// Bullets added over time (Defend the Line: +1 every tic up to 200).
+struct AmmoRegen {
+  int amount = 0;       ///< bullets per period (0: none)
+  int period_tics = 1;  ///< tics between additions
+  int cap = 200;        ///< never above this
+};
+
+struct RewardRules {
+  double per_kill = 0;                               ///< added to the scenario reward per kill
+  std::array<double, kNumMonsterKinds> per_class{};  ///< added on top, per class killed
+  double living_reward = 0;                          ///< per tic alive
+  double death_penalty = 0;                          ///< subtracted once on death
+};
+
+/// Quantity a utility measures per agent step.
+enum class UtilityQuantity {
+  kReward,  ///< the native step reward
+  kHealth,  ///< Δ HEALTH
+  kAmmo,    ///< Δ AMMO2
+  kKills,   ///< Δ KILLCOUNT
+  kArmor,   ///< Δ ARMOR
+};
+
+struct UtilityDef {
+  std::string name;
+  UtilityQuantity quantity = UtilityQuantity::kReward;
+  double scale = 1;  ///< the quantity is divided by this
+  std::string doc;
+};
+
+struct Scenario {
+  std::string name;
+  std::string doc;
+  std::shared_ptr<const Map> map;
+  PlayerStart player;
+  int skill = 3;               ///< 1..5
+  int episode_start_time = 0;  ///< tics simulated before the first observation
+  int episode_timeout = 0;     ///< tics from the start (0: none)
+  std::vector<std::string> buttons;
+  std::vector<std::string> game_variables;
+  std::vector<MonsterSpawn> monsters;
+  bool corpses_vanish = false;  ///< killed monsters disappear at once
+  AmmoRegen ammo_regen;
+  RewardRules rewards;
+  std::vector<UtilityDef> utilities;
+};
+
+/// Parses a scenario from YAML `text`; `source` (a file name) prefixes every error. Throws EnvError with
+/// the line and key at fault.
+std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const std::string& source);
+/// Loads the scenario file at `path`.
+std::shared_ptr<const Scenario> load_scenario_file(const std::string& path);
+
+}  // namespace ivrl::envs::game

@@ -1,0 +1,48 @@
+#include "envs/video_writer.h"
+
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <vector>
+
+#include "core/error.h"
+
+namespace ivrl::envs {
+
+VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale) : scale_(scale) {
+  if (spec.obs_type != ObsType::kPixels || spec.obs_shape.size() != 3) {
+    throw EnvError(fmt::format("--video: env '{}' has no pixel observation to record", spec.name));
+  }
+  channels_ = spec.obs_shape[0];
+  height_ = spec.obs_shape[1];
+  width_ = spec.obs_shape[2];
+  writer_ = std::make_unique<cv::VideoWriter>(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+                                              cv::Size(width_ * scale_, height_ * scale_), true);
+  if (!writer_->isOpened()) {
+    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; check the directory exists", path));
+  }
+}
+
+VideoWriter::~VideoWriter() = default;
+
+void VideoWriter::write(const std::uint8_t* observation) {
+  const std::size_t plane = static_cast<std::size_t>(height_) * static_cast<std::size_t>(width_);
+  cv::Mat bgr;
+  if (channels_ == 1) {
+    const cv::Mat gray(height_, width_, CV_8UC1, const_cast<std::uint8_t*>(observation));
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+  } else {
+    std::vector<cv::Mat> planes = {
+        cv::Mat(height_, width_, CV_8UC1, const_cast<std::uint8_t*>(observation + 2 * plane)),
+        cv::Mat(height_, width_, CV_8UC1, const_cast<std::uint8_t*>(observation + plane)),
+        cv::Mat(height_, width_, CV_8UC1, const_cast<std::uint8_t*>(observation))};
+    cv::merge(planes, bgr);
+  }
+  cv::Mat big;
+  cv::resize(bgr, big, cv::Size(width_ * scale_, height_ * scale_), 0, 0, cv::INTER_NEAREST);
+  writer_->write(big);
+  ++frames_;
+}
+
+}  // namespace ivrl::envs

@@ -1,0 +1,207 @@
+// Pistol hitscan, occlusion, the fire cycle, ammo, and each monster's attack and damage range.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "envs/game/game.h"
+#include "tests/envs/game/scenario_fixture.h"
+
+namespace ivrl::envs::game {
+namespace {
+
+using testing::attack;
+using testing::hold;
+using testing::room;
+
+TEST(Pistol, FirstShotFiresOnTheFifthTicAndKillsWhatItPointsAt) {
+  Game game(room("[{class: ZombieMan, position: [600, 0], health: 1, speed: 0}]"));
+  game.reset(0);
+  hold(game, attack(), 4);
+  EXPECT_EQ(game.player().ammo, 50);
+  EXPECT_TRUE(game.alive(0));
+  game.tick(attack());  // A_FirePistol on entering frame 2
+  EXPECT_EQ(game.player().ammo, 49);
+  EXPECT_FALSE(game.alive(0));
+  EXPECT_EQ(game.kills(), 1);
+  EXPECT_DOUBLE_EQ(game.scenario_reward(), 1.0);
+}
+
+TEST(Pistol, HeldTriggerFiresEveryNineteenTics) {
+  Game game(room("[]", 10));
+  game.reset(0);
+  hold(game, attack(), 5);
+  EXPECT_EQ(game.player().ammo, 9);
+  hold(game, attack(), 18);
+  EXPECT_EQ(game.player().ammo, 9);
+  game.tick(attack());
+  EXPECT_EQ(game.player().ammo, 8);
+  hold(game, attack(), 19 * 8);
+  EXPECT_EQ(game.player().ammo, 0);
+  EXPECT_EQ(game.player().shots_fired, 10);
+}
+
+TEST(Pistol, DamageIsFiveToFifteen) {
+  std::vector<int> seen;
+  for (int seed = 0; seed < 200; ++seed) {
+    Game game(room("[{class: HellKnight, position: [300, 0], speed: 0}]"));
+    game.reset(static_cast<std::uint64_t>(seed));
+    hold(game, attack(), 5);
+    seen.push_back(500 - game.monsters()[0].health);
+  }
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen.front(), 5);
+  EXPECT_EQ(seen.back(), 15);
+  for (int d : seen) EXPECT_EQ(d % 5, 0);
+}
+
+TEST(Pistol, MissesAMonsterOffTheLine) {
+  // ZombieMan box: half-size 20. At y = 25 the exact first shot along y = 0 passes it.
+  Game game(room("[{class: ZombieMan, position: [500, 25], health: 1, speed: 0}]"));
+  game.reset(0);
+  hold(game, attack(), 5);
+  EXPECT_TRUE(game.alive(0));
+  EXPECT_EQ(game.player().ammo, 49);
+}
+
+TEST(Pistol, WallsStopBullets) {
+  const std::string pillar = "[{class: ZombieMan, position: [500, 0], health: 1, speed: 0}]";
+  // A solid pillar between the player and the monster.
+  const std::string yaml =
+      "name: pillar\nbuttons: [ATTACK]\nmap:\n  walls:\n"
+      "    - loop: [[-1024, -1024], [1024, -1024], [1024, 1024], [-1024, 1024]]\n"
+      "    - loop: [[240, -40], [280, -40], [280, 40], [240, 40]]\n"
+      "player: {position: [0, 0]}\nmonsters: " +
+      pillar + "\nutilities: [{name: kills, quantity: kills}]\n";
+  Game game(parse_scenario(yaml, "pillar.yaml"));
+  game.reset(0);
+  hold(game, attack(), 5);
+  EXPECT_TRUE(game.alive(0));
+  EXPECT_EQ(game.player().ammo, 49);
+}
+
+TEST(Pistol, OutOfAmmoSwitchesToTheFist) {
+  Game game(room("[]", 1));
+  game.reset(0);
+  hold(game, attack(), 20);
+  EXPECT_EQ(game.player().ammo, 0);
+  hold(game, attack(), 60);
+  EXPECT_EQ(game.player().weapon, Weapon::kFist);
+}
+
+// Damage one attack of `monster` deals to the player standing at the origin, over many seeds.
+std::vector<int> attack_damage(const std::string& monster, double x, int tics) {
+  std::vector<int> damages;
+  for (int seed = 0; seed < 150; ++seed) {
+    Game game(room("[{class: " + monster + ", position: [" + std::to_string(x) + ", 0], speed: 0, angle: 180}]"));
+    game.reset(static_cast<std::uint64_t>(seed));
+    int last = game.player().health;
+    for (int t = 0; t < tics && !game.player().dead; ++t) {
+      game.tick(TicInput{});
+      if (game.player().health != last) {
+        damages.push_back(last - game.player().health);
+        last = game.player().health;
+      }
+    }
+  }
+  std::sort(damages.begin(), damages.end());
+  return damages;
+}
+
+TEST(Monsters, DemonBitesForFourToFortyInMeleeRangeOnly) {
+  const std::vector<int> close = attack_damage("Demon", 50, 60);
+  ASSERT_FALSE(close.empty());
+  EXPECT_EQ(close.front(), 4);
+  EXPECT_EQ(close.back(), 40);
+  for (int d : close) EXPECT_EQ(d % 4, 0);
+  // 44 + 16 = 60 is the reach (approximate distance); a stationary demon at 70 never bites.
+  EXPECT_TRUE(attack_damage("Demon", 70, 120).empty());
+}
+
+TEST(Monsters, ChainsawMarineSawsTwoToTwentyEveryFourTics) {
+  Game game(room("[{class: MarineChainsaw, position: [40, 0], speed: 0, angle: 180}]"));
+  game.reset(1);
+  std::vector<int> hit_tics;
+  int last = game.player().health;
+  for (int t = 0; t < 40 && !game.player().dead; ++t) {
+    game.tick(TicInput{});
+    if (game.player().health != last) {
+      EXPECT_GE(last - game.player().health, 2);
+      EXPECT_LE(last - game.player().health, 20);
+      EXPECT_EQ((last - game.player().health) % 2, 0);
+      hit_tics.push_back(game.tic());
+      last = game.player().health;
+    }
+  }
+  ASSERT_GE(hit_tics.size(), 3U);
+  for (std::size_t i = 1; i < hit_tics.size(); ++i) EXPECT_EQ(hit_tics[i] - hit_tics[i - 1], 4);
+}
+
+TEST(Monsters, ImpScratchesUpCloseAndThrowsFireballsFromAfar) {
+  const std::vector<int> scratch = attack_damage("DoomImp", 50, 40);
+  ASSERT_FALSE(scratch.empty());
+  EXPECT_GE(scratch.front(), 3);
+  EXPECT_LE(scratch.back(), 24);
+  // From 400 units: a fireball at 10 u/tic, 3·(1..8) on impact.
+  Game game(room("[{class: DoomImp, position: [400, 0], speed: 0, angle: 180}]"));
+  game.reset(2);
+  bool saw_fireball = false;
+  for (int t = 0; t < 400 && game.player().health == 100; ++t) {
+    game.tick(TicInput{});
+    for (const Projectile& p : game.projectiles()) {
+      if (!p.active) continue;
+      saw_fireball = true;
+      EXPECT_NEAR(length(p.vel), 10.0, 1e-9);
+      EXPECT_LT(p.pos.x, 400);
+    }
+  }
+  EXPECT_TRUE(saw_fireball);
+  EXPECT_LT(game.player().health, 100);
+  EXPECT_GE(game.player().health, 100 - 24);
+}
+
+TEST(Monsters, ZombieManShootsFromAfarWithHitscan) {
+  const std::vector<int> shots = attack_damage("ZombieMan", 300, 300);
+  ASSERT_FALSE(shots.empty());
+  EXPECT_GE(shots.front(), 3);
+  EXPECT_LE(shots.back(), 15);
+  for (int d : shots) EXPECT_EQ(d % 3, 0);
+}
+
+TEST(Monsters, FireballsCanHitOtherMonsters) {
+  // A demon stands between the imp and the player: the imp's fireball hits the demon.
+  Game game(
+      room("[{class: DoomImp, position: [600, 0], speed: 0, angle: 180},"
+           " {class: Demon, position: [300, 0], speed: 0, angle: 0, health: 1}]"));
+  game.reset(3);
+  for (int t = 0; t < 400 && game.alive(1); ++t) game.tick(TicInput{});
+  EXPECT_FALSE(game.alive(1));
+  EXPECT_EQ(game.kills(), 1);  // a kill by a monster counts in KILLCOUNT
+}
+
+TEST(Monsters, WakeOnSightOrOnAShot) {
+  // Facing away and far: asleep until the player fires.
+  Game game(room("[{class: Demon, position: [-800, 0], angle: 180}]"));
+  game.reset(0);
+  hold(game, TicInput{}, 50);
+  EXPECT_EQ(game.monsters()[0].state, MonsterState::kIdle);
+  hold(game, attack(), 1);
+  EXPECT_EQ(game.monsters()[0].state, MonsterState::kChase);
+  // Facing the player: wakes by itself.
+  Game facing(room("[{class: Demon, position: [-800, 0], angle: 0}]"));
+  facing.reset(0);
+  hold(facing, TicInput{}, 12);
+  EXPECT_EQ(facing.monsters()[0].state, MonsterState::kChase);
+}
+
+TEST(Monsters, DemonRunsAtFiveUnitsPerTic) {
+  Game game(room("[{class: Demon, position: [-800, 0], angle: 0}]"));
+  game.reset(0);
+  hold(game, TicInput{}, 2);
+  const double start = game.monsters()[0].pos.x;
+  hold(game, TicInput{}, 40);
+  EXPECT_NEAR(game.monsters()[0].pos.x - start, 200, 10.01);
+}
+
+}  // namespace
+}  // namespace ivrl::envs::game

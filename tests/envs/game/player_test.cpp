@@ -1,0 +1,114 @@
+// Player movement, turning and collision against ZDoom's constants.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "envs/game/game.h"
+#include "tests/envs/game/scenario_fixture.h"
+
+namespace ivrl::envs::game {
+namespace {
+
+using testing::hold;
+using testing::room;
+
+TEST(Player, ForwardThrustReachesTerminalSpeed) {
+  Game game(room());
+  game.reset(0);
+  game.mutable_player().pos = {-1000, 0};
+  TicInput forward;
+  forward.move_forward = true;
+  // velocity += 25·2048/65536 per tic, then ×0.90625: terminal 0.78125 / 0.09375 = 8.333 u/tic.
+  game.tick(forward);
+  EXPECT_NEAR(game.player().pos.x, -1000 + 0.78125, 1e-9);
+  EXPECT_NEAR(game.player().vel.x, 0.78125 * 0.90625, 1e-9);
+  hold(game, forward, 150);
+  EXPECT_NEAR(game.player().vel.x / 0.90625, 25.0 / 3.0, 1e-3);
+  EXPECT_NEAR(game.player().pos.y, 0.0, 1e-9);
+}
+
+TEST(Player, StrafeTerminalSpeedIsEightUnitsPerTic) {
+  Game game(room());
+  game.reset(0);
+  game.mutable_player().pos = {0, -1000};
+  TicInput left;
+  left.move_left = true;
+  hold(game, left, 150);
+  EXPECT_NEAR(game.player().vel.y / 0.90625, 8.0, 1e-3);  // facing east, left is +y
+  EXPECT_GT(game.player().pos.y, -1000 + 150 * 7);
+}
+
+TEST(Player, FrictionStopsThePlayer) {
+  Game game(room());
+  game.reset(0);
+  TicInput forward;
+  forward.move_forward = true;
+  hold(game, forward, 20);
+  hold(game, TicInput{}, 60);
+  EXPECT_EQ(game.player().vel.x, 0.0);
+  const double x = game.player().pos.x;
+  hold(game, TicInput{}, 5);
+  EXPECT_EQ(game.player().pos.x, x);
+}
+
+TEST(Player, SlowTurnForTheFirstSixTicsThenNormal) {
+  Game game(room());
+  game.reset(0);
+  TicInput left;
+  left.turn_left = true;
+  hold(game, left, 6);
+  EXPECT_NEAR(radians_to_degrees(game.player().angle), 6 * 1.7578125, 1e-9);
+  game.tick(left);
+  EXPECT_NEAR(radians_to_degrees(game.player().angle), 6 * 1.7578125 + 3.515625, 1e-9);
+  game.tick(TicInput{});  // releasing resets the rule
+  game.tick(left);
+  EXPECT_NEAR(radians_to_degrees(game.player().angle), 7 * 1.7578125 + 3.515625, 1e-9);
+  TicInput both;
+  both.turn_left = both.turn_right = true;
+  const double before = game.player().angle;
+  game.tick(both);
+  EXPECT_EQ(game.player().angle, before);  // opposite turns cancel
+}
+
+TEST(Player, WallStopsAndSlides) {
+  Game game(room());
+  game.reset(0);
+  game.mutable_player().pos = {1000, 0};
+  game.mutable_player().angle = degrees_to_radians(30);  // into the east wall at an angle
+  TicInput forward;
+  forward.move_forward = true;
+  hold(game, forward, 60);
+  const Player& p = game.player();
+  EXPECT_LE(p.pos.x, 1024 - 16 + 1e-9);  // the box never crosses the wall
+  EXPECT_GT(p.pos.x, 1000);
+  EXPECT_GT(p.pos.y, 150);  // slid north along the wall
+}
+
+TEST(Player, CornerStopsThePlayer) {
+  Game game(room());
+  game.reset(0);
+  game.mutable_player().pos = {900, 900};
+  game.mutable_player().angle = degrees_to_radians(45);
+  TicInput forward;
+  forward.move_forward = true;
+  hold(game, forward, 120);
+  EXPECT_NEAR(game.player().pos.x, 1024 - 16, 8.5);
+  EXPECT_NEAR(game.player().pos.y, 1024 - 16, 8.5);
+  EXPECT_LE(game.player().pos.x, 1024 - 16 + 1e-9);
+  EXPECT_LE(game.player().pos.y, 1024 - 16 + 1e-9);
+}
+
+TEST(Player, MonstersBlockThePlayer) {
+  Game game(room("[{class: Demon, position: [200, 0], speed: 0}]"));
+  game.reset(0);
+  TicInput forward;
+  forward.move_forward = true;
+  hold(game, forward, 60);
+  // Demon box half-size 30 + player 16: the player's centre stops 46 units short of the demon's.
+  EXPECT_LE(game.player().pos.x, 200 - 46 + 1e-9);
+  EXPECT_GT(game.player().pos.x, 140);
+}
+
+}  // namespace
+}  // namespace ivrl::envs::game

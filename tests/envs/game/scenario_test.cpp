@@ -1,0 +1,89 @@
+// Scenario files: the format loads, and malformed or inconsistent files are rejected with the line and key.
+
+#include "envs/game/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "tests/envs/game/scenario_fixture.h"
+
+namespace ivrl::envs::game {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "bad.yaml");
+  } catch (const EnvError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string yaml = testing::room_yaml("[{class: Demon, position: [200, 0]}]");
+  const std::size_t at = yaml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return yaml.replace(at, from.size(), to);
+}
+
+TEST(Scenario, TheTestRoomLoads) {
+  const auto scenario = testing::room("[{class: Demon, position: [200, 0], health: 7, respawn: {delay: 5}}]");
+  EXPECT_EQ(scenario->name, "test_room");
+  EXPECT_EQ(scenario->map->walls().size(), 4U);
+  ASSERT_EQ(scenario->monsters.size(), 1U);
+  EXPECT_EQ(scenario->monsters[0].health, 7);
+  EXPECT_DOUBLE_EQ(scenario->monsters[0].speed, 10);
+  EXPECT_TRUE(scenario->monsters[0].respawn.enabled);
+  EXPECT_EQ(scenario->utilities.size(), 4U);
+}
+
+TEST(Scenario, UnknownKeysNameTheLineAndSuggest) {
+  EXPECT_EQ(error_of(with("name: test_room", "name: test_room\nskil: 3")),
+            "bad.yaml:2: skil: unknown key; did you mean 'skill'?; allowed here: name, doc, skill, episode_start_time, "
+            "episode_timeout, buttons, game_variables, corpses_vanish, map, player, ammo_regen, rewards, monsters, "
+            "utilities");
+  EXPECT_NE(error_of(with("position: [200, 0]", "position: [200, 0], helth: 3"))
+                .find("monsters[0].helth: unknown key; did you mean 'health'?"),
+            std::string::npos);
+}
+
+TEST(Scenario, BadValuesAreRejected) {
+  EXPECT_NE(error_of(with("class: Demon", "class: Cacodemon")).find("monsters[0]: class 'Cacodemon' is unknown"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("ammo: 50", "ammo: lots")).find("player.ammo: 'lots' is not an integer in [0, 1000]"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("buttons: [ATTACK,", "buttons: [JUMP, ATTACK,")).find("buttons: 'JUMP' is unknown"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("scale: 400", "scale: 0")).find("utilities[0].scale: '0' is not a number"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("quantity: health", "quantity: mana")).find("utilities[1].quantity: 'mana' is unknown"),
+            std::string::npos);
+}
+
+TEST(Scenario, InconsistentPlacementsAreRejected) {
+  EXPECT_NE(
+      error_of(with("position: [200, 0]", "position: [5000, 0]")).find("Demon at (5000, 0) is outside the map's walls"),
+      std::string::npos);
+  EXPECT_NE(error_of(with("position: [200, 0]", "position: [1010, 0]")).find("Demon at (1010, 0) overlaps a wall"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("player: {position: [0, 0]", "player: {position: [-3000, 0]"))
+                .find("the player at (-3000, 0) is outside"),
+            std::string::npos);
+}
+
+TEST(Scenario, StructuralErrorsAreRejected) {
+  EXPECT_NE(error_of("name: x\nbuttons: [ATTACK\n").find("bad.yaml:"), std::string::npos);
+  EXPECT_NE(error_of("name: x\nbuttons: [ATTACK]\nutilities: [{name: k, quantity: kills}]\n")
+                .find("required key 'map.walls' is missing"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("- loop:", "- polygon: {radius: 10, sides: 4}\n      loop:")).find("exactly one of"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("ceiling_height: 128", "ceiling_height: 20")).find("at least 56 above"), std::string::npos);
+}
+
+TEST(Scenario, MissingFileIsAnEnvError) {
+  EXPECT_THROW(load_scenario_file("/nonexistent/scenario.yaml"), EnvError);
+}
+
+}  // namespace
+}  // namespace ivrl::envs::game

@@ -1,0 +1,140 @@
+// ivrl-rollout: plays episodes of an env with a random or scripted policy and reports the contract's
+// statistics (score, episode_tics, kills, final_health, final_ammo, died: mean and std), optionally as JSON
+// and as an MP4 of what the agent sees.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/json_writer.h"
+#include "core/rng.h"
+#include "envs/episode_log.h"
+#include "envs/game/buttons.h"
+#include "envs/registry.h"
+#include "envs/vector_env.h"
+#include "envs/video_writer.h"
+#include "tools/cli.h"
+#include "tools/env_flags.h"
+
+namespace {
+
+using namespace ivrl;
+
+struct RolloutConfig {
+  envs::EnvConfig env;            ///< which env
+  std::string policy = "random";  ///< random, or buttons:B1+B2 (held every step)
+  int episodes = 100;             ///< episodes to play
+  std::uint64_t seed = 0;         ///< seed of the episodes and of the random policy
+
+  void describe(ConfigSchema& schema) {
+    schema.section("env", &env, "the environment");
+    schema.add("policy", &policy, "random, or buttons:B1+B2 to hold those buttons every step");
+    schema.add("episodes", &episodes, "episodes to play").min(1).max(10000000);
+    schema.add("seed", &seed, "seed of the episodes and of the random policy");
+  }
+};
+
+/// A fixed action for "buttons:B1+B2", or nothing for "random".
+std::optional<int> scripted_action(const std::string& policy, const envs::EnvSpec& spec) {
+  if (policy == "random") return std::nullopt;
+  const std::string prefix = "buttons:";
+  if (policy.rfind(prefix, 0) != 0) {
+    throw UsageError(fmt::format("--policy {}: unknown policy; use random or buttons:B1+B2", policy));
+  }
+  if (spec.buttons.empty()) {
+    throw UsageError(fmt::format("--policy {}: '{}' has no buttons; use --policy random", policy, spec.name));
+  }
+  std::vector<std::string> pressed;
+  const std::string list = policy.substr(prefix.size());
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t plus = list.find('+', start);
+    const std::string name = list.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
+    if (!name.empty()) pressed.push_back(name);
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  try {
+    return envs::game::action_for_buttons(spec.buttons, pressed);
+  } catch (const EnvError& e) {
+    throw UsageError(fmt::format("--policy {}: {}", policy, e.what()));
+  }
+}
+
+int rollout(const RolloutConfig& config, const tools::EnvFlags& env_flags, const std::string& json_path,
+            const std::string& video_path) {
+  envs::VectorEnv env(envs::make_env_factory(config.env), envs::VectorEnvOptions{1, 1, config.seed});
+  env_flags.check_applicable(env.spec());
+  const envs::EnvSpec& spec = env.spec();
+  const std::optional<int> fixed = scripted_action(config.policy, spec);
+  std::unique_ptr<envs::VideoWriter> video;
+  if (!video_path.empty()) {
+    const double fps = 35.0 / spec.frame_skip;
+    video = std::make_unique<envs::VideoWriter>(video_path, spec, fps, std::max(1, 480 / spec.obs_shape[2]));
+  }
+  Rng policy_rng(derive_seed(config.seed, "policy"));
+  std::vector<std::uint8_t> batch(env.batch_bytes());
+  std::vector<int> action(1, 0);
+  envs::EpisodeLog log;
+  env.reset(batch);
+  if (video) video->write(batch.data());
+  while (log.size() < static_cast<std::size_t>(config.episodes)) {
+    action[0] = fixed ? *fixed : static_cast<int>(policy_rng.below(static_cast<std::uint32_t>(spec.num_actions)));
+    env.step(action, batch);
+    if (env.done(0)) {
+      log.add(env.episode(0));
+      if (video) video->write(env.final_observation(0).data());
+    }
+    if (video && log.size() < static_cast<std::size_t>(config.episodes)) video->write(batch.data());
+  }
+  const std::vector<envs::MetricSummary> summary = log.summarize();
+  fmt::print("{}: {} episodes, policy {}, frame skip {}, {} actions\n", spec.name, log.size(), config.policy,
+             spec.frame_skip, spec.num_actions);
+  fmt::print("{:<14}{:>12}{:>12}\n", "metric", "mean", "std");
+  for (const envs::MetricSummary& m : summary) fmt::print("{:<14}{:>12.3f}{:>12.3f}\n", m.name, m.mean, m.std);
+  if (!json_path.empty()) {
+    JsonObject json;
+    json.add("env", spec.name).add("policy", config.policy).add("frame_skip", spec.frame_skip);
+    for (const envs::MetricSummary& m : summary) json.add(m.name + "_mean", m.mean).add(m.name + "_std", m.std);
+    json.add("episodes", static_cast<double>(log.size()));
+    json.write(json_path);
+  }
+  if (video) fmt::print("video: {} ({} frames)\n", video_path, video->frames());
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return ivrl::tools::run_tool("ivrl-rollout", [&] {
+    CLI::App app("ivrl-rollout: play episodes with a random or scripted policy and report their statistics",
+                 "ivrl-rollout");
+    ivrl::tools::EnvFlags env_flags;
+    std::string policy, episodes, seed, json, video, config_file;
+    std::vector<std::string> sets;
+    env_flags.add_to(app, true);
+    app.add_option("--policy", policy, "random (default), or buttons:B1+B2 to hold those buttons");
+    app.add_option("--episodes", episodes, "episodes to play (default 100)");
+    app.add_option("--seed", seed, "seed (default 0)");
+    app.add_option("--json", json, "write the statistics to this JSON file");
+    app.add_option("--video", video, "write an MP4 of the agent's view to this file");
+    app.add_option("--config", config_file, "YAML file overlaid on the defaults");
+    app.add_option("--set", sets, "key=value override, applied last (repeatable)");
+    if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
+
+    RolloutConfig config;
+    ivrl::ConfigSchema schema;
+    config.describe(schema);
+    if (!config_file.empty()) ivrl::load_yaml_file(config_file, schema);
+    env_flags.apply(schema, "env");
+    if (!policy.empty()) ivrl::set_field(schema, "policy", policy, "--policy " + policy);
+    if (!episodes.empty()) ivrl::set_field(schema, "episodes", episodes, "--episodes " + episodes);
+    if (!seed.empty()) ivrl::set_field(schema, "seed", seed, "--seed " + seed);
+    for (const std::string& assignment : sets) ivrl::apply_override(schema, assignment);
+    return rollout(config, env_flags, json, video);
+  });
+}
