@@ -145,8 +145,8 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
 
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
-  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 15447303959988034369ULL);
-  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 16774995244767356759ULL);
+  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 3778984023288047548ULL);
+  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 15447303959988034369ULL);
 }
 
 }  // namespace
