@@ -33,7 +33,7 @@ void Game::hitscan(Vec2 origin, double angle, double range, int damage, int shoo
     }
   }
   if (victim == kTargetPlayer) {
-    damage_player(damage, shooter);
+    damage_player(damage, origin);
   } else if (victim >= 0) {
     damage_monster(victim, damage, shooter);
   }
@@ -90,7 +90,7 @@ void Game::move_projectiles() {
     }
     if (victim == kTargetPlayer) {
       p.active = false;
-      damage_player(roll(p.damage), p.owner);
+      damage_player(roll(p.damage), p.pos);
     } else if (victim >= 0) {
       p.active = false;
       damage_monster(victim, roll(p.damage), p.owner);

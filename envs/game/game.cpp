@@ -88,7 +88,7 @@ void Game::spawn_monster(int slot, bool respawn) {
   m.reaction_time = scenario_->skill >= 5 ? 0 : 8;
   m.present = true;
   m.state = MonsterState::kIdle;
-  m.tics = 1;  // looks on the next tic
+  m.tics = 10;  // a spawned thing's first state runs no action: the first A_Look comes 10 tics later
 }
 
 void Game::kill_monster(int index, int /*source*/) {
@@ -116,9 +116,13 @@ void Game::update_ammo_regen() {
   player_.ammo = std::min(regen.cap, player_.ammo + regen.amount);
 }
 
-void Game::damage_player(int amount, int /*source*/) {
+void Game::damage_player(int amount, Vec2 inflictor) {
   if (player_.dead || amount <= 0) return;
   if (scenario_->skill == 1) amount /= 2;
+  if (!(inflictor == player_.pos)) {
+    const Vec2 away = player_.pos - inflictor;
+    player_.vel += away * (amount * 12.5 / player_.mass / length(away));
+  }
   player_.health -= amount;
   player_.damage_taken += amount;
   if (player_.health <= 0) {

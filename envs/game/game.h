@@ -34,6 +34,7 @@ struct Player {
   Vec2 vel;
   double angle = 0;
   double radius = 16;
+  double mass = 100;
   int health = 100;
   int armor = 0;
   int ammo = 0;
@@ -122,8 +123,9 @@ class Game {
   Player& mutable_player() { return player_; }
   Monster& mutable_monster(int index) { return monsters_[static_cast<std::size_t>(index)]; }
 
-  /// Damages the player by `amount` (before skill and armor); `source` is a monster index or −1.
-  void damage_player(int amount, int source);
+  /// Damages the player by `amount` (before skill and armor), knocking the player away from `inflictor`
+  /// (the attacker, or the projectile that hit) by amount · 12.5 / mass units/tic, as Doom does.
+  void damage_player(int amount, Vec2 inflictor);
   /// Damages monster `index` by `amount`; `source` is a monster index or kTargetPlayer.
   void damage_monster(int index, int amount, int source);
   /// True if monster `index` is alive.

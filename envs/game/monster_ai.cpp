@@ -118,7 +118,7 @@ void Game::do_frame_action(int index, FrameAction action) {
       if (check_melee_range(index)) {
         const int damage = roll(cls.melee_damage);
         if (m.target == kTargetPlayer) {
-          damage_player(damage, index);
+          damage_player(damage, m.pos);
         } else {
           damage_monster(m.target, damage, index);
         }

@@ -67,6 +67,7 @@ struct MonsterClass {
   double projectile_speed;       ///< units per tic (normal skill)
   double fast_projectile_speed;  ///< units per tic on skill 5
   double projectile_radius;
+  double mass;  ///< divides damage knockback (Doom: thrust = damage · 12.5 / mass units/tic)
 };
 
 /// The class table entry of `kind`.

@@ -190,14 +190,31 @@ TEST(Monsters, WakeOnSightOrOnAShot) {
   // Facing the player: wakes by itself.
   Game facing(room("[{class: Demon, position: [-800, 0], angle: 0}]"));
   facing.reset(0);
-  hold(facing, TicInput{}, 12);
+  hold(facing, TicInput{}, 9);
+  EXPECT_EQ(facing.monsters()[0].state, MonsterState::kIdle);  // a new thing first looks after 10 tics
+  hold(facing, TicInput{}, 1);
   EXPECT_EQ(facing.monsters()[0].state, MonsterState::kChase);
+}
+
+TEST(Monsters, BitesKnockThePlayerBack) {
+  // Doom's thrust: damage · 12.5 / mass (player mass 100) units/tic, away from the attacker.
+  Game game(room("[{class: Demon, position: [50, 0], speed: 0, angle: 180}]"));
+  game.reset(0);
+  int tics = 0;
+  while (game.player().health == 100 && tics++ < 100) game.tick(TicInput{});
+  ASSERT_LT(game.player().health, 100);
+  const double damage = 100 - game.player().health;
+  // The bite lands in the monsters' phase of the tic; friction then applies once in the next player move.
+  EXPECT_NEAR(game.player().vel.x, -damage * 0.125, 1e-9);
+  hold(game, TicInput{}, 40);
+  EXPECT_LT(game.player().pos.x, -damage * 0.125 * 5);
 }
 
 TEST(Monsters, DemonRunsAtFiveUnitsPerTic) {
   Game game(room("[{class: Demon, position: [-800, 0], angle: 0}]"));
   game.reset(0);
-  hold(game, TicInput{}, 2);
+  hold(game, TicInput{}, 12);  // the first look comes 10 tics after spawning
+  ASSERT_EQ(game.monsters()[0].state, MonsterState::kChase);
   const double start = game.monsters()[0].pos.x;
   hold(game, TicInput{}, 40);
   EXPECT_NEAR(game.monsters()[0].pos.x - start, 200, 10.01);

@@ -69,7 +69,7 @@ TEST(GameEnv, KillGivesRewardAndUtilities) {
 }
 
 TEST(GameEnv, DeathGivesThePenaltyAndEpisodeStats) {
-  auto env = make(testing::room("[{class: Demon, position: [50, 0], speed: 0, angle: 180}]"));
+  auto env = make(testing::room("[{class: Demon, position: [100, 0], angle: 180}]"));
   Frame frame(env->spec());
   env->reset(3, frame.slot());
   StepResult result;
@@ -145,8 +145,8 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
 
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
-  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 3778984023288047548ULL);
-  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 15447303959988034369ULL);
+  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 15465326369036560426ULL);
+  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 5929727543444036548ULL);
 }
 
 }  // namespace
