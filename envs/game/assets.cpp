@@ -39,6 +39,33 @@ void put(Image& image, int u, int v, Rgb c) {
   if (!image.alpha.empty()) image.alpha[i] = 1;
 }
 
+// Halves an image by averaging 2×2 texel blocks.
+Image half(const Image& src) {
+  Image dst = blank(src.width / 2, src.height / 2, false);
+  for (int u = 0; u < dst.width; ++u) {
+    for (int v = 0; v < dst.height; ++v) {
+      auto average = [&](const std::vector<std::uint8_t>& plane) {
+        const int sum = plane[src.index(2 * u, 2 * v)] + plane[src.index(2 * u + 1, 2 * v)] +
+                        plane[src.index(2 * u, 2 * v + 1)] + plane[src.index(2 * u + 1, 2 * v + 1)];
+        return static_cast<std::uint8_t>((sum + 2) / 4);
+      };
+      const std::size_t i = dst.index(u, v);
+      dst.red[i] = average(src.red);
+      dst.green[i] = average(src.green);
+      dst.blue[i] = average(src.blue);
+      dst.gray[i] = average(src.gray);
+    }
+  }
+  return dst;
+}
+
+MipTexture mipmapped(Image image) {
+  MipTexture texture;
+  texture.levels.push_back(std::move(image));
+  while (texture.levels.back().width > 1) texture.levels.push_back(half(texture.levels.back()));
+  return texture;
+}
+
 Rgb scale(Rgb c, double f) {
   return {clamp_byte(c.r * f), clamp_byte(c.g * f), clamp_byte(c.b * f)};
 }
@@ -182,7 +209,7 @@ std::shared_ptr<const Assets> make_assets() {
   auto assets = std::make_shared<Assets>();
   auto add_wall = [&](const char* name, Image image) {
     assets->wall_names.emplace_back(name);
-    assets->walls.push_back(std::move(image));
+    assets->walls.push_back(mipmapped(std::move(image)));
   };
   add_wall("brick", texture({150, 70, 50}, 1, 0.25, [](int u, int v) {
              const int row = v / 16;

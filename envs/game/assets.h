@@ -42,9 +42,15 @@ struct Sprite {
   bool bright = false;      ///< drawn at full light (fireballs, muzzle flash)
 };
 
+/// A wall texture and its box-filtered mip levels: level L has 64 / 2^L texels per side, each covering
+/// 2^L map units, so distant walls are drawn without aliasing.
+struct MipTexture {
+  std::vector<Image> levels;  ///< levels[0] is the full 64×64 texture
+};
+
 struct Assets {
   std::vector<std::string> wall_names;  ///< names scenario files use, index = texture id
-  std::vector<Image> walls;             ///< 64×64
+  std::vector<MipTexture> walls;        ///< 64×64 and its mip levels
   std::vector<std::string> flat_names;  ///< floor/ceiling names, index = flat id
   std::vector<Rgb> flats;               ///< one colour per flat
   std::array<Sprite, kNumMonsterKinds> monsters;

@@ -177,7 +177,6 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
     const auto col = static_cast<std::size_t>(x);
     if (column_wall_[col] < 0) continue;
     const Wall& wall = walls[static_cast<std::size_t>(column_wall_[col])];
-    const Image& texture = assets_->walls[static_cast<std::size_t>(wall.texture)];
     const double depth = column_depth_[col];
     const double scale = focal_ / depth;
     const double top = horizon_ - (surfaces.ceiling_height - camera.eye_z) * scale;
@@ -185,9 +184,15 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
     const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
     const int y1 = std::min(options_.height, static_cast<int>(std::ceil(bottom - 0.5)));
     if (y0 >= y1) continue;
-    const int u = static_cast<int>(std::floor(column_u_[col] * wall.length)) & (texture.width - 1);
+    // Mip level: one texel per pixel or coarser (map units per pixel = 1 / scale).
+    const std::vector<Image>& levels = assets_->walls[static_cast<std::size_t>(wall.texture)].levels;
+    int level = 0;
+    for (double units = 1.0 / scale; units >= 2.0 && level + 1 < static_cast<int>(levels.size()); units /= 2) ++level;
+    const Image& texture = levels[static_cast<std::size_t>(level)];
+    const double texel = static_cast<double>(1 << level);  // map units per texel at this level
+    const int u = static_cast<int>(std::floor(column_u_[col] * wall.length / texel)) & (texture.width - 1);
     const auto& lut = shade_[static_cast<std::size_t>(shade_level(depth, surfaces.light))];
-    const double v_step = 1.0 / scale;
+    const double v_step = 1.0 / scale / texel;
     const double v_start = (y0 + 0.5 - top) * v_step;  // texels below the ceiling
     const std::size_t column_base = static_cast<std::size_t>(u) * static_cast<std::size_t>(texture.height);
     const int v_mask = texture.height - 1;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "envs/cartpole.h"
+#include "envs/registry.h"
 #include "envs/vector_env.h"
 
 #if !defined(__SANITIZE_ADDRESS__)
@@ -47,6 +48,29 @@ TEST(VectorEnvAllocations, StepAllocatesNothing) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << "threads=" << threads;
     EXPECT_GT(episodes, 100);  // auto-resets happened inside the measured window
+  }
+}
+
+TEST(VectorEnvAllocations, GameStepsAllocateNothing) {
+  for (const char* name : {"defend_the_center", "defend_the_line"}) {
+    EnvConfig config;
+    config.name = name;
+    config.game.format = "rgb";
+    VectorEnv env(make_env_factory(config), VectorEnvOptions{2, 2, 1});
+    std::vector<std::uint8_t> batch(env.batch_bytes());
+    std::vector<int> actions(2, 0);
+    env.reset(batch);
+    env.step(actions, batch);
+    const long before = g_allocations.load();
+    int episodes = 0;
+    for (int t = 0; t < 3000; ++t) {
+      actions[0] = t % env.spec().num_actions;
+      actions[1] = (t * 7) % env.spec().num_actions;
+      env.step(actions, batch);
+      for (int i = 0; i < 2; ++i) episodes += env.done(i) ? 1 : 0;
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << name;
+    EXPECT_GT(episodes, 0) << name;  // respawns, deaths and auto-resets happened inside the window
   }
 }
 

@@ -145,8 +145,8 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
 
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
-  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 15465326369036560426ULL);
-  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 5929727543444036548ULL);
+  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 7132390968501308903ULL);
+  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 144860513897943476ULL);
 }
 
 }  // namespace
