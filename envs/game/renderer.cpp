@@ -44,6 +44,7 @@ Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& op
   }
   pixels_ = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
   focal_ = options.width / 2.0;  // 90° horizontal field of view
+  inverse_focal_ = 1.0 / focal_;
   horizon_ = options.height / 2.0;
   const auto w = static_cast<std::size_t>(options.width);
   column_offset_.resize(w);
@@ -66,7 +67,7 @@ Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& op
 int Renderer::shade_level(double distance, int light) const {
   // Doom-like diminishing light: full sector light up close, darker with distance, never black.
   const double brightness = std::clamp(light / 255.0 * (1.3 - distance / 1500.0), 0.1, 1.0);
-  return static_cast<int>(std::lround(brightness * (kShadeLevels - 1)));
+  return static_cast<int>(brightness * (kShadeLevels - 1) + 0.5);
 }
 
 void Renderer::render(const Game& game, std::uint8_t* out) {
@@ -178,30 +179,36 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
     if (column_wall_[col] < 0) continue;
     const Wall& wall = walls[static_cast<std::size_t>(column_wall_[col])];
     const double depth = column_depth_[col];
-    const double scale = focal_ / depth;
+    const double units_per_pixel = depth * inverse_focal_;
+    const double scale = 1.0 / units_per_pixel;
     const double top = horizon_ - (surfaces.ceiling_height - camera.eye_z) * scale;
     const double bottom = horizon_ + (camera.eye_z - surfaces.floor_height) * scale;
     const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
     const int y1 = std::min(options_.height, static_cast<int>(std::ceil(bottom - 0.5)));
     if (y0 >= y1) continue;
-    // Mip level: one texel per pixel or coarser (map units per pixel = 1 / scale).
+    // Mip level: one texel per pixel or coarser.
     const std::vector<Image>& levels = assets_->walls[static_cast<std::size_t>(wall.texture)].levels;
     int level = 0;
-    for (double units = 1.0 / scale; units >= 2.0 && level + 1 < static_cast<int>(levels.size()); units /= 2) ++level;
+    double texels_per_pixel = units_per_pixel;  // at the current level
+    while (texels_per_pixel >= 2.0 && level + 1 < static_cast<int>(levels.size())) {
+      ++level;
+      texels_per_pixel *= 0.5;
+    }
     const Image& texture = levels[static_cast<std::size_t>(level)];
-    const double texel = static_cast<double>(1 << level);  // map units per texel at this level
-    const int u = static_cast<int>(std::floor(column_u_[col] * wall.length / texel)) & (texture.width - 1);
+    const double texel_scale = texels_per_pixel / units_per_pixel;  // texels per map unit: 1 / 2^level
+    const int u = static_cast<int>(column_u_[col] * wall.length * texel_scale) & (texture.width - 1);
     const auto& lut = shade_[static_cast<std::size_t>(shade_level(depth, surfaces.light))];
-    const double v_step = 1.0 / scale / texel;
-    const double v_start = (y0 + 0.5 - top) * v_step;  // texels below the ceiling
+    // 16.16 fixed-point texel row, stepped once per pixel.
+    const auto v_step = static_cast<std::uint32_t>(65536.0 * texels_per_pixel);
+    const auto v_start = static_cast<std::uint32_t>((y0 + 0.5 - top) * texels_per_pixel * 65536.0);
     const std::size_t column_base = static_cast<std::size_t>(u) * static_cast<std::size_t>(texture.height);
-    const int v_mask = texture.height - 1;
+    const auto v_mask = static_cast<std::uint32_t>(texture.height - 1);
     for (int c = 0; c < Channels; ++c) {
       const std::uint8_t* texels = plane(texture, Channels, c).data() + column_base;
       std::uint8_t* dst = out + static_cast<std::size_t>(c) * pixels_ + static_cast<std::size_t>(y0) * width + col;
-      double v = v_start;
+      std::uint32_t v = v_start;
       for (int y = y0; y < y1; ++y) {
-        *dst = lut[texels[static_cast<int>(v) & v_mask]];
+        *dst = lut[texels[(v >> 16U) & v_mask]];
         dst += width;
         v += v_step;
       }
@@ -304,11 +311,15 @@ void Renderer::draw_weapon(const Game& game, std::uint8_t* out) {
   const int y0 = options_.height - h + drop;
   const auto width = static_cast<std::size_t>(options_.width);
   auto blit = [&](const Image& img, int bx, int by, int bw, int bh) {
-    for (int x = std::max(0, bx); x < std::min(options_.width, bx + bw); ++x) {
+    const int x_begin = std::max(0, bx);
+    const int x_end = std::min(options_.width, bx + bw);
+    const int y_begin = std::max(0, by);
+    const int y_end = std::min(options_.height, by + bh);
+    for (int x = x_begin; x < x_end; ++x) {
       const int u = std::min(img.width - 1, (x - bx) * img.width / bw);
-      for (int y = std::max(0, by); y < std::min(options_.height, by + bh); ++y) {
-        const int v = std::min(img.height - 1, (y - by) * img.height / bh);
-        const std::size_t texel = img.index(u, v);
+      const std::size_t base = img.index(u, 0);
+      for (int y = y_begin; y < y_end; ++y) {
+        const std::size_t texel = base + static_cast<std::size_t>(std::min(img.height - 1, (y - by) * img.height / bh));
         if (img.alpha[texel] == 0) continue;
         const std::size_t pixel = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
         for (int c = 0; c < Channels; ++c)

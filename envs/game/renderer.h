@@ -78,6 +78,7 @@ class Renderer {
   RenderOptions options_;
   std::size_t pixels_;
   double focal_;
+  double inverse_focal_;
   double horizon_;
   std::vector<double> column_offset_;  ///< (x + ½ − W/2) / focal for each column
   std::vector<double> column_depth_;   ///< nearest wall's perpendicular distance per column
