@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <filesystem>
 #include <vector>
 
 #include "core/error.h"
@@ -17,7 +18,12 @@ VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fp
   channels_ = spec.obs_shape[0];
   height_ = spec.obs_shape[1];
   width_ = spec.obs_shape[2];
-  writer_ = std::make_unique<cv::VideoWriter>(path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
+  if (!std::filesystem::is_directory(parent)) {
+    throw IoError(fmt::format("{}: cannot write the video: directory {} does not exist", path, parent.string()));
+  }
+  // FFmpeg explicitly: no silent fall-through to other backends (and their warnings) on failure.
+  writer_ = std::make_unique<cv::VideoWriter>(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
                                               cv::Size(width_ * scale_, height_ * scale_), true);
   if (!writer_->isOpened()) {
     throw IoError(fmt::format("{}: cannot open for writing an MP4 video; check the directory exists", path));

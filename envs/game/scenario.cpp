@@ -90,6 +90,7 @@ std::shared_ptr<const Map> read_map(YamlReader& reader) {
     YamlReader item(node, reader.source(), map.path_of("walls[]"));
     read_wall_item(item, walls);
   }
+  if (walls.empty()) map.fail("walls: give at least one wall");
   map.finish();
   return std::make_shared<const Map>(std::move(walls), surfaces);
 }

@@ -40,6 +40,17 @@ TEST_F(IvrlBench, EnvWritesTheContractJson) {
   EXPECT_NE(json.find("\"repeats\": 3,"), std::string::npos) << json;
 }
 
+TEST_F(IvrlBench, GameEnvTakesTheRenderFlags) {
+  const CommandResult result =
+      run("env --env defend_the_center --frame-skip 2 --resolution 84x64 --format rgb "
+          "--steps 2000 --repeats 1 --json " +
+          dir_.file("game.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("defend_the_center x1 envs, 1 thread, frame skip 2:"), std::string::npos) << result.out;
+  const std::string json = slurp(dir_.file("game.json"));
+  EXPECT_NE(json.find("\"frame_skip\": 2,"), std::string::npos) << json;
+}
+
 TEST_F(IvrlBench, ConfigFileAndSetOverlayTheDefaults) {
   write_text(dir_.file("bench.yaml"), "num_envs: 4\nenv:\n  cartpole:\n    max_steps: 50\n");
   const CommandResult result =

@@ -1,0 +1,96 @@
+// ivrl-rollout's command-line contract: the JSON keys, scripted policies, video, and one-line bad-input errors.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+const std::string kRollout = IVRL_ROLLOUT_PATH;
+
+class IvrlRollout : public ::testing::Test {
+ protected:
+  CommandResult run(const std::string& args) { return run_command(kRollout + " " + args, dir_); }
+  void expect_bad_input(const std::string& args, const std::string& needle) {
+    const CommandResult result = run(args);
+    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_NE(result.err.find(needle), std::string::npos) << result.err;
+  }
+  ScratchDir dir_;
+};
+
+TEST_F(IvrlRollout, WritesEveryContractKey) {
+  const CommandResult result =
+      run("--env defend_the_center --policy random --episodes 5 --seed 1 --json " + dir_.file("r.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::string json = slurp(dir_.file("r.json"));
+  for (const char* metric : {"score", "episode_tics", "kills", "final_health", "final_ammo", "died"}) {
+    EXPECT_NE(json.find(std::string("\"") + metric + "_mean\": "), std::string::npos) << metric << "\n" << json;
+    EXPECT_NE(json.find(std::string("\"") + metric + "_std\": "), std::string::npos) << metric;
+  }
+  EXPECT_NE(json.find("\"episodes\": 5"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"died_mean\": 1,"), std::string::npos) << json;  // death is inevitable in DTC
+}
+
+TEST_F(IvrlRollout, SameSeedSameResult) {
+  run("--env defend_the_line --episodes 3 --seed 7 --json " + dir_.file("a.json"));
+  run("--env defend_the_line --episodes 3 --seed 7 --json " + dir_.file("b.json"));
+  EXPECT_EQ(slurp(dir_.file("a.json")), slurp(dir_.file("b.json")));
+}
+
+TEST_F(IvrlRollout, ScriptedPolicyHoldsItsButtons) {
+  // Holding TURN_LEFT+ATTACK in DTC empties the 26 bullets before death.
+  const CommandResult result =
+      run("--env defend_the_center --policy buttons:TURN_LEFT+ATTACK --episodes 2 --json " + dir_.file("s.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(slurp(dir_.file("s.json")).find("\"final_ammo_mean\": 0,"), std::string::npos);
+}
+
+TEST_F(IvrlRollout, ButtonsOverrideAndFrameSkip) {
+  const CommandResult result =
+      run("--env defend_the_center --buttons TURN_LEFT,TURN_RIGHT,ATTACK,MOVE_FORWARD --frame-skip 2 --episodes 1");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("frame skip 2, 16 actions"), std::string::npos) << result.out;
+}
+
+TEST_F(IvrlRollout, WritesAVideo) {
+  const CommandResult result =
+      run("--env defend_the_center --episodes 1 --format rgb --video " + dir_.file("episode.mp4"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_GT(std::filesystem::file_size(dir_.file("episode.mp4")), 10000U);
+}
+
+TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
+  expect_bad_input("--env defend_the_center --policy greedy", "--policy greedy: unknown policy");
+  expect_bad_input("--env defend_the_center --policy buttons:JUMP", "button 'JUMP' is not in this env's button list");
+  expect_bad_input("--env defend_the_center --buttons TURN_LEFT,JUMP", "--buttons TURN_LEFT,JUMP");
+  expect_bad_input("--env defend_the_center --frame-skip 0", "--frame-skip 0: env.game.frame_skip = 0");
+  expect_bad_input("--env defend_the_center --resolution 160", "--resolution 160: expected WIDTHxHEIGHT");
+  expect_bad_input("--env defend_the_center --format bgr", "env.game.format = 'bgr'");
+  expect_bad_input("--env defend_the_centre", "did you mean 'defend_the_center'?");
+  expect_bad_input("--env " + dir_.file("missing.yaml"), "cannot read the scenario file");
+  expect_bad_input("--env cartpole --frame-skip 4", "applies to pixel environments only");
+  expect_bad_input("--env defend_the_center --episodes 1 --video /nonexistent-dir/v.mp4", "/nonexistent-dir/v.mp4");
+}
+
+TEST_F(IvrlRollout, ScenarioFilesLoadFromAPath) {
+  write_text(dir_.file("tiny.yaml"),
+             "name: tiny\nbuttons: [ATTACK]\nepisode_timeout: 40\nmap:\n  walls:\n"
+             "    - polygon: {center: [0, 0], radius: 300, sides: 8}\n"
+             "utilities: [{name: kills, quantity: kills}]\n");
+  const CommandResult result = run("--env " + dir_.file("tiny.yaml") + " --episodes 2 --json " + dir_.file("t.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(slurp(dir_.file("t.json")).find("\"episode_tics_mean\": 40,"), std::string::npos);
+  write_text(dir_.file("broken.yaml"), "name: broken\nbuttons: [ATTACK]\nmap: {walls: []}\nutilities: []\nlight: 3\n");
+  expect_bad_input("--env " + dir_.file("broken.yaml"), "broken.yaml:");
+}
+
+}  // namespace
+}  // namespace ivrl::testing
