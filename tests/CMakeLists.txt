@@ -31,6 +31,7 @@ ivrl_add_test(envs_game_player_test SOURCES envs/game/player_test.cpp LIBS ivrl_
 ivrl_add_test(envs_game_renderer_test SOURCES envs/game/renderer_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_scenario_rules_test SOURCES envs/game/scenario_rules_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_scenario_test SOURCES envs/game/scenario_test.cpp LIBS ivrl_envs)
+target_compile_definitions(envs_game_scenario_test PRIVATE IVRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 ivrl_add_test(tools_ivrl_rollout_test SOURCES tools/ivrl_rollout_test.cpp)
 target_compile_definitions(tools_ivrl_rollout_test PRIVATE IVRL_ROLLOUT_PATH="$<TARGET_FILE:ivrl-rollout>")

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "tests/envs/game/scenario_fixture.h"
+#include "tests/test_support.h"
 
 namespace ivrl::envs::game {
 namespace {
@@ -79,6 +80,21 @@ TEST(Scenario, StructuralErrorsAreRejected) {
   EXPECT_NE(error_of(with("- loop:", "- polygon: {radius: 10, sides: 4}\n      loop:")).find("exactly one of"),
             std::string::npos);
   EXPECT_NE(error_of(with("ceiling_height: 128", "ceiling_height: 20")).find("at least 56 above"), std::string::npos);
+}
+
+TEST(Scenario, TheGuidesExampleLoads) {
+  const std::string guide = ivrl::testing::slurp(std::string(IVRL_SOURCE_DIR) + "/docs/scenarios.md");
+  const std::size_t begin = guide.find("```yaml\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = guide.find("```", begin + 8);
+  const auto scenario = parse_scenario(guide.substr(begin + 8, end - begin - 8), "docs/scenarios.md");
+  EXPECT_EQ(scenario->name, "duel");
+  EXPECT_EQ(scenario->map->walls().size(), 5U);
+  EXPECT_FALSE(scenario->map->walls()[4].solid);
+  ASSERT_EQ(scenario->monsters.size(), 1U);
+  EXPECT_EQ(scenario->monsters[0].health, 5);
+  EXPECT_EQ(scenario->monsters[0].respawn.health_growth, 4);
+  EXPECT_DOUBLE_EQ(scenario->rewards.per_class[static_cast<std::size_t>(MonsterKind::kDoomImp)], 2.0);
 }
 
 TEST(Scenario, MissingFileIsAnEnvError) {
