@@ -249,6 +249,9 @@ std::shared_ptr<const Assets> make_assets() {
     assets->monsters[static_cast<std::size_t>(k)] = monster_sprite(static_cast<MonsterKind>(k));
   assets->fireball = ball_sprite({250, 120, 20}, {255, 240, 120}, 16);
   assets->knight_ball = ball_sprite({60, 230, 60}, {220, 255, 200}, 18);
+  assets->puff = ball_sprite({200, 200, 200}, {255, 255, 255}, 8);
+  assets->blood = ball_sprite({170, 0, 0}, {230, 40, 40}, 8);
+  assets->blood.bright = false;
 
   assets->pistol = blank(12, 18, true);
   rect(assets->pistol, 3, 0, 9, 12, {70, 70, 75});

@@ -56,6 +56,8 @@ struct Assets {
   std::array<Sprite, kNumMonsterKinds> monsters;
   Sprite fireball;     ///< imp projectile
   Sprite knight_ball;  ///< hell knight projectile
+  Sprite puff;         ///< bullet hitting a wall
+  Sprite blood;        ///< bullet hitting a thing
   Image pistol;        ///< weapon overlay, screen-space
   Image fist;
   Image muzzle_flash;

@@ -35,7 +35,10 @@ void Game::hitscan(Vec2 origin, double angle, double range, int damage, int shoo
   if (victim == kTargetPlayer) {
     damage_player(damage, origin);
   } else if (victim >= 0) {
+    add_effect(origin + dir * nearest, EffectKind::kBlood);
     damage_monster(victim, damage, shooter);
+  } else if (nearest < range) {
+    add_effect(origin + dir * (nearest - 2), EffectKind::kPuff);
   }
 }
 

@@ -36,6 +36,7 @@ void Game::reset(std::uint64_t seed) {
   player_.ammo = start.ammo;
   player_.weapon = start.ammo > 0 ? Weapon::kPistol : Weapon::kFist;
   projectiles_.clear();
+  effects_.fill(Effect{});
   for (std::size_t slot = 0; slot < monsters_.size(); ++slot) {
     monsters_[slot] = Monster{};
     spawn_monster(static_cast<int>(slot), false);
@@ -46,13 +47,16 @@ void Game::reset(std::uint64_t seed) {
 
 void Game::tick(const TicInput& input) {
   if (episode_over()) return;
+  const Vec2 before = player_.pos;
   player_think(input);
+  update_progress_reward(before);
   for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
     if (monsters_[static_cast<std::size_t>(i)].present) monster_think(i);
   }
   move_projectiles();
   update_respawns();
   update_ammo_regen();
+  update_visuals();
   ++tic_;
 }
 
@@ -96,7 +100,7 @@ void Game::kill_monster(int index, int /*source*/) {
   m.state = MonsterState::kDead;
   m.health = 0;
   m.death_tic = tic_;
-  m.present = !scenario_->corpses_vanish;
+  m.present = true;  // falls for kDeathTics, then vanishes or stays as a corpse (update_visuals)
   ++kills_;
   scenario_reward_ += scenario_->rewards.per_kill + scenario_->rewards.per_class[static_cast<std::size_t>(m.kind)];
 }
@@ -108,6 +112,47 @@ void Game::update_respawns() {
     if (m.lives == 0 || m.state != MonsterState::kDead || !rule.enabled) continue;
     if (tic_ - m.death_tic >= rule.delay_tics) spawn_monster(static_cast<int>(slot), true);
   }
+}
+
+void Game::update_progress_reward(Vec2 before) {
+  const RewardRules& rules = scenario_->rewards;
+  double progress = 0;
+  switch (rules.progress) {
+    case ProgressKind::kNone:
+      return;
+    case ProgressKind::kAxisX:
+      progress = player_.pos.x - before.x;
+      break;
+    case ProgressKind::kAxisY:
+      progress = player_.pos.y - before.y;
+      break;
+    case ProgressKind::kTowardPoint:
+      progress = distance(before, rules.progress_point) - distance(player_.pos, rules.progress_point);
+      break;
+  }
+  scenario_reward_ += progress * rules.progress_per_unit;
+}
+
+void Game::update_visuals() {
+  for (Effect& effect : effects_) {
+    if (effect.tics_left > 0) --effect.tics_left;
+  }
+  if (!scenario_->corpses_vanish) return;
+  for (Monster& m : monsters_) {
+    if (m.present && m.state == MonsterState::kDead && tic_ - m.death_tic >= kDeathTics) m.present = false;
+  }
+}
+
+void Game::add_effect(Vec2 pos, EffectKind kind) {
+  Effect* oldest = &effects_[0];
+  for (Effect& effect : effects_) {
+    if (effect.tics_left == 0) {
+      oldest = &effect;
+      break;
+    }
+    if (effect.tics_left < oldest->tics_left) oldest = &effect;
+  }
+  *oldest = Effect{pos, kind, kEffectTics};
 }
 
 void Game::update_ammo_regen() {

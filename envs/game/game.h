@@ -4,6 +4,7 @@
 // scenarios (numbers in shared/reference/scenarios.md). All mutable state lives here, including the RNG;
 // the scenario and map are shared and immutable. Same scenario, seed and inputs → identical state.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -85,6 +86,17 @@ struct Projectile {
   bool active = false;
 };
 
+/// Short-lived visual effects (no effect on the simulation): bullet puffs on walls, blood on things.
+enum class EffectKind { kPuff, kBlood };
+struct Effect {
+  Vec2 pos;
+  EffectKind kind = EffectKind::kPuff;
+  int tics_left = 0;  ///< 0: free slot
+};
+inline constexpr int kEffectTics = 8;
+/// Tics a killed monster stays visible, falling, before it vanishes or becomes a corpse.
+inline constexpr int kDeathTics = 10;
+
 /// ViZDoom game variables.
 struct GameVariables {
   double health = 0;
@@ -118,6 +130,7 @@ class Game {
   const Player& player() const { return player_; }
   const std::vector<Monster>& monsters() const { return monsters_; }
   const std::vector<Projectile>& projectiles() const { return projectiles_; }
+  const std::array<Effect, 32>& effects() const { return effects_; }
 
   /// Test hooks: place the player or a monster, or set a value mid-episode.
   Player& mutable_player() { return player_; }
@@ -170,6 +183,9 @@ class Game {
   void kill_monster(int index, int source);
   void update_respawns();
   void update_ammo_regen();
+  void update_progress_reward(Vec2 before);
+  void update_visuals();
+  void add_effect(Vec2 pos, EffectKind kind);
 
   /// Position and angle of the target of monster `index`.
   Vec2 target_pos(const Monster& m) const;
@@ -181,6 +197,7 @@ class Game {
   Player player_;
   std::vector<Monster> monsters_;        ///< one per scenario spawn slot
   std::vector<Projectile> projectiles_;  ///< slots reused once inactive
+  std::array<Effect, 32> effects_{};
   int tic_ = 0;
   int kills_ = 0;
   double scenario_reward_ = 0;

@@ -15,6 +15,8 @@ void GameEnvConfig::describe(ConfigSchema& schema) {
   schema.add("frame_skip", &frame_skip, "tics per agent step; only the last is rendered").min(1).max(1000);
   schema.add("buttons", &buttons, "buttons spanning the action space (empty: the scenario's)").choices(known_buttons());
   schema.add("weapon", &weapon, "draw the player's weapon and muzzle flash");
+  schema.add("depth", &depth, "also render a per-pixel depth buffer");
+  schema.add("labels", &labels, "also render a per-pixel object-label buffer");
 }
 
 RenderOptions render_options(const GameEnvConfig& config) {
@@ -26,6 +28,8 @@ RenderOptions render_options(const GameEnvConfig& config) {
   }
   options.format = config.format == "rgb" ? PixelFormat::kRgb24 : PixelFormat::kGray8;
   options.weapon = config.weapon;
+  options.depth = config.depth;
+  options.labels = config.labels;
   return options;
 }
 

@@ -25,6 +25,8 @@ struct GameEnvConfig {
   int frame_skip = 4;                ///< tics per agent step; only the last is rendered
   std::vector<std::string> buttons;  ///< overrides the scenario's buttons (empty: the scenario's)
   bool weapon = true;                ///< draw the player's weapon
+  bool depth = false;                ///< also fill the renderer's depth buffer (GameEnv::renderer().depth())
+  bool labels = false;               ///< also fill the renderer's object-label buffer
 
   void describe(ConfigSchema& schema);
 };

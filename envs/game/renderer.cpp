@@ -227,8 +227,13 @@ void Renderer::collect_sprites(const Game& game, const Camera& camera) {
     if (!m.present || sprites_.size() == sprites_.capacity()) continue;
     const double depth = dot(m.pos - camera.pos, camera.forward);
     if (depth < kNearPlane) continue;
-    const bool corpse = m.state == MonsterState::kDead;
-    sprites_.push_back({&assets_->monsters[static_cast<std::size_t>(m.kind)], m.pos, 0.0, corpse ? 0.25 : 1.0, depth,
+    // A killed monster sinks to a quarter of its height over kDeathTics (then vanishes or stays a corpse).
+    double height_scale = 1.0;
+    if (m.state == MonsterState::kDead) {
+      const double fallen = std::min(1.0, static_cast<double>(game.tic() - m.death_tic) / kDeathTics);
+      height_scale = 1.0 - 0.75 * fallen;
+    }
+    sprites_.push_back({&assets_->monsters[static_cast<std::size_t>(m.kind)], m.pos, 0.0, height_scale, depth,
                         static_cast<std::uint16_t>(1 + i)});
   }
   const auto& projectiles = game.projectiles();
@@ -240,6 +245,13 @@ void Renderer::collect_sprites(const Game& game, const Camera& camera) {
     const Sprite* sprite = p.kind == MonsterKind::kHellKnight ? &assets_->knight_ball : &assets_->fireball;
     sprites_.push_back({sprite, p.pos, kProjectileHeight - sprite->world_height / 2, 1.0, depth,
                         static_cast<std::uint16_t>(kProjectileLabel + j)});
+  }
+  for (const Effect& effect : game.effects()) {
+    if (effect.tics_left == 0 || sprites_.size() == sprites_.capacity()) continue;
+    const double depth = dot(effect.pos - camera.pos, camera.forward);
+    if (depth < kNearPlane) continue;
+    const Sprite* sprite = effect.kind == EffectKind::kPuff ? &assets_->puff : &assets_->blood;
+    sprites_.push_back({sprite, effect.pos, kProjectileHeight, 1.0, depth, 0});
   }
   // Far to near (insertion sort: few sprites, no allocation, stable so ties keep a fixed order).
   for (std::size_t i = 1; i < sprites_.size(); ++i) {

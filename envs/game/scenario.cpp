@@ -178,6 +178,25 @@ void read_rewards(YamlReader& reader, RewardRules& rules) {
   rules.per_kill = r.number("per_kill", 0, -1e6, 1e6);
   rules.living_reward = r.number("living_reward", 0, -1e6, 1e6);
   rules.death_penalty = r.number("death_penalty", 0, -1e6, 1e6);
+  if (r.has("progress")) {
+    YamlReader progress = r.section("progress");
+    const std::string axis = progress.text("axis", "");
+    if (axis == "x") {
+      rules.progress = ProgressKind::kAxisX;
+    } else if (axis == "y") {
+      rules.progress = ProgressKind::kAxisY;
+    } else if (!axis.empty()) {
+      progress.fail(fmt::format("axis '{}' is unknown; choose x or y", axis));
+    }
+    if (progress.has("point")) {
+      if (rules.progress != ProgressKind::kNone) progress.fail("give either axis or point, not both");
+      rules.progress = ProgressKind::kTowardPoint;
+      rules.progress_point = progress.point("point", {0, 0});
+    }
+    if (rules.progress == ProgressKind::kNone) progress.fail("give axis (x or y) or point [x, y]");
+    rules.progress_per_unit = progress.number("per_unit", 1, -1e6, 1e6);
+    progress.finish();
+  }
   if (r.has("per_class")) {
     YamlReader per_class = r.section("per_class");
     for (int k = 0; k < kNumMonsterKinds; ++k) {

@@ -53,8 +53,14 @@ struct AmmoRegen {
   int cap = 200;        ///< never above this
 };
 
+/// Reward for the player's progress each tic: along an axis (Δx or Δy), or toward a point (distance gained).
+enum class ProgressKind { kNone, kAxisX, kAxisY, kTowardPoint };
+
 struct RewardRules {
   double per_kill = 0;                               ///< added to the scenario reward per kill
+  ProgressKind progress = ProgressKind::kNone;       ///< progress reward, if any
+  Vec2 progress_point;                               ///< kTowardPoint: the goal
+  double progress_per_unit = 1;                      ///< reward per map unit of progress
   std::array<double, kNumMonsterKinds> per_class{};  ///< added on top, per class killed
   double living_reward = 0;                          ///< per tic alive
   double death_penalty = 0;                          ///< subtracted once on death

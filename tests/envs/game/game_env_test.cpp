@@ -145,8 +145,8 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
 
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
-  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 852061738465664180ULL);
-  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 1434158372487110410ULL);
+  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 2992578881693886252ULL);
+  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 1940191504540694489ULL);
 }
 
 }  // namespace

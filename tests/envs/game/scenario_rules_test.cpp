@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "envs/game/builtin_scenarios.h"
 #include "envs/game/game.h"
 #include "tests/envs/game/scenario_fixture.h"
@@ -52,7 +53,9 @@ TEST(DefendTheCenter, KilledMonstersRespawnOnTheRingNinetyTicsLater) {
   hold(game, attack(), 5);
   ASSERT_FALSE(game.alive(0));
   const int death = game.tic();
-  EXPECT_FALSE(game.monsters()[0].present);  // the body vanishes
+  EXPECT_TRUE(game.monsters()[0].present);  // it falls for kDeathTics...
+  hold(game, TicInput{}, kDeathTics);
+  EXPECT_FALSE(game.monsters()[0].present);  // ...then the body vanishes
   while (!game.alive(0) && game.tic() - death < 200) game.tick(TicInput{});
   ASSERT_TRUE(game.alive(0));
   EXPECT_EQ(game.tic() - death, 90);
@@ -127,6 +130,68 @@ TEST(Timeout, EndsTheEpisodeAtTheTimeout) {
   game.tick(TicInput{});
   EXPECT_TRUE(game.timed_out());
   EXPECT_TRUE(game.episode_over());
+}
+
+}  // namespace
+}  // namespace ivrl::envs::game
+
+namespace ivrl::envs::game {
+namespace {
+
+std::shared_ptr<const Scenario> room_with_rewards(const std::string& rewards) {
+  std::string yaml = testing::room_yaml();
+  const std::string from = "rewards: {per_kill: 1, death_penalty: 1}";
+  yaml.replace(yaml.find(from), from.size(), "rewards: " + rewards);
+  return parse_scenario(yaml, "rewards.yaml");
+}
+
+TEST(Rewards, ProgressAlongAnAxisPaysPerUnit) {
+  Game game(room_with_rewards("{progress: {axis: x, per_unit: 2}}"));
+  game.reset(0);
+  TicInput forward;
+  forward.move_forward = true;
+  testing::hold(game, forward, 30);
+  EXPECT_GT(game.player().pos.x, 100);
+  EXPECT_NEAR(game.scenario_reward(), 2 * game.player().pos.x, 1e-9);
+  TicInput back;
+  back.move_backward = true;
+  testing::hold(game, back, 60);
+  EXPECT_NEAR(game.scenario_reward(), 2 * game.player().pos.x, 1e-9);  // moving back costs reward
+}
+
+TEST(Rewards, ProgressTowardAPointPaysTheDistanceGained) {
+  Game game(room_with_rewards("{progress: {point: [0, 500]}}"));
+  game.reset(0);
+  TicInput forward;
+  forward.move_forward = true;
+  testing::hold(game, forward, 20);  // facing east: moving across, slightly away from the point
+  EXPECT_NEAR(game.scenario_reward(), 500 - distance(game.player().pos, {0, 500}), 1e-9);
+  EXPECT_LT(game.scenario_reward(), 0);
+}
+
+TEST(Rewards, BadProgressIsRejected) {
+  EXPECT_THROW(room_with_rewards("{progress: {axis: z}}"), EnvError);
+  EXPECT_THROW(room_with_rewards("{progress: {per_unit: 1}}"), EnvError);
+  EXPECT_THROW(room_with_rewards("{progress: {axis: x, point: [0, 0]}}"), EnvError);
+}
+
+TEST(Visuals, KilledMonstersFallThenVanishAndShotsLeaveEffects) {
+  Game game(
+      testing::room("[{class: ZombieMan, position: [600, 0], health: 1, speed: 0}]", 50, "corpses_vanish: true\n"));
+  game.reset(0);
+  testing::hold(game, testing::attack(), 5);
+  ASSERT_FALSE(game.alive(0));
+  EXPECT_TRUE(game.monsters()[0].present);  // still visible while it falls
+  int blood = 0;
+  for (const Effect& effect : game.effects()) blood += effect.tics_left > 0 && effect.kind == EffectKind::kBlood;
+  EXPECT_EQ(blood, 1);
+  testing::hold(game, TicInput{}, kDeathTics);
+  EXPECT_FALSE(game.monsters()[0].present);
+  for (int t = 0; t < 40 && game.player().ammo == 49; ++t) game.tick(testing::attack());
+  ASSERT_EQ(game.player().ammo, 48);  // the next bullet hits the far wall: a puff
+  int puffs = 0;
+  for (const Effect& effect : game.effects()) puffs += effect.tics_left > 0 && effect.kind == EffectKind::kPuff;
+  EXPECT_EQ(puffs, 1);
 }
 
 }  // namespace
