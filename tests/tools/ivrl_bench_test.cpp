@@ -13,19 +13,9 @@ namespace {
 
 const std::string kBench = IVRL_BENCH_PATH;
 
-class IvrlBench : public ::testing::Test {
+class IvrlBench : public ToolTest {
  protected:
-  CommandResult run(const std::string& args) { return run_command(kBench + " " + args, dir_); }
-
-  // Asserts the run failed as bad input: exit code 2 and exactly one line on stderr containing `needle`.
-  void expect_bad_input(const std::string& args, const std::string& needle) {
-    const CommandResult result = run(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-    EXPECT_NE(result.err.find(needle), std::string::npos) << result.err;
-  }
-
-  ScratchDir dir_;
+  IvrlBench() : ToolTest(kBench) {}
 };
 
 TEST_F(IvrlBench, EnvWritesTheContractJson) {

@@ -14,16 +14,9 @@ namespace {
 
 const std::string kRollout = IVRL_ROLLOUT_PATH;
 
-class IvrlRollout : public ::testing::Test {
+class IvrlRollout : public ToolTest {
  protected:
-  CommandResult run(const std::string& args) { return run_command(kRollout + " " + args, dir_); }
-  void expect_bad_input(const std::string& args, const std::string& needle) {
-    const CommandResult result = run(args);
-    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-    EXPECT_NE(result.err.find(needle), std::string::npos) << result.err;
-  }
-  ScratchDir dir_;
+  IvrlRollout() : ToolTest(kRollout) {}
 };
 
 TEST_F(IvrlRollout, WritesEveryContractKey) {

@@ -3,6 +3,9 @@
 
 #include <sys/wait.h>
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -27,5 +30,25 @@ inline CommandResult run_command(const std::string& command, const ScratchDir& d
   result.err = slurp(err);
   return result;
 }
+
+/// Asserts a run failed as bad input: exit code 2 and exactly one line on stderr containing `needle`.
+inline void expect_bad_input(const CommandResult& result, const std::string& args, const std::string& needle) {
+  EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_NE(result.err.find(needle), std::string::npos) << result.err;
+}
+
+/// A test fixture that runs one tool binary with arguments in a scratch directory.
+class ToolTest : public ::testing::Test {
+ protected:
+  explicit ToolTest(std::string binary) : binary_(std::move(binary)) {}
+  CommandResult run(const std::string& args) { return run_command(binary_ + " " + args, dir_); }
+  void expect_bad_input(const std::string& args, const std::string& needle) {
+    testing::expect_bad_input(run(args), args, needle);
+  }
+
+  std::string binary_;
+  ScratchDir dir_;
+};
 
 }  // namespace ivrl::testing
