@@ -20,6 +20,7 @@ add_library(ivrl_envs STATIC
   game/combat.cpp
   game/game.cpp
   game/game_env.cpp
+  game/item_class.cpp
   game/map.cpp
   game/monster_ai.cpp
   game/monster_class.cpp

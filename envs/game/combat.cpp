@@ -85,6 +85,7 @@ void Game::move_projectiles() {
     for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
       if (i == p.owner || !alive(i)) continue;
       const Monster& m = monsters_[static_cast<std::size_t>(i)];
+      if (m.kind == p.kind) continue;  // Doom: missiles pass through their owner's own species
       const double t = ray_box(p.pos, dir, m.pos, monster_class(m.kind).radius + p.radius);
       if (t >= 0 && t <= step && t < nearest) {
         nearest = t;

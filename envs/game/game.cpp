@@ -18,8 +18,45 @@ Vec2 move_direction(int movedir) {
 }
 
 Game::Game(std::shared_ptr<const Scenario> scenario) : scenario_(std::move(scenario)) {
+  const std::size_t dynamic =
+      scenario_->random_spawns.enabled ? static_cast<std::size_t>(scenario_->random_spawns.max_monsters) : 0;
+  monsters_.reserve(scenario_->monsters.size() + dynamic);
   monsters_.resize(scenario_->monsters.size());
   projectiles_.reserve(kMaxProjectiles);
+  items_.resize(scenario_->items.size());
+}
+
+int Game::monsters_alive() const {
+  int count = 0;
+  for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) count += alive(i) ? 1 : 0;
+  return count;
+}
+
+int Game::frame_tics(const Monster& m, int tics) const {
+  return scenario_->skill >= 5 && m.kind == MonsterKind::kDemon ? std::max(1, tics / 2) : tics;
+}
+
+bool Game::find_free_spot(double radius, double min_player_distance, Vec2* out) {
+  const Map& world = map();
+  for (int attempt = 0; attempt < 32; ++attempt) {
+    const Vec2 p = {rng_.uniform(world.min_corner().x, world.max_corner().x),
+                    rng_.uniform(world.min_corner().y, world.max_corner().y)};
+    if (world.blocking_wall(p, radius) >= 0) continue;
+    bool enclosed = true;
+    for (int k = 0; k < 4 && enclosed; ++k) {
+      enclosed = world.cast_ray(p, direction(k * kPi / 2 + 0.3), 1e7, WallMask::kMovement).wall >= 0;
+    }
+    if (!enclosed || distance(p, player_.pos) < min_player_distance) continue;
+    bool overlaps = false;
+    for (int i = 0; i < static_cast<int>(monsters_.size()) && !overlaps; ++i) {
+      overlaps = alive(i) && boxes_overlap(p, radius, monsters_[static_cast<std::size_t>(i)].pos,
+                                           monster_class(monsters_[static_cast<std::size_t>(i)].kind).radius);
+    }
+    if (overlaps) continue;
+    *out = p;
+    return true;
+  }
+  return false;
 }
 
 void Game::reset(std::uint64_t seed) {
@@ -34,8 +71,20 @@ void Game::reset(std::uint64_t seed) {
   player_.health = start.health;
   player_.armor = start.armor;
   player_.ammo = start.ammo;
+  player_.ammo = start.ammo * ammo_factor();
   player_.weapon = start.ammo > 0 ? Weapon::kPistol : Weapon::kFist;
+  goal_reached_ = false;
   projectiles_.clear();
+  monsters_.resize(scenario_->monsters.size());  // drop random spawns (capacity stays reserved)
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const ItemSpawn& spawn = scenario_->items[i];
+    items_[i] = Item{spawn.kind, spawn.position, true, 0};
+  }
+  if (start.random_start) {
+    Vec2 spot;
+    if (find_free_spot(player_.radius, 0, &spot)) player_.pos = spot;
+    player_.angle = rng_.uniform(-kPi, kPi);
+  }
   effects_.fill(Effect{});
   for (std::size_t slot = 0; slot < monsters_.size(); ++slot) {
     monsters_[slot] = Monster{};
@@ -55,6 +104,7 @@ void Game::tick(const TicInput& input) {
   }
   move_projectiles();
   update_respawns();
+  update_random_spawns();
   update_ammo_regen();
   update_visuals();
   ++tic_;
@@ -106,11 +156,68 @@ void Game::kill_monster(int index, int /*source*/) {
 }
 
 void Game::update_respawns() {
-  for (std::size_t slot = 0; slot < monsters_.size(); ++slot) {
+  for (std::size_t slot = 0; slot < scenario_->monsters.size(); ++slot) {
     const Monster& m = monsters_[slot];
     const RespawnRule& rule = scenario_->monsters[slot].respawn;
-    if (m.lives == 0 || m.state != MonsterState::kDead || !rule.enabled) continue;
-    if (tic_ - m.death_tic >= rule.delay_tics) spawn_monster(static_cast<int>(slot), true);
+    if (m.lives == 0 || m.state != MonsterState::kDead) continue;
+    if (!rule.enabled) {
+      nightmare_respawn(slot);
+    } else if (tic_ - m.death_tic >= rule.delay_tics) {
+      spawn_monster(static_cast<int>(slot), true);
+    }
+  }
+  for (Item& item : items_) {
+    if (!item.present && item.respawn_tic > 0 && tic_ >= item.respawn_tic) item.present = true;
+  }
+}
+
+void Game::nightmare_respawn(std::size_t slot) {
+  // Skill 5 (P_NightmareRespawn): from 12 s after death, every 32 tics a 5-in-256 chance to rise again.
+  if (scenario_->skill < 5 || (tic_ & 31) != 0) return;
+  if (tic_ - monsters_[slot].death_tic < 12 * kTicsPerSecond) return;
+  if (rng_.below(256) > 4) return;
+  const int lives = monsters_[slot].lives;
+  spawn_monster(static_cast<int>(slot), false);
+  monsters_[slot].lives = lives;  // same health as its first life
+  monsters_[slot].health = scenario_->monsters[slot].health;
+}
+
+void Game::update_random_spawns() {
+  const RandomSpawns& spawns = scenario_->random_spawns;
+  if (!spawns.enabled || tic_ < spawns.start_tic || (tic_ - spawns.start_tic) % spawns.period_tics != 0) return;
+  for (int k = 0; k < kNumMonsterKinds; ++k) {
+    if (rng_.uniform() >= spawns.probability[static_cast<std::size_t>(k)]) continue;
+    const auto kind = static_cast<MonsterKind>(k);
+    // Reuse a dead spawned monster's entry, else append within the reserved capacity.
+    Monster* entry = nullptr;
+    for (std::size_t i = scenario_->monsters.size(); i < monsters_.size(); ++i) {
+      if (monsters_[i].state == MonsterState::kDead && tic_ - monsters_[i].death_tic >= kDeathTics) {
+        entry = &monsters_[i];
+        break;
+      }
+    }
+    if (entry == nullptr) {
+      if (monsters_.size() == monsters_.capacity()) continue;
+      entry = &monsters_.emplace_back();
+    }
+    Vec2 spot;
+    if (!find_free_spot(monster_class(kind).radius, spawns.min_player_distance, &spot)) {
+      if (entry == &monsters_.back() && entry->lives == 0) monsters_.pop_back();
+      continue;
+    }
+    const MonsterClass& cls = monster_class(kind);
+    *entry = Monster{};
+    entry->kind = kind;
+    entry->pos = spot;
+    entry->angle = angle_to(spot, player_.pos);
+    entry->health = cls.health;
+    entry->speed = cls.speed;
+    entry->reaction_time = scenario_->skill >= 5 ? 0 : 8;
+    entry->present = true;
+    entry->dynamic = true;
+    entry->lives = 1;
+    entry->state = MonsterState::kIdle;
+    entry->tics = 10;
   }
 }
 
@@ -164,6 +271,13 @@ void Game::update_ammo_regen() {
 void Game::damage_player(int amount, Vec2 inflictor) {
   if (player_.dead || amount <= 0) return;
   if (scenario_->skill == 1) amount /= 2;
+  amount = static_cast<int>(amount * scenario_->player.damage_factor);
+  if (player_.armor > 0) {
+    // Green armor absorbs a third of the damage while it lasts.
+    const int saved = std::min(player_.armor, amount / 3);
+    player_.armor -= saved;
+    amount -= saved;
+  }
   if (!(inflictor == player_.pos)) {
     const Vec2 away = player_.pos - inflictor;
     player_.vel += away * (amount * 12.5 / player_.mass / length(away));
@@ -187,6 +301,11 @@ void Game::damage_monster(int index, int amount, int source) {
   }
   m.just_hit = true;
   m.reaction_time = 0;
+  // Infighting: a monster hurt by another turns on it (unless it is busy with a grudge already).
+  if (source >= 0 && source != index && m.threshold == 0 && alive(source)) {
+    m.target = source;
+    m.threshold = 100;
+  }
   if (m.state == MonsterState::kIdle) enter_chase(index);
   if (static_cast<int>(rng_.below(256)) < monster_class(m.kind).pain_chance) {
     m.state = MonsterState::kPain;

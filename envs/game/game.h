@@ -72,6 +72,8 @@ struct Monster {
   bool just_hit = false;
   int target = kTargetPlayer;
   int lives = 0;         ///< times this slot has spawned
+  int threshold = 0;     ///< chase steps left before it may switch targets again (infighting)
+  bool dynamic = false;  ///< spawned by the scenario's random spawns (no slot, no respawn)
   bool present = false;  ///< in the world (alive, or a corpse that stays)
   int death_tic = 0;     ///< tic of the last death
 };
@@ -84,6 +86,14 @@ struct Projectile {
   int owner = -1;  ///< monster index
   MonsterKind kind = MonsterKind::kDoomImp;
   bool active = false;
+};
+
+/// A pickup in the world.
+struct Item {
+  ItemKind kind = ItemKind::kMedkit;
+  Vec2 pos;
+  bool present = false;
+  int respawn_tic = 0;  ///< tic it comes back (when picked up and respawning)
 };
 
 /// Short-lived visual effects (no effect on the simulation): bullet puffs on walls, blood on things.
@@ -117,7 +127,9 @@ class Game {
   /// Advances one tic with `input` held. No effect once the episode is over.
   void tick(const TicInput& input);
 
-  bool episode_over() const { return player_.dead || timed_out(); }
+  bool episode_over() const { return player_.dead || goal_reached_ || timed_out(); }
+  /// True once an item that ends the episode was picked up.
+  bool goal_reached() const { return goal_reached_; }
   bool timed_out() const { return scenario_->episode_timeout > 0 && tic_ >= scenario_->episode_timeout; }
   int tic() const { return tic_; }
   int kills() const { return kills_; }
@@ -131,6 +143,11 @@ class Game {
   const std::vector<Monster>& monsters() const { return monsters_; }
   const std::vector<Projectile>& projectiles() const { return projectiles_; }
   const std::array<Effect, 32>& effects() const { return effects_; }
+  const std::vector<Item>& items() const { return items_; }
+  /// Monsters that are alive now.
+  int monsters_alive() const;
+  /// Bullets pickups give per listed bullet: 2 on skills 1 and 5, else 1.
+  int ammo_factor() const { return scenario_->skill == 1 || scenario_->skill == 5 ? 2 : 1; }
 
   /// Test hooks: place the player or a monster, or set a value mid-episode.
   Player& mutable_player() { return player_; }
@@ -183,6 +200,14 @@ class Game {
   void kill_monster(int index, int source);
   void update_respawns();
   void update_ammo_regen();
+  void pick_up_items();
+  void update_random_spawns();
+  void nightmare_respawn(std::size_t slot);
+  /// A random spot inside the walls where a box of half-size `radius` fits, away from the player
+  /// by `min_player_distance`; false after a bounded number of tries.
+  bool find_free_spot(double radius, double min_player_distance, Vec2* out);
+  /// `tics` of a monster frame, halved for the Demon's frames on skill 5 (ZDoom's Fast states).
+  int frame_tics(const Monster& m, int tics) const;
   void update_progress_reward(Vec2 before);
   void update_visuals();
   void add_effect(Vec2 pos, EffectKind kind);
@@ -195,9 +220,11 @@ class Game {
   std::shared_ptr<const Scenario> scenario_;
   Rng rng_;
   Player player_;
-  std::vector<Monster> monsters_;        ///< one per scenario spawn slot
+  std::vector<Monster> monsters_;        ///< scenario spawn slots first, then random spawns
   std::vector<Projectile> projectiles_;  ///< slots reused once inactive
   std::array<Effect, 32> effects_{};
+  std::vector<Item> items_;  ///< one per scenario item
+  bool goal_reached_ = false;
   int tic_ = 0;
   int kills_ = 0;
   double scenario_reward_ = 0;

@@ -50,7 +50,7 @@ void Game::monster_think(int index) {
       look(index);
       return;
     case MonsterState::kChase:
-      m.tics = monster_class(m.kind).chase_tics;
+      m.tics = frame_tics(m, monster_class(m.kind).chase_tics);
       chase(index);
       return;
     case MonsterState::kPain:
@@ -69,7 +69,7 @@ void Game::monster_think(int index) {
 void Game::enter_chase(int index) {
   Monster& m = monsters_[static_cast<std::size_t>(index)];
   m.state = MonsterState::kChase;
-  m.tics = monster_class(m.kind).chase_tics;
+  m.tics = frame_tics(m, monster_class(m.kind).chase_tics);
   chase(index);
 }
 
@@ -92,7 +92,7 @@ void Game::run_frames(int index) {
       return;
     }
     const Frame frame = seq.frames[static_cast<std::size_t>(m.frame)];
-    m.tics = frame.tics;
+    m.tics = frame.tics == 0 ? 0 : frame_tics(m, frame.tics);
     const int frame_before = m.frame;
     do_frame_action(index, frame.action);
     Monster& after = monsters_[static_cast<std::size_t>(index)];
@@ -201,6 +201,7 @@ void Game::chase(int index) {
   Monster& m = monsters_[static_cast<std::size_t>(index)];
   const MonsterClass& cls = monster_class(m.kind);
   if (m.reaction_time > 0) --m.reaction_time;
+  if (m.threshold > 0) m.threshold = target_alive(m) ? m.threshold - 1 : 0;
   if (m.movedir < kNoDir) m.angle = turn_toward(m.angle, m.movedir);
   if (!target_alive(m)) {
     if (m.target != kTargetPlayer) {

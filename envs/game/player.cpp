@@ -22,6 +22,7 @@ constexpr double kMissileRange = 2048;
 constexpr double kMeleeRange = 64;
 constexpr int kSwitchTics = 22;  // 128 units at 6 units/tic, lowering and raising each
 constexpr double kRefireSpread = 5.6;
+constexpr int kMaxAmmo = 200;
 
 struct WeaponFrame {
   int tics;
@@ -47,7 +48,29 @@ void Game::player_think(const TicInput& input) {
   if (player_.dead) return;
   player_turn(input);
   player_move(input);
+  pick_up_items();
   player_weapon(input);
+}
+
+void Game::pick_up_items() {
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    Item& item = items_[i];
+    const ItemClass& cls = item_class(item.kind);
+    if (!item.present || !boxes_overlap(player_.pos, player_.radius, item.pos, cls.radius)) continue;
+    // Doom leaves an item that would do nothing where it is (full health, full ammo, better armor).
+    const bool heals = cls.health > 0 && player_.health < cls.health_cap;
+    const bool arms = cls.ammo > 0 && player_.ammo < kMaxAmmo;
+    const bool armors = cls.armor > 0 && player_.armor < cls.armor;
+    const ItemSpawn& spawn = scenario_->items[i];
+    if (!heals && !arms && !armors && !spawn.ends_episode && spawn.reward == 0) continue;
+    if (heals) player_.health = std::min(cls.health_cap, player_.health + cls.health);
+    if (arms) player_.ammo = std::min(kMaxAmmo, player_.ammo + cls.ammo * ammo_factor());
+    if (armors) player_.armor = cls.armor;
+    scenario_reward_ += spawn.reward;
+    if (spawn.ends_episode) goal_reached_ = true;
+    item.present = false;
+    item.respawn_tic = spawn.respawn_tics > 0 ? tic_ + spawn.respawn_tics : 0;
+  }
 }
 
 void Game::player_turn(const TicInput& input) {

@@ -161,6 +161,39 @@ MonsterSpawn read_monster(YamlReader& m) {
   return spawn;
 }
 
+ItemSpawn read_item(YamlReader& item) {
+  ItemSpawn spawn;
+  const std::string name = item.required_text("class");
+  const auto kind = item_kind_from_name(name);
+  if (!kind) item.fail(fmt::format("class '{}' is unknown; choose one of: {}", name, item_kind_names()));
+  spawn.kind = *kind;
+  spawn.position = item.point("position", {0, 0});
+  if (!item.has("position")) item.fail("required key 'position' is missing");
+  spawn.respawn_tics = item.integer("respawn", 0, 0, 1000000);
+  spawn.reward = item.number("reward", 0, -1e6, 1e6);
+  spawn.ends_episode = item.boolean("ends_episode", false);
+  item.finish();
+  return spawn;
+}
+
+void read_random_spawns(YamlReader& r, RandomSpawns& spawns) {
+  spawns.enabled = true;
+  spawns.start_tic = r.integer("start_tic", 105, 0, 100000000);
+  spawns.period_tics = r.integer("period_tics", 10, 1, 1000000);
+  spawns.max_monsters = r.integer("max_monsters", 32, 1, 256);
+  spawns.min_player_distance = r.number("min_player_distance", 192, 0, 1e6);
+  YamlReader probability = r.section("probability");
+  double total = 0;
+  for (int k = 0; k < kNumMonsterKinds; ++k) {
+    const std::string name(monster_class(static_cast<MonsterKind>(k)).name);
+    spawns.probability[static_cast<std::size_t>(k)] = probability.number(name, 0, 0, 1);
+    total += spawns.probability[static_cast<std::size_t>(k)];
+  }
+  probability.finish();
+  if (total <= 0) r.fail("probability: give at least one class a probability above 0");
+  r.finish();
+}
+
 UtilityDef read_utility(YamlReader& u) {
   UtilityDef def;
   def.name = u.required_text("name");
@@ -246,6 +279,8 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   scenario->player.health = player.integer("health", 100, 1, 1000);
   scenario->player.armor = player.integer("armor", 0, 0, 200);
   scenario->player.ammo = player.integer("ammo", 50, 0, 1000);
+  scenario->player.random_start = player.boolean("random_start", false);
+  scenario->player.damage_factor = player.number("damage_factor", 1, 0, 100);
   player.finish();
   check_placement(reader, *scenario->map, scenario->player.position, 16, "the player");
 
@@ -264,6 +299,19 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
       check_placement(m, *scenario->map, spawn.position, monster_class(spawn.kind).radius,
                       std::string(monster_class(spawn.kind).name));
     }
+  }
+  if (reader.has("items")) {
+    for (const YAML::Node& node : reader.sequence("items")) {
+      YamlReader item(node, source, fmt::format("items[{}]", scenario->items.size()));
+      scenario->items.push_back(read_item(item));
+      const ItemSpawn& spawn = scenario->items.back();
+      check_placement(item, *scenario->map, spawn.position, item_class(spawn.kind).radius,
+                      std::string(item_class(spawn.kind).name));
+    }
+  }
+  if (reader.has("random_spawns")) {
+    YamlReader spawns = reader.section("random_spawns");
+    read_random_spawns(spawns, scenario->random_spawns);
   }
   for (const YAML::Node& node : reader.sequence("utilities")) {
     YamlReader u(node, source, fmt::format("utilities[{}]", scenario->utilities.size()));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "envs/game/geometry.h"
+#include "envs/game/item_class.h"
 #include "envs/game/map.h"
 #include "envs/game/monster_class.h"
 
@@ -43,7 +44,28 @@ struct PlayerStart {
   double angle = 0;  ///< radians
   int health = 100;
   int armor = 0;
-  int ammo = 50;  ///< AMMO2 (bullets)
+  int ammo = 50;              ///< AMMO2 (bullets), multiplied by the skill's ammo factor (×2 on skills 1 and 5)
+  bool random_start = false;  ///< start at a random free spot facing a random way
+  double damage_factor = 1;   ///< multiplies the damage the player takes (Deadly Corridor: 2)
+};
+
+/// A pickup placed by the scenario.
+struct ItemSpawn {
+  ItemKind kind = ItemKind::kMedkit;
+  Vec2 position;
+  int respawn_tics = 0;       ///< back this many tics after pickup (0: never)
+  double reward = 0;          ///< added to the scenario reward on pickup
+  bool ends_episode = false;  ///< picking it up ends the episode (a goal, not a death)
+};
+
+/// Monsters appearing at random free spots (the Arena).
+struct RandomSpawns {
+  bool enabled = false;
+  int start_tic = 105;                                 ///< first spawn tic
+  int period_tics = 10;                                ///< one draw per class every period
+  std::array<double, kNumMonsterKinds> probability{};  ///< per class and period
+  int max_monsters = 32;                               ///< at most this many spawned monsters exist at once
+  double min_player_distance = 192;                    ///< never closer to the player than this
 };
 
 /// Bullets added over time (Defend the Line: +1 every tic up to 200).
@@ -93,6 +115,8 @@ struct Scenario {
   std::vector<std::string> buttons;
   std::vector<std::string> game_variables;
   std::vector<MonsterSpawn> monsters;
+  std::vector<ItemSpawn> items;
+  RandomSpawns random_spawns;
   bool corpses_vanish = false;  ///< killed monsters disappear at once
   AmmoRegen ammo_regen;
   RewardRules rewards;

@@ -146,7 +146,7 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
   EXPECT_EQ(run_hash("defend_the_center", 1, 2), 2992578881693886252ULL);
-  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 1940191504540694489ULL);
+  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 8901725817767483678ULL);
 }
 
 }  // namespace

@@ -39,10 +39,11 @@ TEST(Scenario, TheTestRoomLoads) {
 }
 
 TEST(Scenario, UnknownKeysNameTheLineAndSuggest) {
-  EXPECT_EQ(error_of(with("name: test_room", "name: test_room\nskil: 3")),
-            "bad.yaml:2: skil: unknown key; did you mean 'skill'?; allowed here: name, doc, skill, episode_start_time, "
-            "episode_timeout, buttons, game_variables, corpses_vanish, map, player, ammo_regen, rewards, monsters, "
-            "utilities");
+  EXPECT_EQ(
+      error_of(with("name: test_room", "name: test_room\nskil: 3")),
+      "bad.yaml:2: skil: unknown key; did you mean 'skill'?; allowed here: name, doc, skill, episode_start_time, "
+      "episode_timeout, buttons, game_variables, corpses_vanish, map, player, ammo_regen, rewards, monsters, items, "
+      "random_spawns, utilities");
   EXPECT_NE(error_of(with("position: [200, 0]", "position: [200, 0], helth: 3"))
                 .find("monsters[0].helth: unknown key; did you mean 'health'?"),
             std::string::npos);
