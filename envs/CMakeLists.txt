@@ -2,6 +2,8 @@
 # (scenarios/, compiled in), the env registry and throughput measurement. No torch.
 include(embed_scenarios)
 set(IVRL_SCENARIO_FILES
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/arena.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/deadly_corridor.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_center.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_line.yaml
 )

@@ -36,3 +36,4 @@ target_compile_definitions(envs_game_scenario_test PRIVATE IVRL_SOURCE_DIR="${PR
 ivrl_add_test(tools_ivrl_rollout_test SOURCES tools/ivrl_rollout_test.cpp)
 target_compile_definitions(tools_ivrl_rollout_test PRIVATE IVRL_ROLLOUT_PATH="$<TARGET_FILE:ivrl-rollout>")
 add_dependencies(tools_ivrl_rollout_test ivrl-rollout)
+ivrl_add_test(envs_game_items_skills_test SOURCES envs/game/items_skills_test.cpp LIBS ivrl_envs)

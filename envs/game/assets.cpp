@@ -178,6 +178,43 @@ Sprite ball_sprite(Rgb outer, Rgb inner, double world_size) {
   return sprite;
 }
 
+std::array<Sprite, kNumItemKinds> make_item_sprites() {
+  std::array<Sprite, kNumItemKinds> items;
+  auto sized = [](int w, int h) {
+    Sprite sprite;
+    sprite.world_width = w;
+    sprite.world_height = h;
+    sprite.image = blank(w, h, true);
+    return sprite;
+  };
+  // Medikit: a white box with a red cross; stimpack: the same, smaller.
+  for (const ItemKind kind : {ItemKind::kMedkit, ItemKind::kStimpack}) {
+    const int size = kind == ItemKind::kMedkit ? 28 : 16;
+    Sprite sprite = sized(size, size * 2 / 3);
+    Image& image = sprite.image;
+    rect(image, 0, 0, image.width, image.height, {235, 235, 235});
+    rect(image, image.width * 2 / 5, 1, image.width * 3 / 5, image.height - 1, {200, 20, 20});
+    rect(image, image.width / 5, image.height / 3, image.width * 4 / 5, image.height * 2 / 3, {200, 20, 20});
+    items[static_cast<std::size_t>(kind)] = std::move(sprite);
+  }
+  Sprite clip = sized(8, 12);  // an upright magazine
+  rect(clip.image, 0, 0, 8, 12, {120, 100, 50});
+  rect(clip.image, 0, 0, 8, 3, {200, 180, 90});
+  items[static_cast<std::size_t>(ItemKind::kClip)] = std::move(clip);
+  Sprite box = sized(28, 14);  // a box of bullets
+  rect(box.image, 0, 0, 28, 14, {110, 85, 40});
+  rect(box.image, 2, 2, 26, 6, {220, 190, 70});
+  items[static_cast<std::size_t>(ItemKind::kAmmoBox)] = std::move(box);
+  Sprite armor = sized(30, 24);  // a green vest with a neck opening
+  ellipse(armor.image, 15, 12, 14, 12, {40, 200, 60});
+  for (int u = 11; u < 19; ++u) {
+    for (int v = 0; v < 6; ++v) armor.image.alpha[armor.image.index(u, v)] = 0;
+  }
+  armor.bright = true;
+  items[static_cast<std::size_t>(ItemKind::kGreenArmor)] = std::move(armor);
+  return items;
+}
+
 }  // namespace
 
 const std::vector<std::string>& wall_texture_names() {
@@ -252,6 +289,8 @@ std::shared_ptr<const Assets> make_assets() {
   assets->puff = ball_sprite({200, 200, 200}, {255, 255, 255}, 8);
   assets->blood = ball_sprite({170, 0, 0}, {230, 40, 40}, 8);
   assets->blood.bright = false;
+
+  assets->items = make_item_sprites();
 
   assets->pistol = blank(12, 18, true);
   rect(assets->pistol, 3, 0, 9, 12, {70, 70, 75});

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "envs/game/item_class.h"
 #include "envs/game/monster_class.h"
 
 namespace ivrl::envs::game {
@@ -54,11 +55,12 @@ struct Assets {
   std::vector<std::string> flat_names;  ///< floor/ceiling names, index = flat id
   std::vector<Rgb> flats;               ///< one colour per flat
   std::array<Sprite, kNumMonsterKinds> monsters;
-  Sprite fireball;     ///< imp projectile
-  Sprite knight_ball;  ///< hell knight projectile
-  Sprite puff;         ///< bullet hitting a wall
-  Sprite blood;        ///< bullet hitting a thing
-  Image pistol;        ///< weapon overlay, screen-space
+  Sprite fireball;                          ///< imp projectile
+  Sprite knight_ball;                       ///< hell knight projectile
+  Sprite puff;                              ///< bullet hitting a wall
+  Sprite blood;                             ///< bullet hitting a thing
+  std::array<Sprite, kNumItemKinds> items;  ///< pickups, by ItemKind
+  Image pistol;                             ///< weapon overlay, screen-space
   Image fist;
   Image muzzle_flash;
 

@@ -41,12 +41,8 @@ bool Game::find_free_spot(double radius, double min_player_distance, Vec2* out) 
   for (int attempt = 0; attempt < 32; ++attempt) {
     const Vec2 p = {rng_.uniform(world.min_corner().x, world.max_corner().x),
                     rng_.uniform(world.min_corner().y, world.max_corner().y)};
-    if (world.blocking_wall(p, radius) >= 0) continue;
-    bool enclosed = true;
-    for (int k = 0; k < 4 && enclosed; ++k) {
-      enclosed = world.cast_ray(p, direction(k * kPi / 2 + 0.3), 1e7, WallMask::kMovement).wall >= 0;
-    }
-    if (!enclosed || distance(p, player_.pos) < min_player_distance) continue;
+    if (world.blocking_wall(p, radius) >= 0 || !world.inside(p)) continue;
+    if (distance(p, player_.pos) < min_player_distance) continue;
     bool overlaps = false;
     for (int i = 0; i < static_cast<int>(monsters_.size()) && !overlaps; ++i) {
       overlaps = alive(i) && boxes_overlap(p, radius, monsters_[static_cast<std::size_t>(i)].pos,

@@ -112,8 +112,8 @@ StepResult GameEnv::step(int action, ObsSlot obs) {
   }
   ++steps_;
   score_ += reward;
-  result.terminated = player.dead;
-  result.truncated = !player.dead && game_.timed_out();
+  result.terminated = player.dead || game_.goal_reached();
+  result.truncated = !result.terminated && game_.timed_out();
   if (result.done()) {
     EpisodeStats& stats = result.episode;
     stats.score = score_;

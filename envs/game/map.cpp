@@ -110,6 +110,16 @@ RayHit Map::cast_ray(Vec2 origin, Vec2 dir, double max_t, WallMask mask) const {
   return best;
 }
 
+bool Map::inside(Vec2 p) const {
+  // An odd direction keeps the ray off shared end points in practice.
+  const Vec2 dir = direction(0.6180339887);
+  int crossings = 0;
+  for (const Wall& wall : walls_) {
+    if (wall.solid && ray_segment(p, dir, wall.a, wall.b, nullptr) >= 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
 bool Map::line_of_sight(Vec2 from, Vec2 to) const {
   const double d = distance(from, to);
   if (d == 0) return true;

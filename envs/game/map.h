@@ -75,6 +75,9 @@ class Map {
       }
     }
   }
+  /// True when `p` lies inside the walls: a ray from it crosses solid walls an odd number of
+  /// times (so a point inside a pillar, or outside the outer wall, is not inside).
+  bool inside(Vec2 p) const;
   /// True when `p` is inside the map's bounding box.
   bool contains(Vec2 p) const { return p.x >= min_.x && p.x <= max_.x && p.y >= min_.y && p.y <= max_.y; }
 

@@ -246,6 +246,15 @@ void Renderer::collect_sprites(const Game& game, const Camera& camera) {
     sprites_.push_back({sprite, p.pos, kProjectileHeight - sprite->world_height / 2, 1.0, depth,
                         static_cast<std::uint16_t>(kProjectileLabel + j)});
   }
+  const auto& items = game.items();
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const Item& item = items[k];
+    if (!item.present || sprites_.size() == sprites_.capacity()) continue;
+    const double depth = dot(item.pos - camera.pos, camera.forward);
+    if (depth < kNearPlane) continue;
+    sprites_.push_back({&assets_->items[static_cast<std::size_t>(item.kind)], item.pos, 0.0, 1.0, depth,
+                        static_cast<std::uint16_t>(kItemLabel + k)});
+  }
   for (const Effect& effect : game.effects()) {
     if (effect.tics_left == 0 || sprites_.size() == sprites_.capacity()) continue;
     const double depth = dot(effect.pos - camera.pos, camera.forward);

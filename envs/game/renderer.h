@@ -26,7 +26,9 @@ struct RenderOptions {
   bool weapon = true;                        ///< draw the player's weapon and muzzle flash
 };
 
-/// labels(): 0 world (walls, floor, ceiling, weapon); 1 + i monster slot i; kProjectileLabel + j projectile j.
+/// labels(): 0 world (walls, floor, ceiling, weapon, effects); 1 + i monster i; kItemLabel + k item k;
+/// kProjectileLabel + j projectile j.
+inline constexpr std::uint16_t kItemLabel = 0x4000;
 inline constexpr std::uint16_t kProjectileLabel = 0x8000;
 
 class Renderer {

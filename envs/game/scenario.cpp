@@ -95,16 +95,8 @@ std::shared_ptr<const Map> read_map(YamlReader& reader) {
   return std::make_shared<const Map>(std::move(walls), surfaces);
 }
 
-// True when rays from `p` in 8 directions all meet a movement-blocking wall: p is enclosed.
-bool enclosed(const Map& map, Vec2 p) {
-  for (int k = 0; k < 8; ++k) {
-    if (map.cast_ray(p, direction(k * kPi / 4 + 0.1), 1e7, WallMask::kMovement).wall < 0) return false;
-  }
-  return true;
-}
-
 void check_placement(const YamlReader& reader, const Map& map, Vec2 p, double radius, const std::string& what) {
-  if (!enclosed(map, p)) reader.fail(fmt::format("{} at ({}, {}) is outside the map's walls", what, p.x, p.y));
+  if (!map.inside(p)) reader.fail(fmt::format("{} at ({}, {}) is outside the map's walls", what, p.x, p.y));
   if (map.blocking_wall(p, radius) >= 0) {
     reader.fail(fmt::format("{} at ({}, {}) overlaps a wall (radius {})", what, p.x, p.y, radius));
   }
