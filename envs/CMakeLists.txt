@@ -13,6 +13,7 @@ add_library(ivrl_envs STATIC
   cartpole.cpp
   env_spec.cpp
   episode_log.cpp
+  frame_pipeline.cpp
   registry.cpp
   throughput.cpp
   vector_env.cpp

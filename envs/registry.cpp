@@ -13,6 +13,7 @@ void EnvConfig::describe(ConfigSchema& schema) {
              fmt::format("environment: {}, or a path to a scenario .yaml", fmt::join(builtin_env_names(), ", ")));
   schema.section("cartpole", &cartpole, "CartPole settings");
   schema.section("game", &game, "first-person game settings (scenarios)");
+  schema.section("frames", &frames, "frame preprocessing: gray, crop, resize, stack (pixel envs)");
 }
 
 std::vector<std::string> builtin_env_names() {
@@ -44,7 +45,15 @@ EnvFactory make_env_factory(const EnvConfig& config) {
     auto assets = game::make_assets();
     const game::GameEnvConfig settings = config.game;
     game::render_options(settings);  // rejects bad settings before any env is built
-    return [scenario, assets, settings](int) { return std::make_unique<game::GameEnv>(scenario, assets, settings); };
+    EnvFactory make_game = [scenario, assets, settings](int) -> std::unique_ptr<Env> {
+      return std::make_unique<game::GameEnv>(scenario, assets, settings);
+    };
+    if (!config.frames.enabled) return make_game;
+    const FramePipelineConfig frames = config.frames;
+    FramePipelineEnv probe(make_game(0), frames);  // rejects a bad crop before any env is built
+    return [make_game, frames](int index) -> std::unique_ptr<Env> {
+      return std::make_unique<FramePipelineEnv>(make_game(index), frames);
+    };
   }
   const std::vector<std::string> names = builtin_env_names();
   const std::string hint = closest_match(config.name, names);

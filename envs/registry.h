@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "envs/cartpole.h"
+#include "envs/frame_pipeline.h"
 #include "envs/game/game_env.h"
 #include "envs/vector_env.h"
 
@@ -20,6 +21,7 @@ struct EnvConfig {
   std::string name = "cartpole";  ///< a built-in env, a built-in scenario, or a path to a scenario .yaml
   CartPoleConfig cartpole;        ///< used when name is cartpole
   game::GameEnvConfig game;       ///< used for scenarios
+  FramePipelineConfig frames;     ///< preprocessing of pixel observations (off by default)
 
   void describe(ConfigSchema& schema);
 };

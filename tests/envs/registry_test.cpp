@@ -31,6 +31,29 @@ TEST(Registry, UnknownNameSuggestsTheClosest) {
   }
 }
 
+TEST(Registry, FramePipelineWrapsGameEnvs) {
+  EnvConfig config;
+  config.name = "defend_the_center";
+  ConfigSchema schema;
+  config.describe(schema);
+  // The paper's preprocessing: drop the bottom 1/12 and 3/32 of the width on each side, 84×84 gray, stack 4.
+  load_yaml_string(
+      "frames: {enabled: true, crop: {bottom: 0.0833333, left: 0.09375, right: 0.09375}}\n"
+      "game: {format: rgb, width: 640, height: 480, frame_skip: 2}\n",
+      "paper.yaml", schema);
+  const auto env = make_env_factory(config)(0);
+  EXPECT_EQ(env->spec().obs_shape, (std::vector<int>{4, 84, 84}));
+  EXPECT_EQ(env->spec().frame_skip, 2);
+  std::vector<std::uint8_t> obs(env->spec().obs_bytes());
+  env->reset(1, ObsSlot(obs.data(), obs.size()));
+  const StepResult result = env->step(1, ObsSlot(obs.data(), obs.size()));
+  EXPECT_FALSE(result.done());
+  EXPECT_EQ(result.utilities.size(), static_cast<std::size_t>(kMaxUtilities));
+  config.frames.crop.left = 0.6;
+  config.frames.crop.right = 0.6;
+  EXPECT_THROW(make_env_factory(config), EnvError);
+}
+
 TEST(Registry, EnvConfigLoadsFromYaml) {
   EnvConfig config;
   ConfigSchema schema;

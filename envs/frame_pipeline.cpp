@@ -1,0 +1,127 @@
+#include "envs/frame_pipeline.h"
+
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstring>
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace ivrl::envs {
+
+void FrameCrop::describe(ConfigSchema& schema) {
+  schema.add("top", &top, "fraction of the height removed at the top").min(0).max(0.95);
+  schema.add("bottom", &bottom, "fraction of the height removed at the bottom (paper: 1/12)").min(0).max(0.95);
+  schema.add("left", &left, "fraction of the width removed on the left (paper: 3/32)").min(0).max(0.95);
+  schema.add("right", &right, "fraction of the width removed on the right (paper: 3/32)").min(0).max(0.95);
+}
+
+void FramePipelineConfig::describe(ConfigSchema& schema) {
+  schema.add("enabled", &enabled, "preprocess pixel observations (gray, crop, resize, stack)");
+  schema.add("gray", &gray, "convert RGB frames to gray");
+  schema.section("crop", &crop, "crop before resizing, as fractions of the frame");
+  schema.add("width", &width, "output width").min(8).max(4096);
+  schema.add("height", &height, "output height").min(8).max(4096);
+  schema.add("stack", &stack, "frames stacked, oldest first").min(1).max(64);
+}
+
+FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipelineConfig& config)
+    : inner_(std::move(inner)), config_(config) {
+  const EnvSpec& in = inner_->spec();
+  if (in.obs_type != ObsType::kPixels || in.obs_shape.size() != 3) {
+    throw EnvError(fmt::format("frame pipeline: env '{}' has no pixel observation; disable env.frames", in.name));
+  }
+  in_channels_ = in.obs_shape[0];
+  in_height_ = in.obs_shape[1];
+  in_width_ = in.obs_shape[2];
+  if (in_channels_ != 1 && in_channels_ != 3) {
+    throw EnvError(fmt::format("frame pipeline: {} channels; only 1 (gray) or 3 (rgb) are supported", in_channels_));
+  }
+  const FrameCrop& crop = config.crop;
+  crop_x_ = static_cast<int>(std::lround(in_width_ * crop.left));
+  crop_y_ = static_cast<int>(std::lround(in_height_ * crop.top));
+  crop_w_ = in_width_ - crop_x_ - static_cast<int>(std::lround(in_width_ * crop.right));
+  crop_h_ = in_height_ - crop_y_ - static_cast<int>(std::lround(in_height_ * crop.bottom));
+  if (crop_w_ < 1 || crop_h_ < 1) {
+    throw EnvError(fmt::format("env.frames.crop leaves {}x{} of a {}x{} frame; crop less", crop_w_, crop_h_, in_width_,
+                               in_height_));
+  }
+  out_channels_ = (config.gray || in_channels_ == 1) ? 1 : 3;
+  frame_bytes_ = static_cast<std::size_t>(out_channels_) * static_cast<std::size_t>(config.height) *
+                 static_cast<std::size_t>(config.width);
+  spec_ = in;
+  spec_.obs_shape = {out_channels_ * config.stack, config.height, config.width};
+  const std::size_t in_plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
+  raw_.resize(in.obs_bytes());
+  if (in_channels_ == 3) {
+    interleaved_.resize(3 * in_plane);
+    gray_.resize(in_plane);
+    resized_.resize(3 * static_cast<std::size_t>(config.height) * static_cast<std::size_t>(config.width));
+  }
+  stack_.resize(frame_bytes_ * static_cast<std::size_t>(config.stack));
+}
+
+void FramePipelineEnv::process_into(std::size_t slot) {
+  const cv::Size out_size(config_.width, config_.height);
+  const cv::Rect roi(crop_x_, crop_y_, crop_w_, crop_h_);
+  std::uint8_t* dst = stack_.data() + slot * frame_bytes_;
+  const std::size_t out_plane = static_cast<std::size_t>(config_.height) * static_cast<std::size_t>(config_.width);
+  if (in_channels_ == 1) {
+    const cv::Mat src(in_height_, in_width_, CV_8UC1, raw_.data());
+    cv::Mat out(out_size, CV_8UC1, dst);
+    cv::resize(src(roi), out, out_size, 0, 0, cv::INTER_AREA);
+    return;
+  }
+  // Planar RGB → interleaved, then gray or a planar RGB resize.
+  const std::size_t plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
+  for (std::size_t i = 0; i < plane; ++i) {
+    interleaved_[3 * i] = raw_[i];
+    interleaved_[3 * i + 1] = raw_[plane + i];
+    interleaved_[3 * i + 2] = raw_[2 * plane + i];
+  }
+  const cv::Mat rgb(in_height_, in_width_, CV_8UC3, interleaved_.data());
+  if (out_channels_ == 1) {
+    cv::Mat gray(in_height_, in_width_, CV_8UC1, gray_.data());
+    cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+    cv::Mat out(out_size, CV_8UC1, dst);
+    cv::resize(gray(roi), out, out_size, 0, 0, cv::INTER_AREA);
+    return;
+  }
+  cv::Mat resized(out_size, CV_8UC3, resized_.data());
+  cv::resize(rgb(roi), resized, out_size, 0, 0, cv::INTER_AREA);
+  for (std::size_t i = 0; i < out_plane; ++i) {
+    dst[i] = resized_[3 * i];
+    dst[out_plane + i] = resized_[3 * i + 1];
+    dst[2 * out_plane + i] = resized_[3 * i + 2];
+  }
+}
+
+void FramePipelineEnv::write_stack(ObsSlot obs) const {
+  const auto k = static_cast<std::size_t>(config_.stack);
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::size_t ring = (newest_ + 1 + i) % k;  // oldest first
+    std::memcpy(obs.data() + i * frame_bytes_, stack_.data() + ring * frame_bytes_, frame_bytes_);
+  }
+}
+
+void FramePipelineEnv::reset(std::uint64_t seed, ObsSlot obs) {
+  inner_->reset(seed, ObsSlot(raw_.data(), raw_.size()));
+  newest_ = 0;
+  process_into(0);
+  for (std::size_t i = 1; i < static_cast<std::size_t>(config_.stack); ++i) {
+    std::memcpy(stack_.data() + i * frame_bytes_, stack_.data(), frame_bytes_);
+  }
+  write_stack(obs);
+}
+
+StepResult FramePipelineEnv::step(int action, ObsSlot obs) {
+  const StepResult result = inner_->step(action, ObsSlot(raw_.data(), raw_.size()));
+  newest_ = (newest_ + 1) % static_cast<std::size_t>(config_.stack);
+  process_into(newest_);
+  write_stack(obs);
+  return result;
+}
+
+}  // namespace ivrl::envs
