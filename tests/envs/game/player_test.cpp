@@ -112,3 +112,26 @@ TEST(Player, MonstersBlockThePlayer) {
 
 }  // namespace
 }  // namespace ivrl::envs::game
+
+namespace ivrl::envs::game {
+namespace {
+
+TEST(GameVariables, ReportHealthAmmoKillsArmorPositionAndAngle) {
+  Game game(testing::room("[{class: ZombieMan, position: [600, 0], health: 1, speed: 0}]"));
+  game.reset(0);
+  testing::hold(game, testing::attack(), 5);
+  game.mutable_player().armor = 7;
+  game.mutable_player().pos = {12.5, -3};
+  game.mutable_player().angle = degrees_to_radians(-90);
+  const GameVariables v = game.variables();
+  EXPECT_EQ(v.health, 100);
+  EXPECT_EQ(v.ammo2, 49);
+  EXPECT_EQ(v.killcount, 1);
+  EXPECT_EQ(v.armor, 7);
+  EXPECT_EQ(v.position_x, 12.5);
+  EXPECT_EQ(v.position_y, -3);
+  EXPECT_NEAR(v.angle, 270, 1e-9);  // ViZDoom's ANGLE is in [0, 360)
+}
+
+}  // namespace
+}  // namespace ivrl::envs::game
