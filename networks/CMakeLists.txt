@@ -1,6 +1,10 @@
-# ivrl_networks: device selection and (from the DQN issue on) encoders, heads and composite models.
+# ivrl_networks: device selection, encoders (Nature CNN, MLP), heads (Q, dueling, needs, utility) and the
+# DQN-family value networks.
 add_library(ivrl_networks STATIC
   device.cpp
+  encoder.cpp
+  heads.cpp
+  q_network.cpp
 )
 target_link_libraries(ivrl_networks PUBLIC ivrl_envs)
 ivrl_use_torch_pch(ivrl_networks)
