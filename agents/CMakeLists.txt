@@ -1,6 +1,7 @@
 # ivrl_agents: the innate reward and (from the DQN issue on) buffers, algorithms, loops, checkpoints.
 add_library(ivrl_agents STATIC
   innate_reward.cpp
+  replay_buffer.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)
 ivrl_use_torch_pch(ivrl_agents)

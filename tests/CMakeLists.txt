@@ -39,3 +39,4 @@ target_compile_definitions(tools_ivrl_rollout_test PRIVATE IVRL_ROLLOUT_PATH="$<
 add_dependencies(tools_ivrl_rollout_test ivrl-rollout)
 ivrl_add_test(envs_game_items_skills_test SOURCES envs/game/items_skills_test.cpp LIBS ivrl_envs)
 ivrl_add_test(networks_q_network_test TORCH SOURCES networks/q_network_test.cpp LIBS ivrl_networks)
+ivrl_add_test(agents_replay_buffer_test TORCH SOURCES agents/replay_buffer_test.cpp LIBS ivrl_agents)

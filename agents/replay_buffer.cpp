@@ -1,0 +1,179 @@
+#include "agents/replay_buffer.h"
+
+#include <torch/torch.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace ivrl::agents {
+
+ReplayBuffer::ReplayBuffer(ReplayBufferOptions options) : options_(std::move(options)) {
+  if (options_.num_envs < 1 || options_.capacity < options_.num_envs * 4) {
+    throw std::invalid_argument("ReplayBuffer: capacity must be at least 4 slots per env");
+  }
+  if (options_.stack < 1 || options_.frame_shape.empty()) throw std::invalid_argument("ReplayBuffer: bad frame shape");
+  ring_ = options_.capacity / options_.num_envs;
+  frame_elements_ = 1;
+  for (const std::int64_t d : options_.frame_shape) frame_elements_ *= d;
+  const std::int64_t slots = ring_ * options_.num_envs;
+  std::vector<std::int64_t> shape = {slots};
+  shape.insert(shape.end(), options_.frame_shape.begin(), options_.frame_shape.end());
+  frames_ = torch::zeros(
+      shape, torch::TensorOptions().dtype(options_.pixels ? torch::kUInt8 : torch::kFloat32).device(options_.device));
+  actions_ = torch::zeros({slots}, torch::kInt32);
+  rewards_ = torch::zeros({slots}, torch::kFloat32);
+  utilities_ = torch::zeros({slots, options_.num_utilities}, torch::kFloat32);
+  weights_ = torch::zeros({slots, options_.num_utilities}, torch::kFloat32);
+  flags_.assign(static_cast<std::size_t>(slots), 0);
+  head_.assign(static_cast<std::size_t>(options_.num_envs), -1);
+  written_.assign(static_cast<std::size_t>(options_.num_envs), 0);
+}
+
+std::int64_t ReplayBuffer::bytes_per_slot() const {
+  const std::int64_t frame = frame_elements_ * (options_.pixels ? 1 : 4);
+  return frame + 4 /*action*/ + 4 /*reward*/ + 8 * options_.num_utilities /*utilities, weights*/ + 1 /*flags*/;
+}
+
+void ReplayBuffer::write_frame(int env, std::int64_t t, const torch::Tensor& obs) {
+  // The newest frame is the last frame_shape[0] channels (pixels) or elements (vectors) of the observation.
+  const std::int64_t newest = options_.frame_shape[0];
+  const torch::Tensor frame = obs.narrow(0, obs.size(0) - newest, newest);
+  frames_[slot(env, t)].copy_(frame);
+  flags_[static_cast<std::size_t>(slot(env, t))] = 0;
+  head_[static_cast<std::size_t>(env)] = t;
+  ++written_[static_cast<std::size_t>(env)];
+}
+
+void ReplayBuffer::start_episode(int env, const torch::Tensor& obs) {
+  const std::int64_t t = head_[static_cast<std::size_t>(env)] + 1;
+  write_frame(env, t, obs);
+  flags_[static_cast<std::size_t>(slot(env, t))] = kEpisodeStart;
+}
+
+void ReplayBuffer::add(int env, std::int64_t action, float reward, const torch::Tensor& utilities,
+                       const torch::Tensor& weights, bool terminated, bool truncated,
+                       const torch::Tensor& next_or_final_obs) {
+  const std::int64_t t = head_[static_cast<std::size_t>(env)];
+  if (t < 0) throw std::logic_error("ReplayBuffer::add before start_episode for env " + std::to_string(env));
+  const std::int64_t s = slot(env, t);
+  actions_[s] = static_cast<std::int32_t>(action);
+  rewards_[s] = reward;
+  utilities_[s].copy_(utilities);
+  weights_[s].copy_(weights);
+  auto& flags = flags_[static_cast<std::size_t>(s)];
+  flags |= kTransition;
+  if (terminated) flags |= kTerminated;
+  if (truncated) flags |= kTruncated;
+  write_frame(env, t + 1, next_or_final_obs);
+}
+
+bool ReplayBuffer::sampleable(int env, std::int64_t t, int n_step) const {
+  const std::int64_t head = head_[static_cast<std::size_t>(env)];
+  const std::int64_t oldest = head - ring_ + 1;
+  if (t < oldest || t >= head) return false;
+  // The n-step window: stop after an episode end; otherwise all n transitions must exist.
+  std::int64_t last = t;
+  for (int i = 0; i < n_step; ++i) {
+    const std::int64_t u = t + i;
+    if (u >= head) return false;
+    const std::uint8_t f = flags_[static_cast<std::size_t>(slot(env, u))];
+    if ((f & kTransition) == 0) return false;
+    last = u;
+    if ((f & (kTerminated | kTruncated)) != 0) break;
+  }
+  (void)last;
+  // The observation's stack reaches back to its episode start or stack − 1 frames, whichever is nearer.
+  std::int64_t cur = t;
+  for (int j = 1; j < options_.stack; ++j) {
+    if ((flags_[static_cast<std::size_t>(slot(env, cur))] & kEpisodeStart) != 0) break;
+    --cur;
+    if (cur < oldest) return false;
+  }
+  return true;
+}
+
+void ReplayBuffer::stack_indices(int env, std::int64_t t, std::int64_t* out) const {
+  std::int64_t cur = t;
+  out[options_.stack - 1] = slot(env, cur);
+  for (int j = options_.stack - 2; j >= 0; --j) {
+    if ((flags_[static_cast<std::size_t>(slot(env, cur))] & kEpisodeStart) == 0) --cur;
+    out[j] = slot(env, cur);
+  }
+}
+
+std::int64_t ReplayBuffer::size() const {
+  std::int64_t count = 0;
+  for (int env = 0; env < options_.num_envs; ++env) {
+    const std::int64_t head = head_[static_cast<std::size_t>(env)];
+    for (std::int64_t t = std::max<std::int64_t>(0, head - ring_ + 1); t < head; ++t) count += sampleable(env, t, 1);
+  }
+  return count;
+}
+
+ReplayBatch ReplayBuffer::sample(std::int64_t batch, int n_step, double gamma, Rng& rng) const {
+  if (batch < 1 || n_step < 1) throw std::invalid_argument("ReplayBuffer::sample: batch and n_step must be positive");
+  const auto stack = static_cast<std::int64_t>(options_.stack);
+  const std::int64_t k = options_.num_utilities;
+  torch::Tensor obs_index = torch::empty({batch * stack}, torch::kInt64);
+  torch::Tensor next_index = torch::empty({batch * stack}, torch::kInt64);
+  torch::Tensor first_index = torch::empty({batch}, torch::kInt64);
+  torch::Tensor returns = torch::zeros({batch}, torch::kFloat32);
+  torch::Tensor utility_returns = torch::zeros({batch, k}, torch::kFloat32);
+  torch::Tensor discount = torch::empty({batch}, torch::kFloat32);
+  auto obs_i = obs_index.accessor<std::int64_t, 1>();
+  auto next_i = next_index.accessor<std::int64_t, 1>();
+  auto first_i = first_index.accessor<std::int64_t, 1>();
+  auto ret = returns.accessor<float, 1>();
+  auto uret = utility_returns.accessor<float, 2>();
+  auto disc = discount.accessor<float, 1>();
+  const auto rewards = rewards_.accessor<float, 1>();
+  const auto utilities = utilities_.accessor<float, 2>();
+
+  std::int64_t filled = 0;
+  for (std::int64_t attempt = 0; filled < batch; ++attempt) {
+    if (attempt > 1000 * batch + 10000) {
+      throw std::runtime_error("ReplayBuffer::sample: too few sampleable transitions (" + std::to_string(size()) + ")");
+    }
+    const int env = static_cast<int>(rng.below(static_cast<std::uint32_t>(options_.num_envs)));
+    const std::int64_t head = head_[static_cast<std::size_t>(env)];
+    const std::int64_t span = std::min<std::int64_t>(ring_, head + 1);
+    if (span < 2) continue;
+    const std::int64_t t = head - static_cast<std::int64_t>(rng.below(static_cast<std::uint32_t>(span)));
+    if (!sampleable(env, t, n_step)) continue;
+    double factor = 1.0;
+    int steps = 0;
+    bool terminated = false;
+    for (int i = 0; i < n_step; ++i) {
+      const std::int64_t s = slot(env, t + i);
+      ret[filled] += static_cast<float>(factor * rewards[s]);
+      for (std::int64_t j = 0; j < k; ++j) uret[filled][j] += static_cast<float>(factor * utilities[s][j]);
+      factor *= gamma;
+      ++steps;
+      const std::uint8_t f = flags_[static_cast<std::size_t>(s)];
+      terminated = (f & kTerminated) != 0;
+      if ((f & (kTerminated | kTruncated)) != 0) break;
+    }
+    disc[filled] = terminated ? 0.F : static_cast<float>(factor);
+    first_i[filled] = slot(env, t);
+    stack_indices(env, t, &obs_i[filled * stack]);
+    stack_indices(env, t + steps, &next_i[filled * stack]);
+    ++filled;
+  }
+  auto gather = [&](const torch::Tensor& index) {
+    torch::Tensor frames = frames_.index_select(0, index.to(options_.device));
+    std::vector<std::int64_t> shape = {batch, stack * options_.frame_shape[0]};
+    shape.insert(shape.end(), options_.frame_shape.begin() + 1, options_.frame_shape.end());
+    return frames.reshape(shape);
+  };
+  ReplayBatch out;
+  out.obs = gather(obs_index);
+  out.next_obs = gather(next_index);
+  out.actions = actions_.index_select(0, first_index).to(torch::kInt64).to(options_.device);
+  out.returns = returns.to(options_.device);
+  out.utility_returns = utility_returns.to(options_.device);
+  out.weights = weights_.index_select(0, first_index).to(options_.device);
+  out.discount = discount.to(options_.device);
+  return out;
+}
+
+}  // namespace ivrl::agents

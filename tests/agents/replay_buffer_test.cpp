@@ -1,0 +1,175 @@
+#include "agents/replay_buffer.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <set>
+
+namespace ivrl::agents {
+namespace {
+
+// A 2-element vector observation encoding (episode, t): [100·episode + t, −(100·episode + t)].
+torch::Tensor vec_obs(int episode, int t) {
+  const float v = static_cast<float>(100 * episode + t);
+  return torch::tensor({v, -v});
+}
+
+ReplayBufferOptions vector_options(std::int64_t capacity, int envs = 1) {
+  ReplayBufferOptions options;
+  options.capacity = capacity;
+  options.num_envs = envs;
+  options.frame_shape = {2};
+  options.num_utilities = 2;
+  return options;
+}
+
+// Plays one episode of `length` steps into `buffer`: action t, reward t, utilities [t, 2t], weights [.25, .75].
+void play(ReplayBuffer& buffer, int env, int episode, int length, bool truncate) {
+  buffer.start_episode(env, vec_obs(episode, 0));
+  for (int t = 0; t < length; ++t) {
+    const bool last = t + 1 == length;
+    const torch::Tensor next = last ? vec_obs(episode, 90) : vec_obs(episode, t + 1);  // 90 marks the final obs
+    buffer.add(env, t, static_cast<float>(t), torch::tensor({static_cast<float>(t), 2.F * t}),
+               torch::tensor({0.25F, 0.75F}), last && !truncate, last && truncate, next);
+  }
+}
+
+TEST(ReplayBuffer, OneStepSamplesPairEachObservationWithItsSuccessor) {
+  ReplayBuffer buffer(vector_options(64));
+  play(buffer, 0, 1, 5, false);
+  EXPECT_EQ(buffer.size(), 5);
+  Rng rng(0);
+  const ReplayBatch batch = buffer.sample(200, 1, 0.9, rng);
+  std::set<int> seen;
+  for (int b = 0; b < 200; ++b) {
+    const int t = static_cast<int>(batch.obs[b][0].item<float>()) - 100;
+    seen.insert(t);
+    EXPECT_EQ(batch.obs[b][1].item<float>(), -(100.F + t));
+    EXPECT_EQ(batch.actions[b].item<std::int64_t>(), t);
+    EXPECT_FLOAT_EQ(batch.returns[b].item<float>(), static_cast<float>(t));
+    EXPECT_FLOAT_EQ(batch.utility_returns[b][1].item<float>(), 2.F * t);
+    EXPECT_FLOAT_EQ(batch.weights[b][1].item<float>(), 0.75F);
+    const bool last = t == 4;
+    EXPECT_EQ(batch.next_obs[b][0].item<float>(), 100.F + (last ? 90 : t + 1));
+    EXPECT_FLOAT_EQ(batch.discount[b].item<float>(), last ? 0.F : 0.9F);  // termination: no bootstrap
+  }
+  EXPECT_EQ(seen, (std::set<int>{0, 1, 2, 3, 4}));
+}
+
+TEST(ReplayBuffer, TruncationBootstrapsFromTheFinalObservation) {
+  ReplayBuffer buffer(vector_options(64));
+  play(buffer, 0, 1, 3, true);
+  Rng rng(1);
+  const ReplayBatch batch = buffer.sample(100, 1, 0.5, rng);
+  for (int b = 0; b < 100; ++b) {
+    if (batch.obs[b][0].item<float>() != 102.F) continue;
+    EXPECT_EQ(batch.next_obs[b][0].item<float>(), 190.F);
+    EXPECT_FLOAT_EQ(batch.discount[b].item<float>(), 0.5F);
+  }
+}
+
+TEST(ReplayBuffer, NStepReturnsStopAtEpisodeEnds) {
+  ReplayBuffer buffer(vector_options(64));
+  play(buffer, 0, 1, 5, false);
+  play(buffer, 0, 2, 4, false);
+  Rng rng(2);
+  const ReplayBatch batch = buffer.sample(300, 3, 0.5, rng);
+  for (int b = 0; b < 300; ++b) {
+    const int code = static_cast<int>(batch.obs[b][0].item<float>());
+    const int episode = code / 100;
+    const int t = code % 100;
+    const int length = episode == 1 ? 5 : 4;
+    const int steps = std::min(3, length - t);
+    float expected = 0;
+    for (int i = 0; i < steps; ++i) expected += static_cast<float>(std::pow(0.5, i) * (t + i));
+    EXPECT_FLOAT_EQ(batch.returns[b].item<float>(), expected) << code;
+    const bool ended = t + steps == length;
+    EXPECT_FLOAT_EQ(batch.discount[b].item<float>(), ended ? 0.F : 0.125F) << code;
+    EXPECT_EQ(batch.next_obs[b][0].item<float>(), static_cast<float>(100 * episode + (ended ? 90 : t + 3))) << code;
+  }
+}
+
+TEST(ReplayBuffer, WrapAroundKeepsOnlyTheNewestWindow) {
+  ReplayBuffer buffer(vector_options(8));
+  play(buffer, 0, 1, 30, false);  // 31 frames into 8 slots
+  Rng rng(3);
+  const ReplayBatch batch = buffer.sample(100, 1, 0.9, rng);
+  for (int b = 0; b < 100; ++b) {
+    const int t = static_cast<int>(batch.obs[b][0].item<float>()) - 100;
+    EXPECT_GE(t, 30 - 7);
+    EXPECT_EQ(batch.actions[b].item<std::int64_t>(), t);
+  }
+  EXPECT_EQ(buffer.size(), 7);
+}
+
+TEST(ReplayBuffer, EnvsWriteSeparateRings) {
+  ReplayBuffer buffer(vector_options(32, 2));
+  buffer.start_episode(0, vec_obs(1, 0));
+  buffer.start_episode(1, vec_obs(2, 0));
+  for (int t = 0; t < 4; ++t) {
+    for (int env = 0; env < 2; ++env) {
+      buffer.add(env, t, 0.F, torch::zeros({2}), torch::zeros({2}), false, false, vec_obs(env + 1, t + 1));
+    }
+  }
+  Rng rng(4);
+  const ReplayBatch batch = buffer.sample(100, 1, 0.9, rng);
+  for (int b = 0; b < 100; ++b) {
+    const float obs = batch.obs[b][0].item<float>();
+    EXPECT_EQ(batch.next_obs[b][0].item<float>(), obs + 1);  // never crosses into the other env's ring
+  }
+}
+
+TEST(ReplayBuffer, PixelStacksAreRebuiltFromSingleFramesAndClampedAtEpisodeStarts) {
+  ReplayBufferOptions options;
+  options.capacity = 64;
+  options.frame_shape = {1, 2, 2};
+  options.stack = 3;
+  options.pixels = true;
+  ReplayBuffer buffer(options);
+  // Observation at step t of the episode holds frames (t−2, t−1, t), each filled with 10·episode + t.
+  auto stacked = [](int episode, int t) {
+    torch::Tensor obs = torch::empty({3, 2, 2}, torch::kUInt8);
+    for (int j = 0; j < 3; ++j) obs[j].fill_(10 * episode + std::max(0, t - 2 + j));
+    return obs;
+  };
+  for (int episode = 1; episode <= 2; ++episode) {
+    buffer.start_episode(0, stacked(episode, 0));
+    for (int t = 0; t < 4; ++t) {
+      buffer.add(0, t, 0.F, torch::zeros({1}), torch::zeros({1}), t == 3, false, stacked(episode, t + 1));
+    }
+  }
+  Rng rng(5);
+  const ReplayBatch batch = buffer.sample(200, 1, 0.9, rng);
+  ASSERT_EQ(batch.obs.sizes(), torch::IntArrayRef({200, 3, 2, 2}));
+  for (int b = 0; b < 200; ++b) {
+    const int newest = batch.obs[b][2][0][0].item<int>();
+    const int episode = newest / 10;
+    const int t = newest % 10;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_TRUE((batch.obs[b][j] == 10 * episode + std::max(0, t - 2 + j)).all().item<bool>()) << newest;
+      EXPECT_TRUE((batch.next_obs[b][j] == 10 * episode + std::max(0, t - 1 + j)).all().item<bool>()) << newest;
+    }
+  }
+}
+
+TEST(ReplayBuffer, AMillionAtariTransitionsFitInSevenPointOneGigabytes) {
+  ReplayBufferOptions options;
+  options.capacity = 16;
+  options.frame_shape = {1, 84, 84};
+  options.stack = 4;
+  options.pixels = true;
+  options.num_utilities = 4;
+  const ReplayBuffer buffer(options);
+  EXPECT_LE(buffer.bytes_per_slot() * 1000000, 7100000000LL);
+  EXPECT_EQ(buffer.bytes_per_slot(), 84 * 84 + 4 + 4 + 32 + 1);
+}
+
+TEST(ReplayBuffer, SamplingTooEarlyIsAnError) {
+  ReplayBuffer buffer(vector_options(16));
+  buffer.start_episode(0, vec_obs(1, 0));
+  Rng rng(6);
+  EXPECT_THROW(buffer.sample(4, 1, 0.9, rng), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace ivrl::agents
