@@ -1,6 +1,8 @@
 # ivrl_agents: the innate reward and (from the DQN issue on) buffers, algorithms, loops, checkpoints.
 add_library(ivrl_agents STATIC
   innate_reward.cpp
+  dqn.cpp
+  dqn_training.cpp
   replay_buffer.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)

@@ -89,6 +89,7 @@ std::string describe_allowed(const ConfigField& field) {
         if constexpr (std::is_same_v<T, std::string>) return "a string";
         if constexpr (std::is_same_v<T, std::vector<std::string>>) return "a list of strings";
         if constexpr (std::is_same_v<T, std::vector<double>>) return "a list of numbers";
+        if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) return "a list of integers";
       },
       field.target());
   if (!field.allowed().empty()) {
@@ -212,6 +213,8 @@ void assign(const Site& site, const YAML::Node& node) {
             if constexpr (std::is_same_v<T, std::vector<std::string>>) {
               check_choice(site, text);
               parsed.push_back(text);
+            } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
+              parsed.push_back(parse_integer<std::int64_t>(site, text));
             } else {
               parsed.push_back(parse_real(site, text));
             }

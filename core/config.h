@@ -16,7 +16,7 @@ namespace ivrl {
 
 /// Pointer to the struct member a field reads and writes.
 using FieldTarget = std::variant<bool*, int*, std::int64_t*, std::uint64_t*, float*, double*, std::string*,
-                                 std::vector<std::string>*, std::vector<double>*>;
+                                 std::vector<std::string>*, std::vector<double>*, std::vector<std::int64_t>*>;
 
 /// One named, documented, constrained config field.
 class ConfigField {

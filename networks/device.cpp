@@ -1,7 +1,11 @@
 #include "networks/device.h"
 
+#include <dlfcn.h>
+
 #include <fmt/format.h>
 #include <torch/torch.h>
+
+#include <cstring>
 
 #include "core/error.h"
 
@@ -24,6 +28,13 @@ torch::Device resolve_device(const std::string& name) {
 void configure_torch(int num_threads) {
   if (num_threads < 1) throw Error(fmt::format("torch threads = {}: must be at least 1", num_threads));
   torch::set_num_threads(num_threads);
+  // Debian's LibTorch calls whatever libblas.so.3 is; OpenBLAS keeps its own thread pool, which torch's
+  // setting does not reach, and its idle threads spin in sched_yield. Size it the same when it is there.
+  if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
+    void (*set_threads)(int) = nullptr;
+    std::memcpy(&set_threads, &symbol, sizeof(set_threads));
+    set_threads(num_threads);
+  }
   at::globalContext().setFlushDenormal(true);
 }
 

@@ -11,7 +11,8 @@ namespace ivrl::networks {
 /// when cuda is asked for but this LibTorch build or machine has none, or the name is unknown.
 torch::Device resolve_device(const std::string& name);
 
-/// Sets torch's intra-op thread count to `num_threads` (≥ 1) and flushes denormals to zero.
+/// Sets torch's intra-op thread count, and OpenBLAS's when it is the BLAS, to `num_threads` (≥ 1), and
+/// flushes denormals to zero.
 void configure_torch(int num_threads);
 
 }  // namespace ivrl::networks

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <string>
 
+#include "core/allocator.h"
+
 int main(int argc, char** argv) {
+  ivrl::configure_allocator();  // as every executable does: keeps large tensor temporaries off mmap/munmap
   ::testing::InitGoogleTest(&argc, argv);
   if (!torch::cuda::is_available()) {
     std::string& filter = ::testing::GTEST_FLAG(filter);

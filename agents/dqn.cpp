@@ -1,0 +1,199 @@
+#include "agents/dqn.h"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace ivrl::agents {
+
+void DqnConfig::describe(ConfigSchema& schema) {
+  schema.add("double_q", &double_q, "Double DQN targets");
+  schema.add("dueling", &dueling, "dueling head V + A - mean A");
+  schema.add("innate", &innate, "IV-DQN: needs and utility heads, innate reward w.u");
+  schema.add("n_step", &n_step, "n-step returns").min(1).max(100);
+  schema.add("gamma", &gamma, "discount").min(0).max(1);
+  schema.add("lr", &lr, "Adam learning rate").greater_than(0).max(1);
+  schema.add("batch_size", &batch_size, "transitions per update").min(1).max(65536);
+  schema.add("buffer_size", &buffer_size, "replay capacity in transitions").min(16);
+  schema.add("learning_starts", &learning_starts, "agent steps before the first update").min(0);
+  schema.add("train_freq", &train_freq, "agent steps between updates").min(1);
+  schema.add("gradient_steps", &gradient_steps, "updates each time").min(1).max(100000);
+  schema.add("target_update", &target_update, "hard copies or soft blends").choices({"hard", "soft"});
+  schema.add("target_update_interval", &target_update_interval, "agent steps between hard copies").min(1);
+  schema.add("tau", &tau, "soft target update rate").greater_than(0).max(1);
+  schema.add("loss", &loss, "TD loss").choices({"huber", "mse"});
+  schema.add("max_grad_norm", &max_grad_norm, "gradient-norm clip (0: none)").min(0);
+  schema.add("epsilon_schedule", &epsilon_schedule, "decay by steps (linear) or episodes (exponential)")
+      .choices({"steps", "episodes"});
+  schema.add("epsilon_start", &epsilon_start, "initial epsilon").min(0).max(1);
+  schema.add("epsilon_end", &epsilon_end, "final epsilon").min(0).max(1);
+  schema.add("epsilon_fraction", &epsilon_fraction, "steps schedule: fraction of the run spent decaying")
+      .greater_than(0)
+      .max(1);
+  schema.add("epsilon_episodes", &epsilon_episodes, "episodes schedule: decay constant in episodes").greater_than(0);
+  schema.add("hidden", &hidden, "head hidden size (0: linear heads)").min(0).max(65536);
+  schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1);
+  schema.add("reward", &reward, "baselines: fixed weights over the utilities, or the native reward")
+      .choices({"fixed", "native"});
+  schema.add("fixed_weight", &fixed_weight, "baselines: the weight on every utility").min(0);
+}
+
+DqnAgent::DqnAgent(const envs::EnvSpec& spec, const DqnConfig& config, torch::Device device, std::uint64_t seed)
+    : config_(config),
+      device_(device),
+      num_actions_(spec.num_actions),
+      num_utilities_(spec.num_utilities()),
+      rng_(derive_seed(seed, "dqn")) {
+  torch::manual_seed(derive_seed(seed, "dqn-init"));
+  const networks::EncoderOptions encoder = networks::encoder_options(spec, config.mlp_hidden);
+  std::vector<torch::Tensor> parameters;
+  if (config.innate) {
+    iv_ = networks::IvQNetwork(networks::IvQNetworkOptions{encoder, num_actions_, num_utilities_, config.hidden});
+    iv_->to(device_);
+    iv_target_ = std::dynamic_pointer_cast<networks::IvQNetworkImpl>(iv_->clone());
+    parameters = iv_->parameters();
+  } else {
+    q_ = networks::QNetwork(networks::QNetworkOptions{encoder, num_actions_, config.hidden, config.dueling});
+    q_->to(device_);
+    q_target_ = std::dynamic_pointer_cast<networks::QNetworkImpl>(q_->clone());
+    parameters = q_->parameters();
+  }
+  optimizer_ = std::make_unique<torch::optim::Adam>(parameters, torch::optim::AdamOptions(config.lr));
+  fixed_weights_ = torch::full({num_utilities_}, config.fixed_weight, torch::kFloat32);
+}
+
+torch::nn::Module& DqnAgent::network() {
+  return config_.innate ? static_cast<torch::nn::Module&>(*iv_) : *q_;
+}
+
+torch::Tensor DqnAgent::online_q(const torch::Tensor& obs) {
+  return config_.innate ? iv_->forward(obs).q : q_->forward(obs).q;
+}
+
+torch::Tensor DqnAgent::target_q(const torch::Tensor& obs) {
+  return config_.innate ? iv_target_->forward(obs).q : q_target_->forward(obs).q;
+}
+
+torch::Tensor DqnAgent::q_values(const torch::Tensor& obs) {
+  torch::NoGradGuard no_grad;
+  return online_q(obs.to(device_));
+}
+
+DqnAction DqnAgent::act(const torch::Tensor& obs, double epsilon) {
+  torch::NoGradGuard no_grad;
+  const std::int64_t n = obs.size(0);
+  DqnAction out;
+  out.actions.resize(static_cast<std::size_t>(n));
+  torch::Tensor greedy;
+  torch::Tensor needs;
+  if (config_.innate) {
+    const networks::IvQOutput result = iv_->forward(obs.to(device_));
+    greedy = result.q.argmax(1).to(torch::kCPU);
+    needs = result.weights.to(torch::kCPU);
+  } else {
+    greedy = q_->forward(obs.to(device_)).q.argmax(1).to(torch::kCPU);
+    needs = fixed_weights_.expand({n, num_utilities_}).clone();
+  }
+  const auto greedy_a = greedy.accessor<std::int64_t, 1>();
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (rng_.uniform() < epsilon) {
+      out.actions[static_cast<std::size_t>(i)] = static_cast<int>(rng_.below(static_cast<std::uint32_t>(num_actions_)));
+      if (config_.innate) {
+        // The needs-behaviour distribution's exploration: random weights softmax(x), x ~ U[0, 1)^K.
+        torch::Tensor x = torch::empty({num_utilities_}, torch::kFloat32);
+        for (int k = 0; k < num_utilities_; ++k) x[k] = static_cast<float>(rng_.uniform());
+        needs[i] = torch::softmax(x, 0);
+      }
+    } else {
+      out.actions[static_cast<std::size_t>(i)] = static_cast<int>(greedy_a[i]);
+    }
+  }
+  out.weights = needs;
+  return out;
+}
+
+float DqnAgent::reward(float native, const float* utilities, const float* weights) const {
+  if (!config_.innate && config_.reward == "native") return native;
+  double total = 0;
+  for (int k = 0; k < num_utilities_; ++k) total += static_cast<double>(weights[k]) * utilities[k];
+  return static_cast<float>(total);
+}
+
+DqnMetrics DqnAgent::update(const ReplayBatch& batch) {
+  torch::Tensor target;
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor next_target = target_q(batch.next_obs);
+    torch::Tensor next_value;
+    if (config_.double_q) {
+      const torch::Tensor best = online_q(batch.next_obs).argmax(1, /*keepdim=*/true);
+      next_value = next_target.gather(1, best).squeeze(1);
+    } else {
+      next_value = std::get<0>(next_target.max(1));
+    }
+    target = batch.returns + batch.discount * next_value;
+  }
+  const torch::Tensor q = online_q(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1);
+  const torch::Tensor loss = config_.loss == "mse" ? torch::mse_loss(q, target) : torch::smooth_l1_loss(q, target);
+  optimizer_->zero_grad();
+  loss.backward();
+  if (config_.max_grad_norm > 0) {
+    torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
+  }
+  optimizer_->step();
+  DqnMetrics metrics;
+  metrics.loss = loss.item<double>();
+  metrics.q_mean = q.mean().item<double>();
+  metrics.target_mean = target.mean().item<double>();
+  return metrics;
+}
+
+void DqnAgent::update_target(double tau) {
+  torch::NoGradGuard no_grad;
+  torch::nn::Module& online = network();
+  torch::nn::Module& target = config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_;
+  const auto source = online.parameters();
+  auto destination = target.parameters();
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    if (tau >= 1.0) {
+      destination[i].copy_(source[i]);
+    } else {
+      destination[i].mul_(1.0 - tau).add_(source[i], tau);
+    }
+  }
+}
+
+double DqnAgent::epsilon(std::int64_t steps, std::int64_t episodes, std::int64_t total_steps) const {
+  const double start = config_.epsilon_start;
+  const double end = config_.epsilon_end;
+  if (config_.epsilon_schedule == "episodes") {
+    return end + (start - end) * std::exp(-static_cast<double>(episodes) / config_.epsilon_episodes);
+  }
+  const double decay_steps = std::max(1.0, config_.epsilon_fraction * static_cast<double>(total_steps));
+  const double progress = std::min(1.0, static_cast<double>(steps) / decay_steps);
+  return start + (end - start) * progress;
+}
+
+void DqnAgent::save(const std::string& path) {
+  torch::serialize::OutputArchive archive;
+  network().save(archive);
+  archive.save_to(path);
+}
+
+void DqnAgent::load(const std::string& path) {
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path, device_);
+    network().load(archive);
+    update_target(1.0);
+  } catch (const c10::Error& e) {
+    throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path,
+                                      std::string(e.what()).substr(0, std::string(e.what()).find('\n'))));
+  }
+}
+
+}  // namespace ivrl::agents

@@ -1,0 +1,113 @@
+#pragma once
+// The DQN family and IV-DQN (shared/reference/ivrl.md). One agent with switches: Double-DQN targets, the
+// dueling head, n-step returns, hard or soft (τ) target updates, Huber or MSE loss, gradient-norm clipping
+// and ε schedules by steps or by episodes. With `innate`, the network is an IvQNetwork: acting is ε-greedy
+// over the needs-behaviour distribution (a random action with random weights softmax(U[0,1)^K), else
+// argmax Q with w = W(s)), the stored reward is w·u with the w used, and targets go through the target
+// network's W and U.
+
+#include <torch/nn/module.h>
+#include <torch/optim/adam.h>
+#include <torch/types.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/replay_buffer.h"
+#include "core/rng.h"
+#include "envs/env_spec.h"
+#include "networks/q_network.h"
+
+namespace ivrl {
+class ConfigSchema;
+}
+
+namespace ivrl::agents {
+
+struct DqnConfig {
+  bool double_q = false;                       ///< Double DQN: the online net picks a', the target net values it
+  bool dueling = false;                        ///< dueling head (ignored by IV-DQN)
+  bool innate = false;                         ///< IV-DQN: needs and utility heads, innate reward w·u
+  int n_step = 1;                              ///< n-step returns
+  double gamma = 0.99;                         ///< discount
+  double lr = 1e-4;                            ///< Adam learning rate
+  int batch_size = 32;                         ///< transitions per update
+  std::int64_t buffer_size = 100000;           ///< replay capacity (transitions)
+  std::int64_t learning_starts = 10000;        ///< agent steps before the first update
+  int train_freq = 4;                          ///< agent steps (all envs) between updates
+  int gradient_steps = 1;                      ///< updates each time
+  std::string target_update = "hard";          ///< hard (copy every interval) or soft (τ after each update)
+  std::int64_t target_update_interval = 1000;  ///< agent steps between hard copies
+  double tau = 0.1;                            ///< soft update rate
+  std::string loss = "huber";                  ///< huber or mse
+  double max_grad_norm = 10;                   ///< gradient-norm clip (0: none)
+  std::string epsilon_schedule = "steps";      ///< steps (linear) or episodes (exponential, as the reference)
+  double epsilon_start = 1.0;                  ///< ε at the start
+  double epsilon_end = 0.05;                   ///< ε floor
+  double epsilon_fraction = 0.1;               ///< steps schedule: fraction of the run spent decaying
+  double epsilon_episodes = 100;  ///< episodes schedule: ε = end + (start − end)·exp(−episode / this)
+  std::int64_t hidden = 512;      ///< head hidden size
+  std::vector<std::int64_t> mlp_hidden = {64, 64};  ///< encoder layers for vector observations
+  std::string reward = "fixed";                     ///< baselines: fixed weights over the utilities, or native
+  double fixed_weight = 0.25;                       ///< the baselines' weight on every utility
+
+  void describe(ConfigSchema& schema);
+};
+
+/// What act() chose for N observations.
+struct DqnAction {
+  std::vector<int> actions;  ///< [N]
+  torch::Tensor weights;     ///< [N, K]: needs weights used (fixed for baselines)
+};
+
+/// Scalars of one update.
+struct DqnMetrics {
+  double loss = 0;
+  double q_mean = 0;
+  double target_mean = 0;
+};
+
+class DqnAgent {
+ public:
+  DqnAgent(const envs::EnvSpec& spec, const DqnConfig& config, torch::Device device, std::uint64_t seed);
+
+  /// ε-greedy actions for obs [N, obs...] and the weights that go with them.
+  DqnAction act(const torch::Tensor& obs, double epsilon);
+  /// Greedy Q-values for obs [N, obs...] → [N, A].
+  torch::Tensor q_values(const torch::Tensor& obs);
+  /// The scalar reward to store for a step: w·u for IV-DQN and fixed weights, else the native reward.
+  float reward(float native, const float* utilities, const float* weights) const;
+  /// One gradient step on `batch`.
+  DqnMetrics update(const ReplayBatch& batch);
+  /// Hard copy or soft blend of the online weights into the target network.
+  void update_target(double tau);
+  /// ε for the schedule after `steps` agent steps and `episodes` episodes of a `total_steps` run.
+  double epsilon(std::int64_t steps, std::int64_t episodes, std::int64_t total_steps) const;
+
+  const DqnConfig& config() const { return config_; }
+  torch::nn::Module& network();
+  /// Saves the online network's parameters to `path` (torch::save).
+  void save(const std::string& path);
+  /// Loads parameters saved by save(). Throws CheckpointError naming the file.
+  void load(const std::string& path);
+
+ private:
+  torch::Tensor online_q(const torch::Tensor& obs);
+  torch::Tensor target_q(const torch::Tensor& obs);
+
+  DqnConfig config_;
+  torch::Device device_;
+  int num_actions_;
+  int num_utilities_;
+  Rng rng_;
+  networks::QNetwork q_{nullptr};
+  networks::QNetwork q_target_{nullptr};
+  networks::IvQNetwork iv_{nullptr};
+  networks::IvQNetwork iv_target_{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  torch::Tensor fixed_weights_;  ///< [K] on the CPU
+};
+
+}  // namespace ivrl::agents
