@@ -7,7 +7,8 @@ set(IVRL_SCENARIO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_center.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_line.yaml
 )
-ivrl_embed_scenarios(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp FILES ${IVRL_SCENARIO_FILES})
+ivrl_embed_texts(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp HEADER envs/game/builtin_scenarios.h
+                 NAMESPACE ivrl::envs::game FUNCTION builtin_scenarios FILES ${IVRL_SCENARIO_FILES})
 
 add_library(ivrl_envs STATIC
   cartpole.cpp

@@ -18,7 +18,7 @@ void EnvConfig::describe(ConfigSchema& schema) {
 
 std::vector<std::string> builtin_env_names() {
   std::vector<std::string> names = {"cartpole"};
-  for (const game::BuiltinScenario& scenario : game::builtin_scenarios()) names.push_back(scenario.name);
+  for (const BuiltinText& scenario : game::builtin_scenarios()) names.push_back(scenario.name);
   return names;
 }
 
@@ -28,7 +28,7 @@ bool looks_like_path(const std::string& name) {
 }
 
 std::shared_ptr<const game::Scenario> find_scenario(const std::string& name) {
-  for (const game::BuiltinScenario& scenario : game::builtin_scenarios()) {
+  for (const BuiltinText& scenario : game::builtin_scenarios()) {
     if (scenario.name == name) return game::parse_scenario(scenario.text, "envs/scenarios/" + name + ".yaml");
   }
   if (looks_like_path(name)) return game::load_scenario_file(name);

@@ -4,13 +4,11 @@
 #include <string>
 #include <vector>
 
+#include "core/builtin_text.h"
+
 namespace ivrl::envs::game {
 
-struct BuiltinScenario {
-  std::string name;  ///< file name without .yaml, e.g. "defend_the_center"
-  std::string text;  ///< the YAML
-};
-
-const std::vector<BuiltinScenario>& builtin_scenarios();
+/// Every built-in scenario: name = file name without .yaml (e.g. "defend_the_center"), text = its YAML.
+const std::vector<BuiltinText>& builtin_scenarios();
 
 }  // namespace ivrl::envs::game

@@ -9,29 +9,23 @@
 #include "agents/dqn_training.h"
 #include "core/config.h"
 #include "networks/device.h"
+#include "tools/presets.h"
 
 namespace ivrl::agents {
 namespace {
 
+// The shipped tuned CartPole preset of `algo`, seed 1.
 TrainConfig cartpole(const std::string& algo) {
   TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
   config.algo = algo;
   config.env.name = "cartpole";
-  config.steps = 40000;
+  const auto preset = tools::preset_text("tuned", algo, "cartpole");
+  EXPECT_TRUE(preset.has_value()) << algo;
+  load_yaml_string(preset.value_or(""), "tuned__" + algo + "__cartpole.yaml", schema);
   config.seed = 1;
   config.log_interval = 5000;
-  DqnConfig& d = config.dqn;
-  d.lr = 1e-3;
-  d.batch_size = 64;
-  d.buffer_size = 50000;
-  d.learning_starts = 1000;
-  d.train_freq = 1;
-  d.target_update = "hard";
-  d.target_update_interval = 500;
-  d.epsilon_fraction = 0.25;
-  d.epsilon_end = 0.02;
-  d.mlp_hidden = {128, 128};
-  d.hidden = algo == "dueling-dqn" ? 64 : 0;  // the dueling streams each get a hidden layer
   config.apply_algorithm();
   return config;
 }

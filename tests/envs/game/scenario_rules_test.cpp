@@ -16,7 +16,7 @@ using testing::attack;
 using testing::hold;
 
 std::shared_ptr<const Scenario> builtin(const std::string& name) {
-  for (const BuiltinScenario& s : builtin_scenarios()) {
+  for (const BuiltinText& s : builtin_scenarios()) {
     if (s.name == name) return parse_scenario(s.text, name + ".yaml");
   }
   return nullptr;

@@ -1,0 +1,57 @@
+// ivrl-train's contract: the run directory's files and columns, and one-line bad-input errors that leave
+// no run directory behind.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+class IvrlTrain : public ToolTest {
+ protected:
+  IvrlTrain() : ToolTest(IVRL_TRAIN_PATH) {}
+};
+
+TEST_F(IvrlTrain, WritesTheRunDirectory) {
+  const std::string run = dir_.file("run");
+  const CommandResult result = this->run("--algo iv-dqn --env cartpole --steps 600 --seed 3 --run-dir " + run +
+                                         " --set dqn.learning_starts=100 --set log_interval=200 --set eval_episodes=2");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* file : {"config.yaml", "progress.csv", "model.pt", "eval.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(run + "/" + file)) << file;
+  }
+  const std::string csv = slurp(run + "/progress.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "env_steps,frames,episodes,score_mean,innate_return_mean,episode_tics_mean,agent_steps_per_s,epsilon,"
+            "loss,q_mean,needs_alive,needs_centered,needs_upright");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + rows at 200, 400, 600
+  const std::string config = slurp(run + "/config.yaml");
+  EXPECT_NE(config.find("algo: \"iv-dqn\""), std::string::npos) << config;
+  EXPECT_NE(config.find("innate: true"), std::string::npos) << config;
+  EXPECT_NE(config.find("learning_starts: 100"), std::string::npos) << config;
+  EXPECT_NE(slurp(run + "/eval.json").find("\"score_mean\": "), std::string::npos);
+  expect_bad_input("--algo iv-dqn --env cartpole --run-dir " + run, "already holds a run");
+}
+
+TEST_F(IvrlTrain, BadInputIsOneLineAndLeavesNoRunDirectory) {
+  const std::string run = dir_.file("never");
+  expect_bad_input("--algo dqm --env cartpole --run-dir " + run, "algo = 'dqm': did you mean 'dqn'?");
+  expect_bad_input("--algo ppo --env cartpole --run-dir " + run, "--algo ppo: not available yet");
+  expect_bad_input("--algo dqn --env cartpol --run-dir " + run, "env 'cartpol' is unknown");
+  expect_bad_input("--algo dqn --env cartpole --preset paper --run-dir " + run, "--preset paper: none shipped");
+  expect_bad_input("--algo dqn --env cartpole --set dqn.gama=0.9 --run-dir " + run, "did you mean 'gamma'?");
+  expect_bad_input("--algo dqn --env cartpole --steps -5 --run-dir " + run, "--steps -5");
+  expect_bad_input("--algo dqn --env cartpole --device tpu --run-dir " + run, "device = 'tpu'");
+  write_text(dir_.file("bad.yaml"), "dqn:\n  loss: l1\n");
+  expect_bad_input("--algo dqn --env cartpole --config " + dir_.file("bad.yaml") + " --run-dir " + run,
+                   "bad.yaml:2: dqn.loss = 'l1'");
+  EXPECT_FALSE(std::filesystem::exists(run));
+}
+
+}  // namespace
+}  // namespace ivrl::testing
