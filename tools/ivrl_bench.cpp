@@ -1,8 +1,12 @@
 // ivrl-bench: repeatable throughput measurements. `ivrl-bench env` steps a VectorEnv under random actions
 // and reports the median agent steps/s and frames/s of several timed repetitions.
 
-#include <fmt/format.h>
+#include <malloc.h>
 
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,6 +16,8 @@
 #include "core/progress.h"
 #include "envs/registry.h"
 #include "envs/throughput.h"
+#include "networks/device.h"
+#include "networks/q_network.h"
 #include "tools/cli.h"
 #include "tools/env_flags.h"
 
@@ -121,6 +127,85 @@ int bench_env(const EnvBenchFlags& flags) {
   return kExitSuccess;
 }
 
+struct TrainBenchFlags {
+  int batch = 256;
+  int repeats = 20;
+  int threads = 2;
+  bool glibc_defaults = false;
+  std::string json;
+};
+
+void add_train_command(CLI::App& app, TrainBenchFlags& flags) {
+  CLI::App* train = app.add_subcommand("train", "times one Adam step and one Nature-CNN training step");
+  train->add_option("--batch", flags.batch, "training batch size (default 256)")->check(CLI::Range(1, 65536));
+  train->add_option("--repeats", flags.repeats, "timed repetitions, median reported (default 20)")
+      ->check(CLI::Range(1, 100000));
+  train->add_option("--threads", flags.threads, "torch threads (default 2)")->check(CLI::Range(1, 256));
+  train->add_flag("--glibc-defaults", flags.glibc_defaults,
+                  "undo ivrl's allocator policy (glibc's default mmap/trim thresholds) to see what it saves");
+  train->add_option("--json", flags.json, "write the results to this JSON file");
+}
+
+double median_ms(std::vector<double> samples) {
+  std::sort(samples.begin(), samples.end());
+  const std::size_t mid = samples.size() / 2;
+  return 1000.0 * (samples.size() % 2 == 1 ? samples[mid] : 0.5 * (samples[mid - 1] + samples[mid]));
+}
+
+template <class Fn>
+std::vector<double> time_runs(int repeats, Fn&& fn) {
+  fn();  // warm-up
+  std::vector<double> seconds;
+  for (int r = 0; r < repeats; ++r) {
+    const double start = steady_seconds();
+    fn();
+    seconds.push_back(steady_seconds() - start);
+  }
+  return seconds;
+}
+
+int bench_train(const TrainBenchFlags& flags) {
+  if (flags.glibc_defaults) {
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 128 * 1024);
+  }
+  networks::configure_torch(flags.threads);
+  torch::manual_seed(0);
+  networks::EncoderOptions encoder;
+  encoder.obs_shape = {4, 84, 84};
+  encoder.pixels = true;
+  networks::QNetwork net(networks::QNetworkOptions{encoder, 8, 512, false});
+  std::int64_t parameters = 0;
+  for (const auto& p : net->parameters()) parameters += p.numel();
+  torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(1e-4));
+  for (auto& p : net->parameters()) p.mutable_grad() = torch::randn_like(p);
+  const double adam_ms = median_ms(time_runs(flags.repeats, [&] { adam.step(); }));
+
+  const torch::Tensor obs = torch::randint(0, 256, {flags.batch, 4, 84, 84}, torch::kUInt8);
+  const torch::Tensor actions = torch::randint(0, 8, {flags.batch, 1}, torch::kInt64);
+  const torch::Tensor targets = torch::randn({flags.batch});
+  const double step_ms = median_ms(time_runs(flags.repeats, [&] {
+    adam.zero_grad();
+    const torch::Tensor q = net->forward(obs).q.gather(1, actions).squeeze(1);
+    torch::smooth_l1_loss(q, targets).backward();
+    adam.step();
+  }));
+  fmt::print("Nature-CNN Q-network, {} parameters, {} torch threads{}:\n", format_count(parameters), flags.threads,
+             flags.glibc_defaults ? ", glibc default allocator thresholds" : "");
+  fmt::print("  Adam step: {:.2f} ms (median of {})\n", adam_ms, flags.repeats);
+  fmt::print("  batch-{} training step (forward, Huber loss, backward, Adam): {:.1f} ms (median of {})\n", flags.batch,
+             step_ms, flags.repeats);
+  if (!flags.json.empty()) {
+    JsonObject json;
+    json.add("parameters", static_cast<double>(parameters)).add("threads", flags.threads).add("batch", flags.batch);
+    json.add("glibc_defaults", flags.glibc_defaults ? 1.0 : 0.0)
+        .add("adam_step_ms", adam_ms)
+        .add("train_step_ms", step_ms);
+    json.write(flags.json);
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,8 +213,11 @@ int main(int argc, char** argv) {
     CLI::App app("ivrl-bench: repeatable throughput measurements", "ivrl-bench");
     app.require_subcommand(1);
     EnvBenchFlags flags;
+    TrainBenchFlags train_flags;
     add_env_command(app, flags);
+    add_train_command(app, train_flags);
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
+    if (app.got_subcommand("train")) return bench_train(train_flags);
     return bench_env(flags);
   });
 }
