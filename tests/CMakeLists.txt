@@ -44,3 +44,4 @@ ivrl_add_test(agents_dqn_learning_test TORCH SOURCES agents/dqn_learning_test.cp
 ivrl_add_test(tools_ivrl_train_test SOURCES tools/ivrl_train_test.cpp)
 target_compile_definitions(tools_ivrl_train_test PRIVATE IVRL_TRAIN_PATH="$<TARGET_FILE:ivrl-train>")
 add_dependencies(tools_ivrl_train_test ivrl-train)
+ivrl_add_test(agents_dqn_test TORCH SOURCES agents/dqn_test.cpp LIBS ivrl_agents)

@@ -1,0 +1,122 @@
+// DqnAgent's pieces: ε schedules, rewards, acting, target updates and the TD targets of each variant.
+
+#include "agents/dqn.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "envs/cartpole.h"
+
+namespace ivrl::agents {
+namespace {
+
+DqnConfig small(bool innate = false) {
+  DqnConfig config;
+  config.innate = innate;
+  config.mlp_hidden = {8};
+  config.hidden = 0;
+  config.lr = 0.01;
+  return config;
+}
+
+TEST(Dqn, EpsilonByStepsIsLinearThenFlat) {
+  DqnConfig config = small();
+  config.epsilon_start = 1.0;
+  config.epsilon_end = 0.1;
+  config.epsilon_fraction = 0.5;
+  DqnAgent agent(envs::CartPole().spec(), config, torch::kCPU, 0);
+  EXPECT_DOUBLE_EQ(agent.epsilon(0, 0, 1000), 1.0);
+  EXPECT_DOUBLE_EQ(agent.epsilon(250, 0, 1000), 0.55);
+  EXPECT_DOUBLE_EQ(agent.epsilon(500, 0, 1000), 0.1);
+  EXPECT_DOUBLE_EQ(agent.epsilon(900, 0, 1000), 0.1);
+}
+
+TEST(Dqn, EpsilonByEpisodesFollowsTheReferenceFormula) {
+  DqnConfig config = small();
+  config.epsilon_schedule = "episodes";
+  config.epsilon_start = 0.99;
+  config.epsilon_end = 0.01;
+  config.epsilon_episodes = 100;
+  DqnAgent agent(envs::CartPole().spec(), config, torch::kCPU, 0);
+  EXPECT_NEAR(agent.epsilon(123, 0, 1000), 0.99, 1e-12);
+  EXPECT_NEAR(agent.epsilon(0, 100, 1000), 0.01 + 0.98 * std::exp(-1.0), 1e-12);
+}
+
+TEST(Dqn, RewardIsWeightedUtilitiesOrNative) {
+  const float u[3] = {1.F, 0.5F, -2.F};
+  const float w[3] = {0.2F, 0.3F, 0.5F};
+  DqnAgent innate(envs::CartPole().spec(), small(true), torch::kCPU, 0);
+  EXPECT_FLOAT_EQ(innate.reward(7.F, u, w), 0.2F + 0.15F - 1.F);
+  DqnConfig native = small();
+  native.reward = "native";
+  EXPECT_FLOAT_EQ(DqnAgent(envs::CartPole().spec(), native, torch::kCPU, 0).reward(7.F, u, w), 7.F);
+}
+
+TEST(Dqn, ActingReturnsTheWeightsUsed) {
+  DqnAgent baseline(envs::CartPole().spec(), small(), torch::kCPU, 0);
+  const torch::Tensor obs = torch::randn({5, 4});
+  const DqnAction fixed = baseline.act(obs, 0.5);
+  ASSERT_EQ(fixed.actions.size(), 5U);
+  EXPECT_TRUE(torch::allclose(fixed.weights, torch::full({5, 3}, 0.25)));
+  DqnAgent iv(envs::CartPole().spec(), small(true), torch::kCPU, 0);
+  const DqnAction greedy = iv.act(obs, 0.0);
+  const DqnAction random = iv.act(obs, 1.0);
+  EXPECT_TRUE(torch::allclose(greedy.weights.sum(1), torch::ones({5})));
+  EXPECT_TRUE(torch::allclose(random.weights.sum(1), torch::ones({5})));
+  EXPECT_FALSE(torch::allclose(greedy.weights, random.weights));  // exploration draws its own weights
+  const torch::Tensor q = iv.q_values(obs);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(greedy.actions[static_cast<std::size_t>(i)], q[i].argmax().item<int>());
+}
+
+ReplayBatch batch_of(int n) {
+  ReplayBatch batch;
+  batch.obs = torch::randn({n, 4});
+  batch.next_obs = torch::randn({n, 4});
+  batch.actions = torch::randint(0, 2, {n}, torch::kInt64);
+  batch.returns = torch::ones({n});
+  batch.utility_returns = torch::ones({n, 3});
+  batch.weights = torch::full({n, 3}, 1.0 / 3);
+  batch.discount = torch::full({n}, 0.9);
+  return batch;
+}
+
+TEST(Dqn, TargetsUseTheTargetNetworkAndDoubleQPicksWithTheOnlineOne) {
+  for (const bool double_q : {false, true}) {
+    DqnConfig config = small();
+    config.double_q = double_q;
+    DqnAgent agent(envs::CartPole().spec(), config, torch::kCPU, 1);
+    const ReplayBatch batch = batch_of(16);
+    const torch::Tensor before_next = agent.q_values(batch.next_obs);  // target net == online net now
+    const torch::Tensor expected =
+        batch.returns + batch.discount * std::get<0>(before_next.max(1));  // both variants agree at a copy
+    const DqnMetrics metrics = agent.update(batch);
+    EXPECT_NEAR(metrics.target_mean, expected.mean().item<double>(), 1e-5) << double_q;
+  }
+}
+
+TEST(Dqn, UpdatesReduceTheTdErrorOnAFixedBatch) {
+  DqnAgent agent(envs::CartPole().spec(), small(true), torch::kCPU, 2);
+  ReplayBatch batch = batch_of(32);
+  batch.discount = torch::zeros({32});  // targets = returns: a pure regression
+  const double first = agent.update(batch).loss;
+  double last = first;
+  for (int i = 0; i < 200; ++i) last = agent.update(batch).loss;
+  EXPECT_LT(last, first * 0.1);
+}
+
+TEST(Dqn, HardTargetUpdateCopiesTheOnlineNetwork) {
+  DqnAgent agent(envs::CartPole().spec(), small(), torch::kCPU, 3);
+  const ReplayBatch batch = batch_of(8);
+  for (int i = 0; i < 20; ++i) agent.update(batch);  // online moves away from the target
+  const torch::Tensor online = agent.q_values(batch.next_obs);
+  agent.update_target(1.0);
+  // After a hard copy the target equals the online net: the 1-step target is r + γ max Q_online.
+  ReplayBatch probe = batch;
+  const double expected = (probe.returns + probe.discount * std::get<0>(online.max(1))).mean().item<double>();
+  EXPECT_NEAR(agent.update(probe).target_mean, expected, 1e-5);
+}
+
+}  // namespace
+}  // namespace ivrl::agents
