@@ -190,6 +190,21 @@ TEST_F(ConfigTest, MissingFileIsAConfigError) {
   }
 }
 
+TEST(ConfigSchema, IntegerListsAreCheckedElementByElement) {
+  std::vector<std::int64_t> sizes = {64, 64};
+  ConfigSchema schema;
+  schema.add("sizes", &sizes, "layer sizes").min(1);
+  load_yaml_string("sizes: [128, 32, 8]\n", "net.yaml", schema);
+  EXPECT_EQ(sizes, (std::vector<std::int64_t>{128, 32, 8}));
+  try {
+    load_yaml_string("sizes: [128, 0.5]\n", "net.yaml", schema);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "net.yaml:1: sizes = '0.5': expected a list of integers ≥ 1 (layer sizes)");
+  }
+  EXPECT_NE(to_yaml(schema).find("sizes: [128, 32, 8]  # layer sizes"), std::string::npos);
+}
+
 TEST(ClosestMatch, FindsNearbyWordsOnly) {
   EXPECT_EQ(closest_match("gama", {"gamma", "lr"}), "gamma");
   EXPECT_EQ(closest_match("xyz", {"gamma", "lr"}), "");

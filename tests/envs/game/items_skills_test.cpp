@@ -220,13 +220,25 @@ TEST(Monsters, ProjectilesPassThroughTheirOwnSpecies) {
   EXPECT_TRUE(game.alive(1));
 }
 
+// A built-in scenario's GameEnv, reset with seed 0, and its observation buffer.
+struct BuiltinEnv {
+  explicit BuiltinEnv(const std::string& name) {
+    EnvConfig config;
+    config.name = name;
+    env = make_env_factory(config)(0);
+    obs.resize(env->spec().obs_bytes());
+    env->reset(0, slot());
+  }
+  ObsSlot slot() { return ObsSlot(obs.data(), obs.size()); }
+  Game& game() { return dynamic_cast<GameEnv&>(*env).mutable_game(); }
+
+  std::unique_ptr<Env> env;
+  std::vector<std::uint8_t> obs;
+};
+
 TEST(DeadlyCorridor, AlcoveLinesStopThePlayerButNotBullets) {
-  EnvConfig config;
-  config.name = "deadly_corridor";
-  auto env = make_env_factory(config)(0);
-  auto& game = dynamic_cast<GameEnv&>(*env).mutable_game();
-  std::vector<std::uint8_t> obs(env->spec().obs_bytes());
-  env->reset(0, ObsSlot(obs.data(), obs.size()));
+  BuiltinEnv corridor("deadly_corridor");
+  Game& game = corridor.game();
   EXPECT_EQ(game.player().ammo, 52);  // 26 doubled by skill 5
   // Strafe left into the first alcove's opening: stopped at y = 32 − 16.
   TicInput left;
@@ -244,17 +256,13 @@ TEST(DeadlyCorridor, AlcoveLinesStopThePlayerButNotBullets) {
 }
 
 TEST(DeadlyCorridor, TheVestGivesAThousandAndEndsTheEpisode) {
-  EnvConfig config;
-  config.name = "deadly_corridor";
-  auto env = make_env_factory(config)(0);
-  auto& game = dynamic_cast<GameEnv&>(*env).mutable_game();
-  std::vector<std::uint8_t> obs(env->spec().obs_bytes());
-  env->reset(0, ObsSlot(obs.data(), obs.size()));
+  BuiltinEnv corridor("deadly_corridor");
+  Game& game = corridor.game();
   game.mutable_player().pos = {1280, 0};
   game.mutable_player().health = 100000;
   const int forward = 1 << 3;  // MOVE_FORWARD is the third of six buttons
   StepResult result;
-  for (int s = 0; s < 10 && !result.done(); ++s) result = env->step(forward, ObsSlot(obs.data(), obs.size()));
+  for (int s = 0; s < 10 && !result.done(); ++s) result = corridor.env->step(forward, corridor.slot());
   ASSERT_TRUE(result.terminated);
   EXPECT_FALSE(result.episode.died);
   EXPECT_GT(result.reward, 1000);  // +1000 plus this step's progress
@@ -263,12 +271,9 @@ TEST(DeadlyCorridor, TheVestGivesAThousandAndEndsTheEpisode) {
 }
 
 TEST(Arena, RandomSpawnsFollowTheClassProbabilities) {
-  EnvConfig config;
-  config.name = "arena";
-  auto env = make_env_factory(config)(0);
-  auto& game = dynamic_cast<GameEnv&>(*env).mutable_game();
-  std::vector<std::uint8_t> obs(env->spec().obs_bytes());
-  env->reset(7, ObsSlot(obs.data(), obs.size()));
+  BuiltinEnv arena("arena");
+  Game& game = arena.game();
+  arena.env->reset(7, arena.slot());
   std::array<int, kNumMonsterKinds> spawned{};
   constexpr int kPeriods = 3000;
   int periods = 0;
@@ -286,7 +291,7 @@ TEST(Arena, RandomSpawnsFollowTheClassProbabilities) {
         }
       }
     }
-    if (game.episode_over()) env->reset(static_cast<std::uint64_t>(periods), ObsSlot(obs.data(), obs.size()));
+    if (game.episode_over()) arena.env->reset(static_cast<std::uint64_t>(periods), arena.slot());
   }
   const double p[] = {0.04, 0.04, 0.02, 0.0, 0.01, 0.02, 0.01};  // by MonsterKind order
   for (int k = 0; k < kNumMonsterKinds; ++k) {
