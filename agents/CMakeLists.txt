@@ -4,6 +4,7 @@ add_library(ivrl_agents STATIC
   dqn.cpp
   dqn_training.cpp
   replay_buffer.cpp
+  rollout_buffer.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)
 ivrl_use_torch_pch(ivrl_agents)
