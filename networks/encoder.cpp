@@ -62,7 +62,10 @@ void EncoderImpl::reset() {
 }
 
 torch::Tensor EncoderImpl::forward(torch::Tensor obs) {
-  if (options.pixels) obs = obs.to(torch::kFloat32).div(255.0);
+  if (options.pixels) {
+    // uint8 → float once, scaled in place on the fresh copy (a float input is not the caller's to modify).
+    obs = obs.scalar_type() == torch::kUInt8 ? obs.to(torch::kFloat32).mul_(1.0 / 255.0) : obs.div(255.0);
+  }
   return body_->forward(obs);
 }
 
