@@ -193,7 +193,9 @@ envs::EpisodeLog evaluate(DqnAgent& agent, const envs::EnvConfig& env_config, in
       torch::from_blob(batch.data(), shape, spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32);
   envs::EpisodeLog log;
   env.reset(batch);
-  while (static_cast<int>(log.size()) < episodes) {
+  // A scenario without a timeout (Defend the Line) could let a good agent play forever: cap the steps.
+  const std::int64_t max_steps = static_cast<std::int64_t>(episodes) * kMaxEvalStepsPerEpisode;
+  for (std::int64_t step = 0; static_cast<int>(log.size()) < episodes && step < max_steps; ++step) {
     env.step(agent.act(obs, epsilon).actions, batch);
     if (env.done(0)) log.add(env.episode(0));
   }

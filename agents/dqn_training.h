@@ -65,7 +65,11 @@ struct TrainResult {
 /// Trains `agent` per `config`, calling `log` every log_interval steps.
 TrainResult train_dqn(const TrainConfig& config, DqnAgent& agent, const std::function<void(const ProgressRow&)>& log);
 
-/// Plays `episodes` episodes of `env_config` with ε-greedy actions of `agent` (ε = 0: greedy).
+/// Agent steps evaluation allows per requested episode before it stops with the episodes finished so far.
+inline constexpr std::int64_t kMaxEvalStepsPerEpisode = 20000;
+
+/// Plays `episodes` episodes of `env_config` with ε-greedy actions of `agent` (ε = 0: greedy), stopping
+/// early (with fewer episodes) after episodes × kMaxEvalStepsPerEpisode steps.
 envs::EpisodeLog evaluate(DqnAgent& agent, const envs::EnvConfig& env_config, int episodes, double epsilon,
                           std::uint64_t seed);
 

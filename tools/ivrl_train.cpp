@@ -121,6 +121,10 @@ int train(const TrainFlags& flags, bool preset_named) {
     for (const envs::MetricSummary& m : eval.summarize())
       json.add(m.name + "_mean", m.mean).add(m.name + "_std", m.std);
     json.add("episodes", static_cast<double>(eval.size()));
+    if (eval.size() < static_cast<std::size_t>(config.eval_episodes)) {
+      fmt::print("greedy evaluation: only {} of {} episodes ended within the step cap\n", eval.size(),
+                 config.eval_episodes);
+    }
     fmt::print("greedy evaluation over {} episodes: score {:.2f} +- {:.2f}\n", eval.size(), eval.summarize()[0].mean,
                eval.summarize()[0].std);
   }
