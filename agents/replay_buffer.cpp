@@ -72,16 +72,13 @@ bool ReplayBuffer::sampleable(int env, std::int64_t t, int n_step) const {
   const std::int64_t oldest = head - ring_ + 1;
   if (t < oldest || t >= head) return false;
   // The n-step window: stop after an episode end; otherwise all n transitions must exist.
-  std::int64_t last = t;
   for (int i = 0; i < n_step; ++i) {
     const std::int64_t u = t + i;
     if (u >= head) return false;
     const std::uint8_t f = flags_[static_cast<std::size_t>(slot(env, u))];
     if ((f & kTransition) == 0) return false;
-    last = u;
     if ((f & (kTerminated | kTruncated)) != 0) break;
   }
-  (void)last;
   // The observation's stack reaches back to its episode start or stack − 1 frames, whichever is nearer.
   std::int64_t cur = t;
   for (int j = 1; j < options_.stack; ++j) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/rng.h"
+#include "core/statistics.h"
 
 namespace ivrl::envs {
 
@@ -46,13 +47,11 @@ ThroughputResult measure_throughput(VectorEnv& env, const ThroughputOptions& opt
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.samples.push_back(static_cast<double>(batches) * static_cast<double>(n) / seconds);
   }
-  std::vector<double> sorted = result.samples;
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t mid = sorted.size() / 2;
-  result.agent_steps_per_s = sorted.size() % 2 == 1 ? sorted[mid] : 0.5 * (sorted[mid - 1] + sorted[mid]);
+  result.agent_steps_per_s = median(result.samples);
+  const auto [slowest, fastest] = std::minmax_element(result.samples.begin(), result.samples.end());
   result.frames_per_s = result.agent_steps_per_s * env.spec().frame_skip;
-  result.min_agent_steps_per_s = sorted.front();
-  result.max_agent_steps_per_s = sorted.back();
+  result.min_agent_steps_per_s = *slowest;
+  result.max_agent_steps_per_s = *fastest;
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include <exception>
 
 #include "core/allocator.h"
+#include "core/config.h"
 #include "core/error.h"
 
 namespace ivrl::tools {
@@ -28,6 +29,12 @@ inline int parse_command_line(CLI::App& app, int argc, char** argv) {
     fmt::print(stderr, "{}: error: {}; run '{} --help' for usage\n", app.get_name(), e.what(), app.get_name());
     return kExitBadInput;
   }
+}
+
+/// Sets config `key` from the text of `flag` when the flag was given (its text is not empty); errors name
+/// the flag and its value, e.g. "--threads -1: threads = -1: expected ...".
+inline void apply_flag(ConfigSchema& schema, const std::string& key, const char* flag, const std::string& text) {
+  if (!text.empty()) set_field(schema, key, text, std::string(flag) + " " + text);
 }
 
 /// Runs `body` under the process policy: allocator tuned first, ivrl::Error → its exit code (2 for bad

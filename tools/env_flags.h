@@ -11,6 +11,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "envs/registry.h"
+#include "tools/cli.h"
 
 namespace ivrl::tools {
 
@@ -30,9 +31,9 @@ struct EnvFlags {
   /// Applies the given flags to the env section `prefix` (e.g. "env") of `schema`.
   void apply(ConfigSchema& schema, const std::string& prefix) const {
     const std::string p = prefix.empty() ? "" : prefix + ".";
-    if (!env.empty()) set_field(schema, p + "name", env, "--env " + env);
-    if (!frame_skip.empty()) set_field(schema, p + "game.frame_skip", frame_skip, "--frame-skip " + frame_skip);
-    if (!format.empty()) set_field(schema, p + "game.format", format, "--format " + format);
+    apply_flag(schema, p + "name", "--env", env);
+    apply_flag(schema, p + "game.frame_skip", "--frame-skip", frame_skip);
+    apply_flag(schema, p + "game.format", "--format", format);
     if (!resolution.empty()) {
       const std::size_t x = resolution.find('x');
       if (x == std::string::npos || x == 0 || x + 1 == resolution.size()) {

@@ -14,6 +14,7 @@
 #include "core/config.h"
 #include "core/json_writer.h"
 #include "core/progress.h"
+#include "core/statistics.h"
 #include "envs/registry.h"
 #include "envs/throughput.h"
 #include "networks/device.h"
@@ -63,27 +64,15 @@ void add_env_command(CLI::App& app, EnvBenchFlags& flags) {
   env->add_option("--json", flags.json, "write the results to this JSON file");
 }
 
-/// A flag whose text, when given, sets one config key.
-struct FlagBinding {
-  const std::string* text;
-  const char* flag;
-  const char* key;
-};
-
 /// Overlays, in order: the --config file, the flags, then every --set.
 void apply_flags(ConfigSchema& schema, const EnvBenchFlags& flags) {
   if (!flags.config.empty()) load_yaml_file(flags.config, schema);
   flags.env.apply(schema, "env");
-  const FlagBinding bindings[] = {{&flags.num_envs, "--num-envs", "num_envs"},
-                                  {&flags.threads, "--threads", "threads"},
-                                  {&flags.steps, "--steps", "steps"},
-                                  {&flags.repeats, "--repeats", "repeats"},
-                                  {&flags.seed, "--seed", "seed"}};
-  for (const FlagBinding& binding : bindings) {
-    if (!binding.text->empty()) {
-      set_field(schema, binding.key, *binding.text, fmt::format("{} {}", binding.flag, *binding.text));
-    }
-  }
+  tools::apply_flag(schema, "num_envs", "--num-envs", flags.num_envs);
+  tools::apply_flag(schema, "threads", "--threads", flags.threads);
+  tools::apply_flag(schema, "steps", "--steps", flags.steps);
+  tools::apply_flag(schema, "repeats", "--repeats", flags.repeats);
+  tools::apply_flag(schema, "seed", "--seed", flags.seed);
   for (const std::string& assignment : flags.sets) apply_override(schema, assignment);
 }
 
@@ -146,10 +135,8 @@ void add_train_command(CLI::App& app, TrainBenchFlags& flags) {
   train->add_option("--json", flags.json, "write the results to this JSON file");
 }
 
-double median_ms(std::vector<double> samples) {
-  std::sort(samples.begin(), samples.end());
-  const std::size_t mid = samples.size() / 2;
-  return 1000.0 * (samples.size() % 2 == 1 ? samples[mid] : 0.5 * (samples[mid - 1] + samples[mid]));
+double median_ms(const std::vector<double>& seconds) {
+  return 1000.0 * median(seconds);
 }
 
 template <class Fn>

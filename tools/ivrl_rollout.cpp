@@ -131,9 +131,9 @@ int main(int argc, char** argv) {
     config.describe(schema);
     if (!config_file.empty()) ivrl::load_yaml_file(config_file, schema);
     env_flags.apply(schema, "env");
-    if (!policy.empty()) ivrl::set_field(schema, "policy", policy, "--policy " + policy);
-    if (!episodes.empty()) ivrl::set_field(schema, "episodes", episodes, "--episodes " + episodes);
-    if (!seed.empty()) ivrl::set_field(schema, "seed", seed, "--seed " + seed);
+    ivrl::tools::apply_flag(schema, "policy", "--policy", policy);
+    ivrl::tools::apply_flag(schema, "episodes", "--episodes", episodes);
+    ivrl::tools::apply_flag(schema, "seed", "--seed", seed);
     for (const std::string& assignment : sets) ivrl::apply_override(schema, assignment);
     return rollout(config, env_flags, json, video);
   });

@@ -54,18 +54,14 @@ int train(const TrainFlags& flags, bool preset_named) {
   agents::TrainConfig config;
   ConfigSchema schema;
   config.describe(schema);
-  set_field(schema, "algo", flags.algo, "--algo " + flags.algo);
-  set_field(schema, "env.name", flags.env, "--env " + flags.env);
+  tools::apply_flag(schema, "algo", "--algo", flags.algo);
+  tools::apply_flag(schema, "env.name", "--env", flags.env);
   apply_preset(schema, flags, preset_named);
   if (!flags.config.empty()) load_yaml_file(flags.config, schema);
-  const std::pair<const std::string*, const char*> bindings[] = {
-      {&flags.steps, "steps"}, {&flags.seed, "seed"}, {&flags.num_envs, "num_envs"}, {&flags.device, "device"}};
-  const char* names[] = {"--steps", "--seed", "--num-envs", "--device"};
-  for (std::size_t i = 0; i < std::size(bindings); ++i) {
-    if (!bindings[i].first->empty()) {
-      set_field(schema, bindings[i].second, *bindings[i].first, fmt::format("{} {}", names[i], *bindings[i].first));
-    }
-  }
+  tools::apply_flag(schema, "steps", "--steps", flags.steps);
+  tools::apply_flag(schema, "seed", "--seed", flags.seed);
+  tools::apply_flag(schema, "num_envs", "--num-envs", flags.num_envs);
+  tools::apply_flag(schema, "device", "--device", flags.device);
   for (const std::string& assignment : flags.sets) apply_override(schema, assignment);
   config.apply_algorithm();
 

@@ -210,7 +210,6 @@ void Game::update_random_spawns() {
     entry->speed = cls.speed;
     entry->reaction_time = scenario_->skill >= 5 ? 0 : 8;
     entry->present = true;
-    entry->dynamic = true;
     entry->lives = 1;
     entry->state = MonsterState::kIdle;
     entry->tics = 10;

@@ -73,7 +73,6 @@ struct Monster {
   int target = kTargetPlayer;
   int lives = 0;         ///< times this slot has spawned
   int threshold = 0;     ///< chase steps left before it may switch targets again (infighting)
-  bool dynamic = false;  ///< spawned by the scenario's random spawns (no slot, no respawn)
   bool present = false;  ///< in the world (alive, or a corpse that stays)
   int death_tic = 0;     ///< tic of the last death
 };
