@@ -5,6 +5,11 @@ add_library(ivrl_agents STATIC
   dqn_training.cpp
   replay_buffer.cpp
   rollout_buffer.cpp
+  train_config.cpp
+  training_log.cpp
+  evaluation.cpp
+  actor_critic.cpp
+  actor_critic_training.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)
 ivrl_use_torch_pch(ivrl_agents)

@@ -27,19 +27,31 @@ RolloutBuffer::RolloutBuffer(RolloutBufferOptions options) : options_(std::move(
   returns_ = torch::zeros({t, n, k});
 }
 
-void RolloutBuffer::add(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
-                        const torch::Tensor& values, const torch::Tensor& rewards, const torch::Tensor& terminated,
-                        const torch::Tensor& truncated, const torch::Tensor& final_values) {
-  if (t < 0 || t >= options_.steps) throw std::out_of_range("RolloutBuffer::add: step out of range");
+void RolloutBuffer::record_action(int t, const torch::Tensor& obs, const torch::Tensor& actions,
+                                  const torch::Tensor& log_probs, const torch::Tensor& values) {
+  if (t < 0 || t >= options_.steps) throw std::out_of_range("RolloutBuffer: step out of range");
   torch::NoGradGuard no_grad;
   obs_[t].copy_(obs);
   actions_[t].copy_(actions);
   log_probs_[t].copy_(log_probs);
   values_[t].copy_(values);
+}
+
+void RolloutBuffer::record_outcome(int t, const torch::Tensor& rewards, const torch::Tensor& terminated,
+                                   const torch::Tensor& truncated, const torch::Tensor& final_values) {
+  if (t < 0 || t >= options_.steps) throw std::out_of_range("RolloutBuffer: step out of range");
+  torch::NoGradGuard no_grad;
   rewards_[t].copy_(rewards);
   terminated_[t].copy_(terminated);
   truncated_[t].copy_(truncated);
   final_values_[t].copy_(final_values);
+}
+
+void RolloutBuffer::add(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
+                        const torch::Tensor& values, const torch::Tensor& rewards, const torch::Tensor& terminated,
+                        const torch::Tensor& truncated, const torch::Tensor& final_values) {
+  record_action(t, obs, actions, log_probs, values);
+  record_outcome(t, rewards, terminated, truncated, final_values);
 }
 
 void RolloutBuffer::compute(const torch::Tensor& last_values, double gamma, double lambda) {

@@ -23,8 +23,14 @@ class RolloutBuffer {
  public:
   explicit RolloutBuffer(RolloutBufferOptions options);
 
-  /// Stores step t: obs [N, obs...], actions [N], log_probs [N], values [N, K] (V(s_t)), rewards [N, K],
-  /// terminated/truncated [N] (0/1), final_values [N, K]: V of the final observation where truncated.
+  /// Stores step t's decision: obs [N, obs...], actions [N], log_probs [N], values [N, K] (V(s_t)).
+  void record_action(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
+                     const torch::Tensor& values);
+  /// Stores step t's outcome: rewards [N, K], terminated/truncated [N] (0/1), final_values [N, K]: V of the
+  /// final observation where truncated.
+  void record_outcome(int t, const torch::Tensor& rewards, const torch::Tensor& terminated,
+                      const torch::Tensor& truncated, const torch::Tensor& final_values);
+  /// record_action and record_outcome at once.
   void add(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
            const torch::Tensor& values, const torch::Tensor& rewards, const torch::Tensor& terminated,
            const torch::Tensor& truncated, const torch::Tensor& final_values);

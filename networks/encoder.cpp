@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <array>
+
 #include "core/error.h"
 
 namespace ivrl::networks {
@@ -13,8 +15,14 @@ std::int64_t conv_out(std::int64_t size, std::int64_t kernel, std::int64_t strid
 }
 }  // namespace
 
-EncoderOptions encoder_options(const envs::EnvSpec& spec, std::vector<std::int64_t> mlp_hidden) {
+const std::vector<std::string>& cnn_names() {
+  static const std::vector<std::string> kNames = {"nature", "light"};
+  return kNames;
+}
+
+EncoderOptions encoder_options(const envs::EnvSpec& spec, std::vector<std::int64_t> mlp_hidden, std::string cnn) {
   EncoderOptions options;
+  options.cnn = std::move(cnn);
   options.obs_shape = spec.obs_shape;
   options.pixels = spec.obs_type == envs::ObsType::kPixels;
   options.mlp_hidden = std::move(mlp_hidden);
@@ -28,26 +36,35 @@ EncoderImpl::EncoderImpl(EncoderOptions options_) : options(std::move(options_))
 void EncoderImpl::reset() {
   body_ = torch::nn::Sequential();
   if (options.pixels) {
-    if (options.obs_shape.size() != 3) throw Error("Nature CNN: pixel observations must be [C, H, W]");
+    if (options.obs_shape.size() != 3) throw Error("CNN encoder: pixel observations must be [C, H, W]");
+    const bool light = options.cnn == "light";
+    if (!light && options.cnn != "nature") {
+      throw Error(fmt::format("CNN encoder: unknown architecture '{}'; choose nature or light", options.cnn));
+    }
     const std::int64_t c = options.obs_shape[0];
     std::int64_t h = options.obs_shape[1];
     std::int64_t w = options.obs_shape[2];
-    if (h < 36 || w < 36) {
+    const std::int64_t min_size = light ? 20 : 36;
+    if (h < min_size || w < min_size) {
       throw Error(
-          fmt::format("Nature CNN: {}x{} observations are too small; it needs at least 36x36 (use "
+          fmt::format("{} CNN: {}x{} observations are too small; it needs at least {}x{} (use "
                       "env.frames to resize)",
-                      w, h));
+                      options.cnn, w, h, min_size, min_size));
     }
-    body_->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(c, 32, 8).stride(4)));
-    body_->push_back(torch::nn::ReLU());
-    body_->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(32, 64, 4).stride(2)));
-    body_->push_back(torch::nn::ReLU());
-    body_->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(64, 64, 3).stride(1)));
-    body_->push_back(torch::nn::ReLU());
+    // (out channels, kernel, stride) per layer.
+    const std::vector<std::array<std::int64_t, 3>> layers =
+        light ? std::vector<std::array<std::int64_t, 3>>{{16, 8, 4}, {32, 4, 2}}
+              : std::vector<std::array<std::int64_t, 3>>{{32, 8, 4}, {64, 4, 2}, {64, 3, 1}};
+    std::int64_t in = c;
+    for (const auto& [out, kernel, stride] : layers) {
+      body_->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, kernel).stride(stride)));
+      body_->push_back(torch::nn::ReLU());
+      h = conv_out(h, kernel, stride);
+      w = conv_out(w, kernel, stride);
+      in = out;
+    }
     body_->push_back(torch::nn::Flatten());
-    h = conv_out(conv_out(conv_out(h, 8, 4), 4, 2), 3, 1);
-    w = conv_out(conv_out(conv_out(w, 8, 4), 4, 2), 3, 1);
-    output_size_ = 64 * h * w;
+    output_size_ = in * h * w;
   } else {
     if (options.obs_shape.size() != 1) throw Error("MLP encoder: vector observations must be [D]");
     std::int64_t in = options.obs_shape[0];
@@ -71,8 +88,9 @@ torch::Tensor EncoderImpl::forward(torch::Tensor obs) {
 
 void EncoderImpl::pretty_print(std::ostream& stream) const {
   if (options.pixels) {
-    stream << fmt::format("ivrl::networks::Encoder(NatureCNN, input=[{}, {}, {}], features={})", options.obs_shape[0],
-                          options.obs_shape[1], options.obs_shape[2], output_size_);
+    stream << fmt::format("ivrl::networks::Encoder({}CNN, input=[{}, {}, {}], features={})",
+                          options.cnn == "light" ? "Light" : "Nature", options.obs_shape[0], options.obs_shape[1],
+                          options.obs_shape[2], output_size_);
   } else {
     stream << fmt::format("ivrl::networks::Encoder(MLP, input={}, hidden=[{}], features={})", options.obs_shape[0],
                           fmt::join(options.mlp_hidden, ", "), output_size_);

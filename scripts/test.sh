@@ -12,5 +12,5 @@ ctest --preset release -j "$jobs"
 
 if [[ "${IVRL_SKIP_ASAN:-0}" != "1" ]]; then
   scripts/setup.sh asan
-  ctest --preset asan -j "$jobs" -E 'DqnLearning\.' 
+  ctest --preset asan -j "$jobs" -E '(Dqn|ActorCritic)Learning\.' 
 fi

@@ -46,3 +46,7 @@ target_compile_definitions(tools_ivrl_train_test PRIVATE IVRL_TRAIN_PATH="$<TARG
 add_dependencies(tools_ivrl_train_test ivrl-train)
 ivrl_add_test(agents_dqn_test TORCH SOURCES agents/dqn_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_rollout_buffer_test TORCH SOURCES agents/rollout_buffer_test.cpp LIBS ivrl_agents)
+ivrl_add_test(networks_actor_critic_test TORCH SOURCES networks/actor_critic_test.cpp LIBS ivrl_networks)
+ivrl_add_test(agents_actor_critic_test TORCH SOURCES agents/actor_critic_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_actor_critic_learning_test TORCH SOURCES agents/actor_critic_learning_test.cpp
+              LIBS ivrl_agents ivrl_presets)

@@ -5,9 +5,12 @@
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "agents/actor_critic_training.h"
 #include "agents/dqn_training.h"
 #include "core/config.h"
 #include "core/csv_writer.h"
@@ -42,12 +45,52 @@ void apply_preset(ConfigSchema& schema, const TrainFlags& flags, bool preset_nam
                                names.empty() ? "none (defaults apply)" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
-std::vector<std::string> progress_columns(const envs::EnvSpec& spec) {
+std::vector<std::string> progress_columns(const envs::EnvSpec& spec, const std::vector<std::string>& metrics) {
   std::vector<std::string> columns = {
-      "env_steps",         "frames",  "episodes", "score_mean", "innate_return_mean", "episode_tics_mean",
-      "agent_steps_per_s", "epsilon", "loss",     "q_mean"};
+      "env_steps", "frames", "episodes", "score_mean", "innate_return_mean", "episode_tics_mean", "agent_steps_per_s"};
+  columns.insert(columns.end(), metrics.begin(), metrics.end());
   for (const std::string& name : spec.utility_names()) columns.push_back("needs_" + name);
   return columns;
+}
+
+/// The progress.csv values of `row`, in progress_columns' order.
+std::vector<double> progress_values(const agents::ProgressRow& row) {
+  std::vector<double> values = {static_cast<double>(row.env_steps),
+                                static_cast<double>(row.frames),
+                                static_cast<double>(row.episodes),
+                                row.score_mean,
+                                row.innate_return_mean,
+                                row.episode_tics_mean,
+                                row.agent_steps_per_s};
+  values.insert(values.end(), row.metrics.begin(), row.metrics.end());
+  values.insert(values.end(), row.needs.begin(), row.needs.end());
+  return values;
+}
+
+/// One algorithm family behind one interface: train, save, evaluate greedily.
+struct Trainer {
+  std::vector<std::string> metrics;
+  std::function<agents::TrainResult(const std::function<void(const agents::ProgressRow&)>&)> train;
+  std::function<void(const std::string&)> save;
+  std::function<envs::EpisodeLog(int episodes)> evaluate;
+};
+
+Trainer make_trainer(const agents::TrainConfig& config, const envs::EnvSpec& spec, torch::Device device) {
+  if (agents::is_dqn_family(config.algo)) {
+    auto agent = std::make_shared<agents::DqnAgent>(spec, config.dqn, device, config.seed);
+    return Trainer{
+        agents::dqn_metric_names(),
+        [agent, &config](const auto& log) { return agents::train_dqn(config, *agent, log); },
+        [agent](const std::string& path) { agent->save(path); },
+        [agent, &config](int episodes) { return agents::evaluate(*agent, config.env, episodes, 0.0, config.seed); }};
+  }
+  auto agent = std::make_shared<agents::ActorCriticAgent>(spec, config.ac, device, config.seed);
+  return Trainer{agents::actor_critic_metric_names(),
+                 [agent, &config](const auto& log) { return agents::train_actor_critic(config, *agent, log); },
+                 [agent](const std::string& path) { agent->save(path); },
+                 [agent, &config](int episodes) {
+                   return agents::evaluate(*agent, config.env, episodes, /*greedy=*/true, config.seed);
+                 }};
 }
 
 int train(const TrainFlags& flags, bool preset_named) {
@@ -70,7 +113,7 @@ int train(const TrainFlags& flags, bool preset_named) {
   networks::configure_torch(config.torch_threads);
   const auto probe = envs::make_env_factory(config.env)(0);
   const envs::EnvSpec spec = probe->spec();
-  agents::DqnAgent agent(spec, config.dqn, device, config.seed);
+  Trainer trainer = make_trainer(config, spec, device);
   const std::string run_path =
       flags.run_dir.empty() ? fmt::format("runs/{}-{}-seed{}", config.algo, spec.name, config.seed) : flags.run_dir;
   if (std::filesystem::exists(std::filesystem::path(run_path) / "config.yaml")) {
@@ -85,35 +128,24 @@ int train(const TrainFlags& flags, bool preset_named) {
 
   const RunDir run = RunDir::open(run_path);
   write_file_atomic(run.config_path(), to_yaml(schema));
-  CsvWriter csv(run.progress_path(), progress_columns(spec));
+  CsvWriter csv(run.progress_path(), progress_columns(spec, trainer.metrics));
   ProgressLine progress(stderr, ProgressOptions{config.steps, 0, is_terminal(stderr), 0.1, 10.0});
   std::optional<double> last_score;
-  const agents::TrainResult result = agents::train_dqn(config, agent, [&](const agents::ProgressRow& row) {
-    std::vector<double> values = {static_cast<double>(row.env_steps),
-                                  static_cast<double>(row.frames),
-                                  static_cast<double>(row.episodes),
-                                  row.score_mean,
-                                  row.innate_return_mean,
-                                  row.episode_tics_mean,
-                                  row.agent_steps_per_s,
-                                  row.epsilon,
-                                  row.loss,
-                                  row.q_mean};
-    values.insert(values.end(), row.needs.begin(), row.needs.end());
-    csv.write_row(values);
+  const agents::TrainResult result = trainer.train([&](const agents::ProgressRow& row) {
+    csv.write_row(progress_values(row));
     if (row.episodes > 0) last_score = row.score_mean;
     progress.update(ProgressSnapshot{row.env_steps, row.frames, last_score});
   });
   progress.finish(ProgressSnapshot{result.steps, result.steps * spec.frame_skip, last_score});
   const std::string model_tmp = run.file("model.pt.tmp");
-  agent.save(model_tmp);
+  trainer.save(model_tmp);
   std::filesystem::rename(model_tmp, run.file("model.pt"));
 
   JsonObject json;
   json.add("algo", config.algo).add("env", spec.name).add("steps", static_cast<double>(result.steps));
   json.add("train_seconds", result.seconds);
   if (config.eval_episodes > 0) {
-    const envs::EpisodeLog eval = agents::evaluate(agent, config.env, config.eval_episodes, 0.0, config.seed);
+    const envs::EpisodeLog eval = trainer.evaluate(config.eval_episodes);
     for (const envs::MetricSummary& m : eval.summarize())
       json.add(m.name + "_mean", m.mean).add(m.name + "_std", m.std);
     json.add("episodes", static_cast<double>(eval.size()));
@@ -135,8 +167,7 @@ int main(int argc, char** argv) {
   return ivrl::tools::run_tool("ivrl-train", [&] {
     CLI::App app("ivrl-train: train an agent and write its run directory", "ivrl-train");
     TrainFlags flags;
-    app.add_option("--algo", flags.algo, "dqn, double-dqn, dueling-dqn, iv-dqn (a2c, ppo, iv-a2c, iv-ppo: later)")
-        ->required();
+    app.add_option("--algo", flags.algo, "dqn, double-dqn, dueling-dqn, iv-dqn, a2c, ppo, iv-a2c, iv-ppo")->required();
     app.add_option("--env", flags.env,
                    "cartpole, defend_the_center, defend_the_line, deadly_corridor, arena, or a "
                    "scenario .yaml")

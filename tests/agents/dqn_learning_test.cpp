@@ -42,7 +42,7 @@ double train_and_evaluate(const std::string& algo, std::vector<double>* needs_fi
     first = false;
     if (needs_last != nullptr) *needs_last = row.needs;
     std::printf("%s step %lld score %.1f eps %.3f loss %.4f q %.2f\n", algo.c_str(),
-                static_cast<long long>(row.env_steps), row.score_mean, row.epsilon, row.loss, row.q_mean);
+                static_cast<long long>(row.env_steps), row.score_mean, row.metrics[0], row.metrics[1], row.metrics[2]);
   });
   const envs::EpisodeLog log = evaluate(agent, config.env, 20, 0.0, config.seed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

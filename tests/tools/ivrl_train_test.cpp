@@ -38,10 +38,30 @@ TEST_F(IvrlTrain, WritesTheRunDirectory) {
   expect_bad_input("--algo iv-dqn --env cartpole --run-dir " + run, "already holds a run");
 }
 
+TEST_F(IvrlTrain, TrainsAnActorCriticWithItsOwnColumns) {
+  const std::string run = dir_.file("run");
+  const CommandResult result = this->run("--algo iv-ppo --env cartpole --steps 512 --seed 3 --run-dir " + run +
+                                         " --set ac.n_steps=32 --set num_envs=4 --set log_interval=256 "
+                                         "--set eval_episodes=2");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::string csv = slurp(run + "/progress.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "env_steps,frames,episodes,score_mean,innate_return_mean,episode_tics_mean,agent_steps_per_s,loss,"
+            "policy_loss,value_loss,needs_loss,entropy,explained_variance,approx_kl,clip_fraction,lr,"
+            "torch_fraction,needs_alive,needs_centered,needs_upright");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header + rows at 256, 512
+  const std::string config = slurp(run + "/config.yaml");
+  EXPECT_NE(config.find("method: \"ppo\""), std::string::npos) << config;
+  EXPECT_NE(config.find("innate: true"), std::string::npos) << config;
+  EXPECT_TRUE(std::filesystem::exists(run + "/model.pt"));
+  EXPECT_NE(slurp(run + "/eval.json").find("\"episodes\": 2"), std::string::npos);
+}
+
 TEST_F(IvrlTrain, BadInputIsOneLineAndLeavesNoRunDirectory) {
   const std::string run = dir_.file("never");
   expect_bad_input("--algo dqm --env cartpole --run-dir " + run, "algo = 'dqm': did you mean 'dqn'?");
-  expect_bad_input("--algo ppo --env cartpole --run-dir " + run, "--algo ppo: not available yet");
+  expect_bad_input("--algo ppo --env cartpole --set ac.trunk=split --run-dir " + run, "ac.trunk = 'split'");
+  expect_bad_input("--algo iv-a2c --env cartpole --preset papr --run-dir " + run, "--preset papr: none shipped");
   expect_bad_input("--algo dqn --env cartpol --run-dir " + run, "env 'cartpol' is unknown");
   expect_bad_input("--algo dqn --env cartpole --preset paper --run-dir " + run, "--preset paper: none shipped");
   expect_bad_input("--algo dqn --env cartpole --set dqn.gama=0.9 --run-dir " + run, "did you mean 'gamma'?");

@@ -1,0 +1,318 @@
+#include "agents/actor_critic.h"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace ivrl::agents {
+
+void AcConfig::describe(ConfigSchema& schema) {
+  schema.add("method", &method, "a2c (one update per rollout) or ppo (clipped surrogate, minibatch epochs)")
+      .choices({"a2c", "ppo"});
+  schema.add("innate", &innate, "IV-A2C/IV-PPO: needs head, per-utility critic, innate advantage w.A");
+  schema.add("n_steps", &n_steps, "rollout length per env").min(1).max(100000);
+  schema.add("gamma", &gamma, "discount").min(0).max(1);
+  schema.add("gae_lambda", &gae_lambda, "GAE lambda (1: n-step returns)").min(0).max(1);
+  schema.add("optimizer", &optimizer, "optimizer").choices({"adam", "rmsprop"});
+  schema.add("lr", &lr, "actor learning rate (and a shared trunk's)").greater_than(0).max(1);
+  schema.add("critic_lr", &critic_lr, "critic learning rate (0: lr)").min(0).max(1);
+  schema.add("needs_lr", &needs_lr, "needs learning rate (0: lr)").min(0).max(1);
+  schema.add("optimizer_eps", &optimizer_eps, "Adam/RMSprop epsilon").greater_than(0);
+  schema.add("rmsprop_alpha", &rmsprop_alpha, "RMSprop smoothing constant").greater_than(0).max(1);
+  schema.add("anneal_lr", &anneal_lr, "learning rates fall linearly to 0 over the run");
+  schema.add("ent_coef", &ent_coef, "entropy bonus coefficient").min(0);
+  schema.add("vf_coef", &vf_coef, "critic loss coefficient").min(0);
+  schema.add("needs_coef", &needs_coef, "needs loss coefficient").min(0);
+  schema.add("max_grad_norm", &max_grad_norm, "gradient-norm clip (0: none)").min(0);
+  schema.add("actor_objective", &actor_objective, "policy term: log_prob (unbiased) or prob (the paper's form)")
+      .choices({"log_prob", "prob"});
+  schema.add("epochs", &epochs, "PPO: passes over each rollout").min(1).max(1000);
+  schema.add("minibatches", &minibatches, "PPO: minibatches per pass").min(1).max(65536);
+  schema.add("clip_range", &clip_range, "PPO: probability-ratio clip").greater_than(0).max(1);
+  schema.add("clip_range_vf", &clip_range_vf, "PPO: value clip around the old values (0: none)").min(0);
+  schema.add("normalize_advantage", &normalize_advantage, "PPO: normalise advantages per minibatch");
+  schema.add("trunk", &trunk, "one encoder shared by the heads, or one per head").choices({"shared", "separate"});
+  schema.add("cnn", &cnn, "pixel encoder").choices(networks::cnn_names());
+  schema.add("hidden", &hidden, "head hidden size (0: linear heads)").min(0).max(65536);
+  schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1);
+  schema.add("reward", &reward, "baselines: fixed weights over the utilities, or the native reward")
+      .choices({"fixed", "native"});
+  schema.add("fixed_weight", &fixed_weight, "baselines: the weight on every utility").min(0);
+}
+
+/// A rollout flattened to B = T·N samples, on the agent's device.
+struct ActorCriticAgent::Batch {
+  torch::Tensor obs;         ///< [B, obs...]
+  torch::Tensor actions;     ///< [B]
+  torch::Tensor log_probs;   ///< [B] at acting time
+  torch::Tensor values;      ///< [B, V] at acting time
+  torch::Tensor advantages;  ///< [B, V]
+  torch::Tensor returns;     ///< [B, V]
+
+  Batch select(const torch::Tensor& index) const {
+    return Batch{obs.index_select(0, index),    actions.index_select(0, index),    log_probs.index_select(0, index),
+                 values.index_select(0, index), advantages.index_select(0, index), returns.index_select(0, index)};
+  }
+};
+
+ActorCriticAgent::ActorCriticAgent(const envs::EnvSpec& spec, const AcConfig& config, torch::Device device,
+                                   std::uint64_t seed)
+    : config_(config),
+      device_(device),
+      num_actions_(spec.num_actions),
+      num_utilities_(spec.num_utilities()),
+      rng_(derive_seed(seed, "actor-critic")) {
+  torch::manual_seed(derive_seed(seed, "actor-critic-init"));
+  networks::ActorCriticOptions options;
+  options.encoder = networks::encoder_options(spec, config.mlp_hidden, config.cnn);
+  options.num_actions = num_actions_;
+  options.num_utilities = num_utilities_;
+  options.hidden = config.hidden;
+  options.shared_trunk = config.trunk == "shared";
+  networks::ParameterGroups groups;
+  if (config.innate) {
+    innate_ = networks::IvActorCritic(options);
+    innate_->to(device_);
+    groups = innate_->parameter_groups();
+  } else {
+    plain_ = networks::ActorCritic(options);
+    plain_->to(device_);
+    groups = plain_->parameter_groups();
+  }
+  std::vector<std::pair<std::vector<torch::Tensor>, double>> group_lrs = {
+      {groups.actor, config.lr}, {groups.critic, config.critic_lr > 0 ? config.critic_lr : config.lr}};
+  if (!groups.needs.empty()) group_lrs.emplace_back(groups.needs, config.needs_lr > 0 ? config.needs_lr : config.lr);
+  std::vector<torch::optim::OptimizerParamGroup> param_groups;
+  for (auto& [params, lr] : group_lrs) {
+    base_lrs_.push_back(lr);
+    if (config.optimizer == "adam") {
+      param_groups.emplace_back(
+          params, std::make_unique<torch::optim::AdamOptions>(torch::optim::AdamOptions(lr).eps(config.optimizer_eps)));
+    } else {
+      param_groups.emplace_back(
+          params, std::make_unique<torch::optim::RMSpropOptions>(
+                      torch::optim::RMSpropOptions(lr).eps(config.optimizer_eps).alpha(config.rmsprop_alpha)));
+    }
+  }
+  if (config.optimizer == "adam") {
+    optimizer_ = std::make_unique<torch::optim::Adam>(std::move(param_groups),
+                                                      torch::optim::AdamOptions(config.lr).eps(config.optimizer_eps));
+  } else {
+    optimizer_ = std::make_unique<torch::optim::RMSprop>(
+        std::move(param_groups),
+        torch::optim::RMSpropOptions(config.lr).eps(config.optimizer_eps).alpha(config.rmsprop_alpha));
+  }
+  fixed_weights_ = torch::full({num_utilities_}, config.fixed_weight, torch::kFloat32);
+}
+
+ActorCriticAgent::~ActorCriticAgent() = default;
+
+torch::nn::Module& ActorCriticAgent::network() {
+  return config_.innate ? static_cast<torch::nn::Module&>(*innate_) : *plain_;
+}
+
+networks::ActorCriticOutput ActorCriticAgent::forward(const torch::Tensor& obs) {
+  return config_.innate ? innate_->forward(obs.to(device_)) : plain_->forward(obs.to(device_));
+}
+
+int ActorCriticAgent::value_outputs() const {
+  return config_.innate ? num_utilities_ : 1;
+}
+
+AcAction ActorCriticAgent::act(const torch::Tensor& obs, bool greedy) {
+  torch::NoGradGuard no_grad;
+  const networks::ActorCriticOutput out = forward(obs);
+  const torch::Tensor log_p = torch::log_softmax(out.logits, 1).to(torch::kCPU);
+  const std::int64_t n = obs.size(0);
+  AcAction action;
+  action.actions.resize(static_cast<std::size_t>(n));
+  action.log_probs = torch::empty({n});
+  const auto lp = log_p.accessor<float, 2>();
+  auto chosen = action.log_probs.accessor<float, 1>();
+  for (std::int64_t i = 0; i < n; ++i) {
+    int a = 0;
+    if (greedy) {
+      for (int j = 1; j < num_actions_; ++j) a = lp[i][j] > lp[i][a] ? j : a;
+    } else {
+      // Inverse-CDF sampling with the agent's own generator: reproducible and independent of torch's.
+      const double u = rng_.uniform();
+      double cumulative = 0;
+      a = num_actions_ - 1;
+      for (int j = 0; j < num_actions_; ++j) {
+        cumulative += std::exp(static_cast<double>(lp[i][j]));
+        if (u < cumulative) {
+          a = j;
+          break;
+        }
+      }
+    }
+    action.actions[static_cast<std::size_t>(i)] = a;
+    chosen[i] = lp[i][a];
+  }
+  action.values = out.values.to(torch::kCPU);
+  action.weights = config_.innate ? out.weights.to(torch::kCPU) : fixed_weights_.expand({n, num_utilities_});
+  return action;
+}
+
+torch::Tensor ActorCriticAgent::values(const torch::Tensor& obs) {
+  torch::NoGradGuard no_grad;
+  return forward(obs).values.to(torch::kCPU);
+}
+
+void ActorCriticAgent::reward(float native, const float* utilities, float* out) const {
+  if (config_.innate) {
+    std::copy(utilities, utilities + num_utilities_, out);
+    return;
+  }
+  if (config_.reward == "native") {
+    out[0] = native;
+    return;
+  }
+  double total = 0;
+  for (int k = 0; k < num_utilities_; ++k) total += config_.fixed_weight * utilities[k];
+  out[0] = static_cast<float>(total);
+}
+
+void ActorCriticAgent::set_learning_rates(double scale) {
+  auto& groups = optimizer_->param_groups();
+  for (std::size_t i = 0; i < groups.size(); ++i) groups[i].options().set_lr(base_lrs_[i] * scale);
+}
+
+AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
+  const networks::ActorCriticOutput out = forward(batch.obs);
+  const torch::Tensor log_p_all = torch::log_softmax(out.logits, 1);
+  const torch::Tensor log_p = log_p_all.gather(1, batch.actions.unsqueeze(1)).squeeze(1);
+  const torch::Tensor entropy = -(log_p_all.exp() * log_p_all).sum(1).mean();
+
+  // The scalar advantage: w·A with the current needs held constant, or the baseline's single advantage.
+  torch::Tensor advantage =
+      config_.innate ? (out.weights.detach() * batch.advantages).sum(1) : batch.advantages.squeeze(1);
+  if (clipped && config_.normalize_advantage && advantage.size(0) > 1) {
+    advantage = (advantage - advantage.mean()) / (advantage.std() + 1e-8);
+  }
+
+  torch::Tensor policy_loss;
+  torch::Tensor ratio;
+  if (clipped) {
+    ratio = torch::exp(log_p - batch.log_probs);
+    const torch::Tensor clipped_ratio = torch::clamp(ratio, 1.0 - config_.clip_range, 1.0 + config_.clip_range);
+    policy_loss = -torch::min(ratio * advantage, clipped_ratio * advantage).mean();
+  } else if (config_.actor_objective == "prob") {
+    policy_loss = -(advantage * log_p.exp()).mean();
+  } else {
+    policy_loss = -(advantage * log_p).mean();
+  }
+
+  torch::Tensor value_error = (out.values - batch.returns).pow(2);
+  if (clipped && config_.clip_range_vf > 0) {
+    const torch::Tensor clipped_values =
+        batch.values + torch::clamp(out.values - batch.values, -config_.clip_range_vf, config_.clip_range_vf);
+    value_error = torch::max(value_error, (clipped_values - batch.returns).pow(2));
+  }
+  const torch::Tensor value_loss = value_error.sum(1).mean();
+
+  torch::Tensor loss = policy_loss - config_.ent_coef * entropy + config_.vf_coef * value_loss;
+  torch::Tensor needs_loss;
+  if (config_.innate) {
+    // The needs gradient: −π(a|s)·A_k per utility, through w only.
+    needs_loss = -(log_p.exp().detach() * (out.weights * batch.advantages).sum(1)).mean();
+    loss = loss + config_.needs_coef * needs_loss;
+  }
+
+  optimizer_->zero_grad();
+  loss.backward();
+  if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
+  optimizer_->step();
+
+  AcMetrics metrics;
+  metrics.loss = loss.item<double>();
+  metrics.policy_loss = policy_loss.item<double>();
+  metrics.value_loss = value_loss.item<double>();
+  metrics.needs_loss = needs_loss.defined() ? needs_loss.item<double>() : 0.0;
+  metrics.entropy = entropy.item<double>();
+  if (clipped) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor log_ratio = log_p.detach() - batch.log_probs;
+    metrics.approx_kl = ((log_ratio.exp() - 1) - log_ratio).mean().item<double>();
+    metrics.clip_fraction = ((ratio.detach() - 1).abs() > config_.clip_range).to(torch::kFloat32).mean().item<double>();
+  }
+  return metrics;
+}
+
+namespace {
+
+// 1 − Var(returns − values) / Var(returns) over every sample and output.
+double explained_variance(const torch::Tensor& values, const torch::Tensor& returns) {
+  const double var = returns.var().item<double>();
+  if (var <= 0) return 0;
+  return 1.0 - (returns - values).var().item<double>() / var;
+}
+
+void accumulate(AcMetrics& total, const AcMetrics& m, double share) {
+  total.loss += share * m.loss;
+  total.policy_loss += share * m.policy_loss;
+  total.value_loss += share * m.value_loss;
+  total.needs_loss += share * m.needs_loss;
+  total.entropy += share * m.entropy;
+  total.approx_kl += share * m.approx_kl;
+  total.clip_fraction += share * m.clip_fraction;
+}
+
+}  // namespace
+
+AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress) {
+  const double scale = config_.anneal_lr ? std::max(0.0, 1.0 - progress) : 1.0;
+  set_learning_rates(scale);
+  const std::int64_t size = static_cast<std::int64_t>(rollout.options().steps) * rollout.options().num_envs;
+  const auto flat = [&](const torch::Tensor& t) { return t.flatten(0, 1).to(device_); };
+  const Batch batch{flat(rollout.obs()),    flat(rollout.actions()),    flat(rollout.log_probs()),
+                    flat(rollout.values()), flat(rollout.advantages()), flat(rollout.returns())};
+
+  AcMetrics metrics;
+  if (config_.method == "a2c") {
+    metrics = step(batch, false);
+  } else {
+    const int minibatches = static_cast<int>(std::min<std::int64_t>(config_.minibatches, size));
+    const double share = 1.0 / (config_.epochs * minibatches);
+    std::vector<std::int64_t> order(static_cast<std::size_t>(size));
+    for (int epoch = 0; epoch < config_.epochs; ++epoch) {
+      std::iota(order.begin(), order.end(), 0);
+      for (std::size_t i = order.size() - 1; i > 0; --i) {
+        std::swap(order[i], order[rng_.below(static_cast<std::uint32_t>(i + 1))]);
+      }
+      const torch::Tensor permutation = torch::tensor(order, torch::kInt64).to(device_);
+      for (int m = 0; m < minibatches; ++m) {
+        const std::int64_t begin = size * m / minibatches;
+        const std::int64_t end = size * (m + 1) / minibatches;
+        accumulate(metrics, step(batch.select(permutation.slice(0, begin, end)), true), share);
+      }
+    }
+  }
+  metrics.explained_variance = explained_variance(rollout.values(), rollout.returns());
+  metrics.lr = config_.lr * scale;
+  return metrics;
+}
+
+void ActorCriticAgent::save(const std::string& path) {
+  torch::serialize::OutputArchive archive;
+  network().save(archive);
+  archive.save_to(path);
+}
+
+void ActorCriticAgent::load(const std::string& path) {
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path, device_);
+    network().load(archive);
+  } catch (const c10::Error& e) {
+    throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path,
+                                      std::string(e.what()).substr(0, std::string(e.what()).find('\n'))));
+  }
+}
+
+}  // namespace ivrl::agents

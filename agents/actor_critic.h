@@ -1,0 +1,97 @@
+#pragma once
+// The actor-critic family: A2C, PPO, IV-A2C and IV-PPO (shared/reference/ivrl.md), one agent with switches.
+//
+// Baselines (A2C, PPO) learn a scalar critic on the reward r = Σ_k 0.25·u_k (or the native reward). The
+// innate variants learn a critic with K outputs, one return per utility, and a needs head ω(w|s); the
+// per-utility advantages A_t ∈ R^K (GAE over the vector rewards u_t) combine into the innate advantage
+// w_t·A_t with the needs weights w_t = ω(s_t), held constant for the actor. The losses:
+//   actor   L(θ) = −mean[(w·A) · log π(a|s)]            (actor_objective: prob uses π(a|s), the paper's ∂π)
+//   needs   L(δ) = −mean[π(a|s) · (w·A)]                 (π and A held constant: the gradient goes through w)
+//   critic  L(φ) = mean ‖R − V(s)‖²                       (summed over the K utilities)
+// minus an entropy bonus on π. IV-PPO (new here) replaces the actor term by PPO's clipped surrogate on the
+// innate advantage, −mean[min(ρ·(w·A), clip(ρ, 1 ± ε)·(w·A))] with ρ = π(a|s)/π_old(a|s), over minibatch
+// epochs with the advantage normalised per minibatch, and trains ω with the IV-A2C needs loss above, where
+// π(a|s) is the current policy's probability.
+
+#include <torch/nn/module.h>
+#include <torch/optim/optimizer.h>
+#include <torch/types.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/actor_critic_config.h"
+#include "agents/rollout_buffer.h"
+#include "core/rng.h"
+#include "envs/env_spec.h"
+#include "networks/actor_critic.h"
+
+namespace ivrl::agents {
+
+/// What act() chose for N observations.
+struct AcAction {
+  std::vector<int> actions;  ///< [N]
+  torch::Tensor log_probs;   ///< [N] log π(a|s)
+  torch::Tensor values;      ///< [N, V] (V = 1, or K for the innate variants), CPU
+  torch::Tensor weights;     ///< [N, K] needs weights acted with (fixed for the baselines), CPU
+};
+
+/// Means over one update.
+struct AcMetrics {
+  double loss = 0;
+  double policy_loss = 0;
+  double value_loss = 0;
+  double needs_loss = 0;
+  double entropy = 0;
+  double explained_variance = 0;
+  double approx_kl = 0;      ///< PPO: mean (ρ − 1) − log ρ
+  double clip_fraction = 0;  ///< PPO: share of samples with |ρ − 1| > ε
+  double lr = 0;             ///< the actor learning rate used
+};
+
+class ActorCriticAgent {
+ public:
+  ActorCriticAgent(const envs::EnvSpec& spec, const AcConfig& config, torch::Device device, std::uint64_t seed);
+  ~ActorCriticAgent();
+
+  /// Samples actions for obs [N, obs...] (greedy: the most probable), with log-probs, values and weights.
+  AcAction act(const torch::Tensor& obs, bool greedy = false);
+  /// V(s) for obs [N, obs...] → [N, V] on the CPU.
+  torch::Tensor values(const torch::Tensor& obs);
+  /// Critic outputs: K for the innate variants, 1 for the baselines.
+  int value_outputs() const;
+  /// Writes the reward the critic learns for one step into `out` (value_outputs() floats): the utilities
+  /// themselves for the innate variants, else fixed weights · u (or the native reward).
+  void reward(float native, const float* utilities, float* out) const;
+  /// One A2C update, or PPO's epochs, on a rollout whose returns and advantages are computed. `progress`
+  /// in [0, 1] is the share of the run done (learning-rate annealing).
+  AcMetrics update(const RolloutBuffer& rollout, double progress);
+
+  const AcConfig& config() const { return config_; }
+  torch::nn::Module& network();
+  /// Saves the network's parameters to `path` (torch::save).
+  void save(const std::string& path);
+  /// Loads parameters saved by save(). Throws CheckpointError naming the file.
+  void load(const std::string& path);
+
+ private:
+  struct Batch;
+  networks::ActorCriticOutput forward(const torch::Tensor& obs);
+  AcMetrics step(const Batch& batch, bool clipped);
+  void set_learning_rates(double scale);
+
+  AcConfig config_;
+  torch::Device device_;
+  int num_actions_;
+  int num_utilities_;
+  Rng rng_;
+  networks::ActorCritic plain_{nullptr};
+  networks::IvActorCritic innate_{nullptr};
+  std::unique_ptr<torch::optim::Optimizer> optimizer_;
+  std::vector<double> base_lrs_;  ///< per parameter group
+  torch::Tensor fixed_weights_;   ///< [K] on the CPU
+};
+
+}  // namespace ivrl::agents

@@ -1,0 +1,29 @@
+#include "agents/evaluation.h"
+
+#include <torch/torch.h>
+
+#include "core/rng.h"
+#include "envs/vector_env.h"
+
+namespace ivrl::agents {
+
+envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& env_config, int episodes,
+                                 std::uint64_t seed) {
+  envs::VectorEnv env(envs::make_env_factory(env_config), envs::VectorEnvOptions{1, 1, derive_seed(seed, "eval")});
+  const envs::EnvSpec& spec = env.spec();
+  std::vector<std::uint8_t> batch(env.batch_bytes());
+  std::vector<std::int64_t> shape = {1};
+  shape.insert(shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
+  const torch::Tensor obs =
+      torch::from_blob(batch.data(), shape, spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32);
+  envs::EpisodeLog log;
+  env.reset(batch);
+  const std::int64_t max_steps = static_cast<std::int64_t>(episodes) * kMaxEvalStepsPerEpisode;
+  for (std::int64_t step = 0; static_cast<int>(log.size()) < episodes && step < max_steps; ++step) {
+    env.step(policy(obs), batch);
+    if (env.done(0)) log.add(env.episode(0));
+  }
+  return log;
+}
+
+}  // namespace ivrl::agents

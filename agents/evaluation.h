@@ -1,0 +1,27 @@
+#pragma once
+// Policy evaluation shared by the algorithm families: play N episodes on a fresh single env with the
+// evaluation seed and collect their statistics.
+
+#include <torch/types.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "envs/episode_log.h"
+#include "envs/registry.h"
+
+namespace ivrl::agents {
+
+/// Agent steps evaluation allows per requested episode before it stops with the episodes finished so far.
+inline constexpr std::int64_t kMaxEvalStepsPerEpisode = 20000;
+
+/// Chooses one action per observation of obs [N, obs...].
+using PolicyFn = std::function<std::vector<int>(const torch::Tensor& obs)>;
+
+/// Plays `episodes` episodes of `env_config` with `policy`, stopping early (with fewer episodes) after
+/// episodes × kMaxEvalStepsPerEpisode steps: a scenario without a timeout could otherwise run forever.
+envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& env_config, int episodes,
+                                 std::uint64_t seed);
+
+}  // namespace ivrl::agents

@@ -1,0 +1,45 @@
+#include "agents/train_config.h"
+
+#include <fmt/format.h>
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace ivrl::agents {
+
+const std::vector<std::string>& algorithm_names() {
+  static const std::vector<std::string> kNames = {"dqn", "double-dqn", "dueling-dqn", "iv-dqn",
+                                                  "a2c", "ppo",        "iv-a2c",      "iv-ppo"};
+  return kNames;
+}
+
+bool is_dqn_family(const std::string& algo) {
+  return algo == "dqn" || algo == "double-dqn" || algo == "dueling-dqn" || algo == "iv-dqn";
+}
+
+void TrainConfig::describe(ConfigSchema& schema) {
+  schema.add("algo", &algo, "algorithm").choices(algorithm_names());
+  schema.section("env", &env, "the environment");
+  schema.add("steps", &steps, "total agent steps").min(1);
+  schema.add("seed", &seed, "run seed");
+  schema.add("num_envs", &num_envs, "envs stepped together").min(1).max(4096);
+  schema.add("env_threads", &env_threads, "threads stepping the envs").min(1).max(256);
+  schema.add("torch_threads", &torch_threads, "torch intra-op threads").min(1).max(256);
+  schema.add("device", &device, "cpu, cuda or auto").choices({"cpu", "cuda", "auto"});
+  schema.add("log_interval", &log_interval, "agent steps between progress rows").min(1);
+  schema.add("eval_episodes", &eval_episodes, "greedy evaluation episodes at the end").min(0);
+  schema.section("dqn", &dqn, "DQN-family settings (dqn, double-dqn, dueling-dqn, iv-dqn)");
+  schema.section("ac", &ac, "actor-critic settings (a2c, ppo, iv-a2c, iv-ppo)");
+}
+
+void TrainConfig::apply_algorithm() {
+  if (algo == "double-dqn") dqn.double_q = true;
+  if (algo == "dueling-dqn") dqn.dueling = true;
+  if (algo == "iv-dqn") dqn.innate = true;
+  if (algo == "a2c" || algo == "iv-a2c") ac.method = "a2c";
+  if (algo == "ppo" || algo == "iv-ppo") ac.method = "ppo";
+  if (algo == "iv-a2c" || algo == "iv-ppo") ac.innate = true;
+  if (algo == "a2c" || algo == "ppo") ac.innate = false;
+}
+
+}  // namespace ivrl::agents

@@ -1,0 +1,49 @@
+#pragma once
+// What one training run is: the algorithm, the environment, the budget, the seed, the resources and every
+// algorithm family's settings (the resolved config.yaml). Torch-free.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/actor_critic_config.h"
+#include "agents/dqn_config.h"
+#include "envs/registry.h"
+
+namespace ivrl {
+class ConfigSchema;
+}
+
+namespace ivrl::agents {
+
+/// The algorithms ivrl-train knows (DESIGN.md).
+const std::vector<std::string>& algorithm_names();
+/// True for dqn, double-dqn, dueling-dqn, iv-dqn; the others (a2c, ppo, iv-a2c, iv-ppo) are actor-critics.
+bool is_dqn_family(const std::string& algo);
+
+struct TrainConfig {
+  std::string algo = "dqn";          ///< one of algorithm_names()
+  envs::EnvConfig env;               ///< the environment
+  std::int64_t steps = 50000;        ///< total agent steps (one action of one env)
+  std::uint64_t seed = 0;            ///< run seed
+  int num_envs = 1;                  ///< envs stepped together
+  int env_threads = 1;               ///< threads stepping them
+  int torch_threads = 1;             ///< torch intra-op threads
+  std::string device = "auto";       ///< cpu, cuda or auto
+  std::int64_t log_interval = 1000;  ///< agent steps between progress rows
+  int eval_episodes = 20;            ///< greedy episodes at the end
+  DqnConfig dqn;                     ///< the DQN-family settings
+  AcConfig ac;                       ///< the actor-critic settings
+
+  void describe(ConfigSchema& schema);
+  /// Sets the switches `algo` implies (dqn: double_q, dueling, innate; ac: method, innate).
+  void apply_algorithm();
+};
+
+struct TrainResult {
+  std::int64_t steps = 0;
+  std::int64_t episodes = 0;
+  double seconds = 0;
+};
+
+}  // namespace ivrl::agents

@@ -1,0 +1,173 @@
+// The actor-critic agent: what it stores as rewards, how it acts, and the direction of its updates
+// (policy toward positive advantages, needs weights toward the utility the advantage favours).
+
+#include "agents/actor_critic.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include "envs/cartpole.h"
+
+namespace ivrl::agents {
+namespace {
+
+AcConfig config(const std::string& method, bool innate) {
+  AcConfig c;
+  c.method = method;
+  c.innate = innate;
+  c.optimizer = "adam";
+  c.hidden = 16;
+  c.mlp_hidden = {16};
+  c.ent_coef = 0;
+  c.max_grad_norm = 0;
+  return c;
+}
+
+// A rollout of T = 4 steps × N = 2 envs of random CartPole-sized observations, all taking `action`, whose
+// rewards (K = rewards.size()) are the same every step, with zero values: every advantage is positive
+// where the reward is.
+RolloutBuffer rollout(const std::vector<float>& reward, int action) {
+  RolloutBufferOptions options;
+  options.steps = 4;
+  options.num_envs = 2;
+  options.obs_shape = {4};
+  options.num_utilities = static_cast<int>(reward.size());
+  RolloutBuffer buffer(options);
+  torch::manual_seed(7);
+  const torch::Tensor obs = torch::randn({4, 2, 4});
+  const auto k = static_cast<std::int64_t>(reward.size());
+  for (int t = 0; t < 4; ++t) {
+    // The acting log-probs: the initial policy is uniform over 2 actions to within 1% (see ActorCritic's tests).
+    const torch::Tensor log_probs = torch::full({2}, std::log(0.5F));
+    buffer.add(t, obs[t], torch::full({2}, action, torch::kInt64), log_probs, torch::zeros({2, k}),
+               torch::tensor(reward).expand({2, k}), torch::zeros({2}), torch::zeros({2}), torch::zeros({2, k}));
+  }
+  buffer.compute(torch::zeros({2, k}), 0.9, 1.0);
+  return buffer;
+}
+
+// Mean needs weights (IV) over the rollout's observations.
+torch::Tensor mean_weights(ActorCriticAgent& agent, const RolloutBuffer& buffer) {
+  return agent.act(buffer.obs().flatten(0, 1), true).weights.mean(0);
+}
+
+TEST(ActorCriticAgent, StoresUtilitiesForInnateAndFixedWeightSumsForBaselines) {
+  const envs::CartPole cartpole;
+  ActorCriticAgent innate(cartpole.spec(), config("a2c", true), torch::kCPU, 1);
+  ActorCriticAgent baseline(cartpole.spec(), config("a2c", false), torch::kCPU, 1);
+  AcConfig native_config = config("a2c", false);
+  native_config.reward = "native";
+  ActorCriticAgent native(cartpole.spec(), native_config, torch::kCPU, 1);
+  const float u[3] = {1.F, 0.5F, 0.25F};
+  float out[3] = {0, 0, 0};
+  EXPECT_EQ(innate.value_outputs(), 3);
+  innate.reward(7.F, u, out);
+  EXPECT_FLOAT_EQ(out[0], 1.F);
+  EXPECT_FLOAT_EQ(out[1], 0.5F);
+  EXPECT_FLOAT_EQ(out[2], 0.25F);
+  EXPECT_EQ(baseline.value_outputs(), 1);
+  baseline.reward(7.F, u, out);
+  EXPECT_FLOAT_EQ(out[0], 0.25F * 1.75F);
+  native.reward(7.F, u, out);
+  EXPECT_FLOAT_EQ(out[0], 7.F);
+}
+
+TEST(ActorCriticAgent, ActsWithLogProbsOfTheChosenActionsAndFixedWeightsForBaselines) {
+  const envs::CartPole cartpole;
+  ActorCriticAgent agent(cartpole.spec(), config("ppo", false), torch::kCPU, 3);
+  const torch::Tensor obs = torch::randn({64, 4});
+  const AcAction sampled = agent.act(obs);
+  ASSERT_EQ(sampled.actions.size(), 64U);
+  EXPECT_EQ(sampled.values.sizes(), torch::IntArrayRef({64, 1}));
+  EXPECT_TRUE(torch::allclose(sampled.weights, torch::full({64, 3}, 0.25)));
+  int ones = 0;
+  for (std::size_t i = 0; i < 64; ++i) {
+    ASSERT_TRUE(sampled.actions[i] == 0 || sampled.actions[i] == 1);
+    ones += sampled.actions[i];
+    // The initial policy is near uniform over 2 actions.
+    EXPECT_NEAR(sampled.log_probs[static_cast<std::int64_t>(i)].item<float>(), std::log(0.5F), 0.05);
+  }
+  EXPECT_GT(ones, 10);  // sampled, not always the same action
+  EXPECT_LT(ones, 54);
+  // Same seed, same observations: the same samples.
+  ActorCriticAgent again(cartpole.spec(), config("ppo", false), torch::kCPU, 3);
+  EXPECT_EQ(again.act(obs).actions, sampled.actions);
+}
+
+TEST(ActorCriticAgent, A2cUpdateMakesThePositiveAdvantageActionMoreLikely) {
+  const envs::CartPole cartpole;
+  AcConfig c = config("a2c", false);
+  c.lr = 0.01;
+  ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
+  const RolloutBuffer buffer = rollout({1.F}, 1);
+  const torch::Tensor obs = buffer.obs().flatten(0, 1);
+  const auto greedy_ones = [&] {
+    int ones = 0;
+    for (const int a : agent.act(obs, true).actions) ones += a;
+    return ones;
+  };
+  for (int i = 0; i < 20; ++i) agent.update(buffer, 0.0);
+  EXPECT_EQ(greedy_ones(), 8);  // action 1 is now the most probable on every observation
+}
+
+TEST(ActorCriticAgent, PpoReportsKlAndClipFractionAndFollowsTheAdvantage) {
+  const envs::CartPole cartpole;
+  AcConfig c = config("ppo", false);
+  c.lr = 0.01;
+  c.epochs = 10;
+  c.minibatches = 2;
+  c.normalize_advantage = false;  // every advantage has the same sign here; normalising would cancel it
+  ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
+  const RolloutBuffer buffer = rollout({1.F}, 0);
+  const AcMetrics metrics = agent.update(buffer, 0.0);
+  EXPECT_GT(metrics.approx_kl, 0.0);
+  EXPECT_GT(metrics.clip_fraction, 0.0);
+  EXPECT_LE(metrics.clip_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(metrics.lr, 0.01);
+  for (const int a : agent.act(buffer.obs().flatten(0, 1), true).actions) EXPECT_EQ(a, 0);
+}
+
+TEST(ActorCriticAgent, AnnealingScalesTheLearningRate) {
+  const envs::CartPole cartpole;
+  AcConfig c = config("a2c", false);
+  c.anneal_lr = true;
+  c.lr = 0.004;
+  ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
+  const RolloutBuffer buffer = rollout({1.F}, 0);
+  EXPECT_DOUBLE_EQ(agent.update(buffer, 0.75).lr, 0.001);
+}
+
+// The acceptance check on the needs gradient: with an advantage that favours one utility, one needs update
+// moves weight toward it (and away from the others), whichever utility it is.
+TEST(ActorCriticAgent, OneNeedsUpdateMovesWeightTowardTheFavouredUtility) {
+  const envs::CartPole cartpole;
+  for (const std::string method : {"a2c", "ppo"}) {
+    for (int favoured = 0; favoured < 3; ++favoured) {
+      AcConfig c = config(method, true);
+      c.needs_lr = 0.01;
+      c.lr = 1e-6;
+      c.critic_lr = 1e-6;
+      c.epochs = 1;
+      c.minibatches = 1;
+      ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 11);
+      std::vector<float> reward(3, 0.F);
+      reward[static_cast<std::size_t>(favoured)] = 1.F;
+      const RolloutBuffer buffer = rollout(reward, 0);
+      const torch::Tensor before = mean_weights(agent, buffer);
+      const AcMetrics metrics = agent.update(buffer, 0.0);
+      const torch::Tensor after = mean_weights(agent, buffer);
+      EXPECT_LT(metrics.needs_loss, 0.0) << method;  // −π·(w·A) with A > 0 on the favoured utility
+      for (int k = 0; k < 3; ++k) {
+        if (k == favoured) {
+          EXPECT_GT(after[k].item<float>(), before[k].item<float>()) << method << " favoured " << favoured;
+        } else {
+          EXPECT_LT(after[k].item<float>(), before[k].item<float>())
+              << method << " favoured " << favoured << " k " << k;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ivrl::agents
