@@ -38,6 +38,7 @@ void AcConfig::describe(ConfigSchema& schema) {
   schema.add("normalize_advantage", &normalize_advantage, "PPO: normalise advantages per minibatch");
   schema.add("trunk", &trunk, "one encoder shared by the heads, or one per head").choices({"shared", "separate"});
   schema.add("cnn", &cnn, "pixel encoder").choices(networks::cnn_names());
+  schema.add("trunk_fc", &trunk_fc, "a fully connected layer closing each trunk (0: none)").min(0).max(65536);
   schema.add("hidden", &hidden, "head hidden size (0: linear heads)").min(0).max(65536);
   schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1);
   schema.add("reward", &reward, "baselines: fixed weights over the utilities, or the native reward")
@@ -70,6 +71,7 @@ ActorCriticAgent::ActorCriticAgent(const envs::EnvSpec& spec, const AcConfig& co
   torch::manual_seed(derive_seed(seed, "actor-critic-init"));
   networks::ActorCriticOptions options;
   options.encoder = networks::encoder_options(spec, config.mlp_hidden, config.cnn);
+  options.encoder.fc = config.trunk_fc;
   options.num_actions = num_actions_;
   options.num_utilities = num_utilities_;
   options.hidden = config.hidden;

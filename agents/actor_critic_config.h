@@ -37,6 +37,7 @@ struct AcConfig {
   bool normalize_advantage = true;                  ///< PPO: advantages normalised per minibatch
   std::string trunk = "shared";                     ///< shared (one encoder) or separate (one per head)
   std::string cnn = "nature";                       ///< pixel encoder: nature or light
+  std::int64_t trunk_fc = 0;                        ///< a Linear + ReLU closing each trunk (0: none)
   std::int64_t hidden = 512;                        ///< head hidden size (0: linear heads)
   std::vector<std::int64_t> mlp_hidden = {64, 64};  ///< encoder layers for vector observations
   std::string reward = "fixed";                     ///< baselines: fixed weights over the utilities, or native

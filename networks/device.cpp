@@ -29,11 +29,13 @@ void configure_torch(int num_threads) {
   if (num_threads < 1) throw Error(fmt::format("torch threads = {}: must be at least 1", num_threads));
   torch::set_num_threads(num_threads);
   // Debian's LibTorch calls whatever libblas.so.3 is; OpenBLAS keeps its own thread pool, which torch's
-  // setting does not reach, and its idle threads spin in sched_yield. Size it the same when it is there.
+  // setting does not reach. Its idle threads spin in sched_yield against torch's spinning OpenMP workers on
+  // the same cores, so it gets one thread and torch's threads do the parallel work: a Nature-CNN batch-256
+  // training step on 2 cores takes 83 ms instead of 123-152 ms (`ivrl-bench train`).
   if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
     void (*set_threads)(int) = nullptr;
     std::memcpy(&set_threads, &symbol, sizeof(set_threads));
-    set_threads(num_threads);
+    set_threads(1);
   }
   at::globalContext().setFlushDenormal(true);
 }

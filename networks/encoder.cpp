@@ -75,6 +75,11 @@ void EncoderImpl::reset() {
     }
     output_size_ = in;
   }
+  if (options.fc > 0) {
+    body_->push_back(torch::nn::Linear(output_size_, options.fc));
+    body_->push_back(torch::nn::ReLU());
+    output_size_ = options.fc;
+  }
   register_module("body", body_);
 }
 

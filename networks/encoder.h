@@ -16,9 +16,10 @@
 namespace ivrl::networks {
 
 struct EncoderOptions {
-  std::vector<int> obs_shape;                       ///< [C, H, W] for pixels, [D] for vectors
-  bool pixels = false;                              ///< a CNN (true) or an MLP (false)
-  std::string cnn = "nature";                       ///< pixels: nature or light
+  std::vector<int> obs_shape;  ///< [C, H, W] for pixels, [D] for vectors
+  bool pixels = false;         ///< a CNN (true) or an MLP (false)
+  std::string cnn = "nature";  ///< pixels: nature or light
+  std::int64_t fc = 0;         ///< a final Linear(features, fc) + ReLU inside the encoder (0: none)
   std::vector<std::int64_t> mlp_hidden = {64, 64};  ///< MLP layer sizes (vectors only)
 };
 

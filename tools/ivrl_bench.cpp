@@ -120,16 +120,26 @@ struct TrainBenchFlags {
   int batch = 256;
   int repeats = 20;
   int threads = 2;
+  std::string cnn = "nature";
+  int size = 84;
+  int act_batch = 8;
   bool glibc_defaults = false;
   std::string json;
 };
 
 void add_train_command(CLI::App& app, TrainBenchFlags& flags) {
-  CLI::App* train = app.add_subcommand("train", "times one Adam step and one Nature-CNN training step");
+  CLI::App* train =
+      app.add_subcommand("train", "times one Adam step, one CNN Q-network training step and one acting forward pass");
   train->add_option("--batch", flags.batch, "training batch size (default 256)")->check(CLI::Range(1, 65536));
   train->add_option("--repeats", flags.repeats, "timed repetitions, median reported (default 20)")
       ->check(CLI::Range(1, 100000));
   train->add_option("--threads", flags.threads, "torch threads (default 2)")->check(CLI::Range(1, 256));
+  train->add_option("--cnn", flags.cnn, "encoder: nature (default) or light")
+      ->check(CLI::IsMember(networks::cnn_names()));
+  train->add_option("--size", flags.size, "input frames SIZExSIZE, 4 stacked (default 84)")
+      ->check(CLI::Range(36, 1024));
+  train->add_option("--act-batch", flags.act_batch, "observations per acting forward pass (default 8)")
+      ->check(CLI::Range(1, 65536));
   train->add_flag("--glibc-defaults", flags.glibc_defaults,
                   "undo ivrl's allocator policy (glibc's default mmap/trim thresholds) to see what it saves");
   train->add_option("--json", flags.json, "write the results to this JSON file");
@@ -159,8 +169,9 @@ int bench_train(const TrainBenchFlags& flags) {
   networks::configure_torch(flags.threads);
   torch::manual_seed(0);
   networks::EncoderOptions encoder;
-  encoder.obs_shape = {4, 84, 84};
+  encoder.obs_shape = {4, flags.size, flags.size};
   encoder.pixels = true;
+  encoder.cnn = flags.cnn;
   networks::QNetwork net(networks::QNetworkOptions{encoder, 8, 512, false});
   std::int64_t parameters = 0;
   for (const auto& p : net->parameters()) parameters += p.numel();
@@ -168,7 +179,7 @@ int bench_train(const TrainBenchFlags& flags) {
   for (auto& p : net->parameters()) p.mutable_grad() = torch::randn_like(p);
   const double adam_ms = median_ms(time_runs(flags.repeats, [&] { adam.step(); }));
 
-  const torch::Tensor obs = torch::randint(0, 256, {flags.batch, 4, 84, 84}, torch::kUInt8);
+  const torch::Tensor obs = torch::randint(0, 256, {flags.batch, 4, flags.size, flags.size}, torch::kUInt8);
   const torch::Tensor actions = torch::randint(0, 8, {flags.batch, 1}, torch::kInt64);
   const torch::Tensor targets = torch::randn({flags.batch});
   const double step_ms = median_ms(time_runs(flags.repeats, [&] {
@@ -177,17 +188,32 @@ int bench_train(const TrainBenchFlags& flags) {
     torch::smooth_l1_loss(q, targets).backward();
     adam.step();
   }));
-  fmt::print("Nature-CNN Q-network, {} parameters, {} torch threads{}:\n", format_count(parameters), flags.threads,
+  const torch::Tensor act_obs = torch::randint(0, 256, {flags.act_batch, 4, flags.size, flags.size}, torch::kUInt8);
+  const double act_ms = median_ms(time_runs(flags.repeats, [&] {
+    torch::NoGradGuard no_grad;
+    net->forward(act_obs).q.argmax(1);
+  }));
+  const double samples_per_s = 1000.0 * flags.batch / step_ms;
+  fmt::print("{}-CNN Q-network on 4x{}x{}, {} parameters, {} torch threads{}:\n", flags.cnn, flags.size, flags.size,
+             format_count(parameters), flags.threads,
              flags.glibc_defaults ? ", glibc default allocator thresholds" : "");
   fmt::print("  Adam step: {:.2f} ms (median of {})\n", adam_ms, flags.repeats);
-  fmt::print("  batch-{} training step (forward, Huber loss, backward, Adam): {:.1f} ms (median of {})\n", flags.batch,
-             step_ms, flags.repeats);
+  fmt::print(
+      "  batch-{} training step (forward, Huber loss, backward, Adam): {:.1f} ms (median of {}), {:.0f} "
+      "samples/s\n",
+      flags.batch, step_ms, flags.repeats, samples_per_s);
+  fmt::print("  batch-{} acting forward pass (no grad): {:.2f} ms (median of {})\n", flags.act_batch, act_ms,
+             flags.repeats);
   if (!flags.json.empty()) {
     JsonObject json;
     json.add("parameters", static_cast<double>(parameters)).add("threads", flags.threads).add("batch", flags.batch);
     json.add("glibc_defaults", flags.glibc_defaults ? 1.0 : 0.0)
         .add("adam_step_ms", adam_ms)
-        .add("train_step_ms", step_ms);
+        .add("train_step_ms", step_ms)
+        .add("train_samples_per_s", samples_per_s)
+        .add("act_batch", flags.act_batch)
+        .add("act_forward_ms", act_ms);
+    json.add("cnn", flags.cnn).add("size", flags.size);
     json.write(flags.json);
   }
   return kExitSuccess;
