@@ -10,6 +10,10 @@ add_library(ivrl_agents STATIC
   evaluation.cpp
   actor_critic.cpp
   actor_critic_training.cpp
+  state_archive.cpp
+  training_loop.cpp
+  checkpoint.cpp
+  policy.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)
 ivrl_use_torch_pch(ivrl_agents)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
 
@@ -315,6 +316,26 @@ void ActorCriticAgent::load(const std::string& path) {
     throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path,
                                       std::string(e.what()).substr(0, std::string(e.what()).find('\n'))));
   }
+}
+
+void ActorCriticAgent::save_state(torch::serialize::OutputArchive& archive) {
+  torch::serialize::OutputArchive net;
+  torch::serialize::OutputArchive optimizer;
+  network().save(net);
+  optimizer_->save(optimizer);
+  archive.write("network", net);
+  archive.write("optimizer", optimizer);
+  put_rng(archive, "rng", rng_);
+}
+
+void ActorCriticAgent::load_state(torch::serialize::InputArchive& archive) {
+  torch::serialize::InputArchive net;
+  torch::serialize::InputArchive optimizer;
+  archive.read("network", net);
+  archive.read("optimizer", optimizer);
+  network().load(net);
+  optimizer_->load(optimizer);
+  get_rng(archive, "rng", rng_);
 }
 
 }  // namespace ivrl::agents

@@ -15,6 +15,8 @@
 
 #include <torch/nn/module.h>
 #include <torch/optim/optimizer.h>
+#include <torch/serialize/input-archive.h>
+#include <torch/serialize/output-archive.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -75,6 +77,10 @@ class ActorCriticAgent {
   void save(const std::string& path);
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
   void load(const std::string& path);
+  /// Writes the whole agent state: network(s), optimizer state and the agent's RNG.
+  void save_state(torch::serialize::OutputArchive& archive);
+  /// Restores what save_state() wrote. Throws CheckpointError (or c10::Error) on a mismatch.
+  void load_state(torch::serialize::InputArchive& archive);
 
  private:
   struct Batch;

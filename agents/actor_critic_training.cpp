@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include "agents/evaluation.h"
+#include "agents/state_archive.h"
 #include "core/progress.h"
-#include "envs/vector_env.h"
 
 namespace ivrl::agents {
 
@@ -26,131 +26,192 @@ double weighted(const float* weights, const float* utilities, int k) {
   return total;
 }
 
+RolloutBufferOptions rollout_options(const TrainConfig& config, const envs::EnvSpec& spec, int n, int values) {
+  RolloutBufferOptions options;
+  options.steps = config.ac.n_steps;
+  options.num_envs = n;
+  options.obs_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  options.pixels = spec.obs_type == envs::ObsType::kPixels;
+  options.num_utilities = values;
+  return options;
+}
+
 }  // namespace
+
+ActorCriticLoop::ActorCriticLoop(const TrainConfig& config, ActorCriticAgent& agent)
+    : config_(config),
+      agent_(agent),
+      env_(envs::make_env_factory(config.env),
+           envs::VectorEnvOptions{config.num_envs, config.env_threads, derive_seed(config.seed, "envs"),
+                                  /*record_actions=*/true}),
+      rollout_(rollout_options(config, env_.spec(), env_.num_envs(), agent.value_outputs())),
+      batch_(env_.batch_bytes()),
+      innate_return_(static_cast<std::size_t>(env_.num_envs()), 0.0),
+      log_(env_.spec().num_utilities(), env_.spec().frame_skip),
+      next_log_(config.log_interval) {
+  // Observations live in one host buffer that torch views without copying.
+  const envs::EnvSpec& spec = env_.spec();
+  const int n = env_.num_envs();
+  const int v = agent.value_outputs();
+  std::vector<std::int64_t> shape = {n};
+  shape.insert(shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
+  dtype_ = spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32;
+  obs_ = torch::from_blob(batch_.data(), shape, dtype_);
+  one_shape_.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  rewards_ = torch::zeros({n, v});
+  terminated_ = torch::zeros({n});
+  truncated_ = torch::zeros({n});
+  final_values_ = torch::zeros({n, v});
+  actions_ = torch::zeros({n}, torch::kInt64);
+}
+
+ActorCriticLoop::~ActorCriticLoop() = default;
+
+template <class Body>
+void ActorCriticLoop::in_agent(Body&& body) {
+  const double t0 = steady_seconds();
+  body();
+  torch_seconds_ += steady_seconds() - t0;
+}
+
+void ActorCriticLoop::collect_step(int t) {
+  const int n = env_.num_envs();
+  const int k = env_.spec().num_utilities();
+  const bool native = !config_.ac.innate && config_.ac.reward == "native";
+  AcAction action;
+  in_agent([&] {
+    action = agent_.act(obs_);
+    auto chosen = actions_.accessor<std::int64_t, 1>();
+    for (int i = 0; i < n; ++i) chosen[i] = action.actions[static_cast<std::size_t>(i)];
+    rollout_.record_action(t, obs_, actions_, action.log_probs, action.values);
+  });
+  env_.step(action.actions, batch_);
+
+  const auto weights = action.weights.accessor<float, 2>();
+  auto reward_rows = rewards_.accessor<float, 2>();
+  auto term = terminated_.accessor<float, 1>();
+  auto trunc = truncated_.accessor<float, 1>();
+  final_obs_.clear();
+  truncated_envs_.clear();
+  for (int i = 0; i < n; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    const float* u = env_.utilities().data() + index * static_cast<std::size_t>(k);
+    agent_.reward(env_.rewards()[index], u, &reward_rows[i][0]);
+    innate_return_[index] += native ? env_.rewards()[index] : weighted(&weights[i][0], u, k);
+    log_.add_weights(&weights[i][0]);
+    term[i] = env_.terminated()[index] != 0 ? 1.F : 0.F;
+    trunc[i] = env_.truncated()[index] != 0 ? 1.F : 0.F;
+    if (env_.truncated()[index] != 0 && env_.terminated()[index] == 0) {
+      truncated_envs_.push_back(i);
+      final_obs_.push_back(
+          torch::from_blob(const_cast<std::uint8_t*>(env_.final_observation(i).data()), one_shape_, dtype_));
+    }
+    if (env_.done(i)) {
+      log_.end_episode(env_.episode(i).score, innate_return_[index], env_.episode(i).length_tics);
+      innate_return_[index] = 0;
+      ++episodes_;
+    }
+  }
+  in_agent([&] {
+    final_values_.zero_();
+    if (!truncated_envs_.empty()) {
+      const torch::Tensor values = agent_.values(torch::stack(final_obs_));
+      for (std::size_t j = 0; j < truncated_envs_.size(); ++j) final_values_[truncated_envs_[j]].copy_(values[j]);
+    }
+    rollout_.record_outcome(t, rewards_, terminated_, truncated_, final_values_);
+  });
+  steps_ += n;
+}
+
+void ActorCriticLoop::emit_row(const LoopHooks& hooks, bool scheduled) {
+  if (scheduled) next_log_ = steps_ + config_.log_interval;  // a session's last row leaves the schedule alone
+  logged_steps_ = steps_;
+  const double now = steady_seconds();
+  ProgressRow row = log_.row(steps_);
+  row.metrics = {last_.loss,       last_.policy_loss,
+                 last_.value_loss, last_.needs_loss,
+                 last_.entropy,    last_.explained_variance,
+                 last_.approx_kl,  last_.clip_fraction,
+                 last_.lr,         torch_seconds_ / std::max(1e-9, now - window_start_)};
+  torch_seconds_ = 0;
+  window_start_ = now;
+  if (hooks.log) hooks.log(row);
+}
+
+TrainResult ActorCriticLoop::run(const LoopHooks& hooks) {
+  if (!started_) {
+    env_.reset(batch_);
+    started_ = true;
+  }
+  const double start = steady_seconds();
+  window_start_ = start;
+  torch_seconds_ = 0;
+  logged_steps_ = steps_;
+  while (steps_ < config_.steps) {
+    for (int t = 0; t < config_.ac.n_steps; ++t) {
+      collect_step(t);
+      if (steps_ >= next_log_) emit_row(hooks, true);
+    }
+    in_agent([&] {
+      rollout_.compute(agent_.values(obs_), config_.ac.gamma, config_.ac.gae_lambda);
+      last_ = agent_.update(rollout_, static_cast<double>(steps_) / static_cast<double>(config_.steps));
+    });
+    check_finite(last_.loss, "actor-critic loss", steps_);
+    if (hooks.at_boundary && !hooks.at_boundary(steps_)) break;
+  }
+  check_finite_parameters(agent_.network(), steps_);
+  if (steps_ > logged_steps_) emit_row(hooks, false);
+  return TrainResult{steps_, episodes_, steady_seconds() - start};
+}
+
+void ActorCriticLoop::save(torch::serialize::OutputArchive& archive) {
+  torch::serialize::OutputArchive agent;
+  agent_.save_state(agent);
+  archive.write("agent", agent);
+  put_int(archive, "steps", steps_);
+  put_int(archive, "episodes", episodes_);
+  put_int(archive, "next_log", next_log_);
+  put_doubles(archive, "innate_return", innate_return_);
+  save_env_states(archive, env_.episode_states());
+  save_log_state(archive, log_.state());
+}
+
+void ActorCriticLoop::load(torch::serialize::InputArchive& archive) {
+  torch::serialize::InputArchive agent;
+  archive.read("agent", agent);
+  agent_.load_state(agent);
+  steps_ = get_int(archive, "steps");
+  episodes_ = get_int(archive, "episodes");
+  next_log_ = get_int(archive, "next_log");
+  innate_return_ = get_doubles(archive, "innate_return");
+  if (innate_return_.size() != static_cast<std::size_t>(env_.num_envs())) {
+    throw CheckpointError("checkpoint holds another number of envs than this run's num_envs");
+  }
+  env_.restore(load_env_states(archive, env_.num_envs()), batch_);
+  log_.restore(load_log_state(archive), steps_);
+  started_ = true;
+}
+
+void ActorCriticLoop::save_model(const std::string& path) {
+  agent_.save(path);
+}
+
+envs::EpisodeLog ActorCriticLoop::evaluate(int episodes, std::uint64_t seed) {
+  return agents::evaluate(agent_, config_.env, episodes, /*greedy=*/true, seed);
+}
+
+const std::vector<std::string>& ActorCriticLoop::metric_names() const {
+  return actor_critic_metric_names();
+}
+
+torch::nn::Module& ActorCriticLoop::network() {
+  return agent_.network();
+}
 
 TrainResult train_actor_critic(const TrainConfig& config, ActorCriticAgent& agent,
                                const std::function<void(const ProgressRow&)>& log) {
-  envs::VectorEnv env(envs::make_env_factory(config.env),
-                      envs::VectorEnvOptions{config.num_envs, config.env_threads, derive_seed(config.seed, "envs")});
-  const envs::EnvSpec& spec = env.spec();
-  const AcConfig& ac = config.ac;
-  const int n = env.num_envs();
-  const int k = spec.num_utilities();
-  const int v = agent.value_outputs();
-  const bool pixels = spec.obs_type == envs::ObsType::kPixels;
-  const bool native = !ac.innate && ac.reward == "native";
-
-  RolloutBufferOptions rollout_options;
-  rollout_options.steps = ac.n_steps;
-  rollout_options.num_envs = n;
-  rollout_options.obs_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
-  rollout_options.pixels = pixels;
-  rollout_options.num_utilities = v;
-  RolloutBuffer rollout(rollout_options);
-
-  // Observations live in one host buffer that torch views without copying.
-  std::vector<std::uint8_t> batch(env.batch_bytes());
-  std::vector<std::int64_t> batch_shape = {n};
-  batch_shape.insert(batch_shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
-  const auto dtype = pixels ? torch::kUInt8 : torch::kFloat32;
-  const torch::Tensor obs = torch::from_blob(batch.data(), batch_shape, dtype);
-  std::vector<std::int64_t> one_shape(spec.obs_shape.begin(), spec.obs_shape.end());
-
-  torch::Tensor rewards = torch::zeros({n, v});
-  torch::Tensor terminated = torch::zeros({n});
-  torch::Tensor truncated = torch::zeros({n});
-  torch::Tensor final_values = torch::zeros({n, v});
-  torch::Tensor action_tensor = torch::zeros({n}, torch::kInt64);
-  std::vector<torch::Tensor> final_obs;
-  std::vector<int> truncated_envs;
-
-  env.reset(batch);
-  std::vector<double> innate_return(static_cast<std::size_t>(n), 0.0);
-  TrainingLog training_log(k, spec.frame_skip);
-  AcMetrics last;
-  TrainResult result;
-  const double start = steady_seconds();
-  double torch_seconds = 0;
-  double window_start = start;
-  std::int64_t next_log = config.log_interval;
-  // Times `body` as time inside the agent.
-  const auto in_agent = [&torch_seconds](auto&& body) {
-    const double t0 = steady_seconds();
-    body();
-    torch_seconds += steady_seconds() - t0;
-  };
-
-  std::int64_t logged_steps = 0;
-  const auto emit_row = [&] {
-    next_log = result.steps + config.log_interval;
-    logged_steps = result.steps;
-    const double now = steady_seconds();
-    ProgressRow row = training_log.row(result.steps);
-    row.metrics = {last.loss,       last.policy_loss,
-                   last.value_loss, last.needs_loss,
-                   last.entropy,    last.explained_variance,
-                   last.approx_kl,  last.clip_fraction,
-                   last.lr,         torch_seconds / std::max(1e-9, now - window_start)};
-    torch_seconds = 0;
-    window_start = now;
-    log(row);
-  };
-
-  while (result.steps < config.steps) {
-    for (int t = 0; t < ac.n_steps; ++t) {
-      AcAction action;
-      in_agent([&] {
-        action = agent.act(obs);
-        for (int i = 0; i < n; ++i) action_tensor[i] = action.actions[static_cast<std::size_t>(i)];
-        rollout.record_action(t, obs, action_tensor, action.log_probs, action.values);
-      });
-      env.step(action.actions, batch);
-
-      const auto weights = action.weights.accessor<float, 2>();
-      auto reward_rows = rewards.accessor<float, 2>();
-      auto term = terminated.accessor<float, 1>();
-      auto trunc = truncated.accessor<float, 1>();
-      final_obs.clear();
-      truncated_envs.clear();
-      for (int i = 0; i < n; ++i) {
-        const auto index = static_cast<std::size_t>(i);
-        const float* u = env.utilities().data() + index * static_cast<std::size_t>(k);
-        agent.reward(env.rewards()[index], u, &reward_rows[i][0]);
-        innate_return[index] += native ? env.rewards()[index] : weighted(&weights[i][0], u, k);
-        training_log.add_weights(&weights[i][0]);
-        term[i] = env.terminated()[index] != 0 ? 1.F : 0.F;
-        trunc[i] = env.truncated()[index] != 0 ? 1.F : 0.F;
-        if (env.truncated()[index] != 0 && env.terminated()[index] == 0) {
-          truncated_envs.push_back(i);
-          final_obs.push_back(
-              torch::from_blob(const_cast<std::uint8_t*>(env.final_observation(i).data()), one_shape, dtype));
-        }
-        if (env.done(i)) {
-          training_log.end_episode(env.episode(i).score, innate_return[index], env.episode(i).length_tics);
-          innate_return[index] = 0;
-          ++result.episodes;
-        }
-      }
-      in_agent([&] {
-        final_values.zero_();
-        if (!truncated_envs.empty()) {
-          const torch::Tensor values = agent.values(torch::stack(final_obs));
-          for (std::size_t j = 0; j < truncated_envs.size(); ++j) final_values[truncated_envs[j]].copy_(values[j]);
-        }
-        rollout.record_outcome(t, rewards, terminated, truncated, final_values);
-      });
-      result.steps += n;
-
-      if (result.steps >= next_log) emit_row();
-    }
-    in_agent([&] {
-      rollout.compute(agent.values(obs), ac.gamma, ac.gae_lambda);
-      last = agent.update(rollout, static_cast<double>(result.steps) / static_cast<double>(config.steps));
-    });
-  }
-  if (result.steps > logged_steps) emit_row();
-  result.seconds = steady_seconds() - start;
-  return result;
+  ActorCriticLoop loop(config, agent);
+  return loop.run(LoopHooks{log, nullptr});
 }
 
 envs::EpisodeLog evaluate(ActorCriticAgent& agent, const envs::EnvConfig& env_config, int episodes, bool greedy,

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
 
@@ -100,7 +101,7 @@ DqnAction DqnAgent::act(const torch::Tensor& obs, double epsilon) {
   }
   const auto greedy_a = greedy.accessor<std::int64_t, 1>();
   for (std::int64_t i = 0; i < n; ++i) {
-    if (rng_.uniform() < epsilon) {
+    if (epsilon > 0 && rng_.uniform() < epsilon) {  // greedy acting draws nothing from the RNG
       out.actions[static_cast<std::size_t>(i)] = static_cast<int>(rng_.below(static_cast<std::uint32_t>(num_actions_)));
       if (config_.innate) {
         // The needs-behaviour distribution's exploration: random weights softmax(x), x ~ U[0, 1)^K.
@@ -194,6 +195,32 @@ void DqnAgent::load(const std::string& path) {
     throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path,
                                       std::string(e.what()).substr(0, std::string(e.what()).find('\n'))));
   }
+}
+
+void DqnAgent::save_state(torch::serialize::OutputArchive& archive) {
+  torch::serialize::OutputArchive net;
+  torch::serialize::OutputArchive target;
+  torch::serialize::OutputArchive optimizer;
+  network().save(net);
+  (config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_).save(target);
+  optimizer_->save(optimizer);
+  archive.write("network", net);
+  archive.write("target", target);
+  archive.write("optimizer", optimizer);
+  put_rng(archive, "rng", rng_);
+}
+
+void DqnAgent::load_state(torch::serialize::InputArchive& archive) {
+  torch::serialize::InputArchive net;
+  torch::serialize::InputArchive target;
+  torch::serialize::InputArchive optimizer;
+  archive.read("network", net);
+  archive.read("target", target);
+  archive.read("optimizer", optimizer);
+  network().load(net);
+  (config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_).load(target);
+  optimizer_->load(optimizer);
+  get_rng(archive, "rng", rng_);
 }
 
 }  // namespace ivrl::agents

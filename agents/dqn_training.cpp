@@ -1,12 +1,12 @@
 #include "agents/dqn_training.h"
 
-#include <fmt/format.h>
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "agents/evaluation.h"
+#include "agents/state_archive.h"
+#include "core/progress.h"
 #include "envs/vector_env.h"
 
 namespace ivrl::agents {
@@ -16,94 +16,187 @@ const std::vector<std::string>& dqn_metric_names() {
   return kNames;
 }
 
-TrainResult train_dqn(const TrainConfig& config, DqnAgent& agent, const std::function<void(const ProgressRow&)>& log) {
-  envs::VectorEnv env(envs::make_env_factory(config.env),
-                      envs::VectorEnvOptions{config.num_envs, config.env_threads, derive_seed(config.seed, "envs")});
-  const envs::EnvSpec& spec = env.spec();
-  const int n = env.num_envs();
-  const int k = spec.num_utilities();
-  const DqnConfig& dqn = config.dqn;
+namespace {
 
-  ReplayBufferOptions buffer_options;
-  buffer_options.capacity = std::max<std::int64_t>(dqn.buffer_size, 4 * n);
-  buffer_options.num_envs = n;
-  buffer_options.pixels = spec.obs_type == envs::ObsType::kPixels;
+ReplayBufferOptions replay_options(const TrainConfig& config, const envs::EnvSpec& spec, int n) {
+  ReplayBufferOptions options;
+  options.capacity = std::max<std::int64_t>(config.dqn.buffer_size, 4 * n);
+  options.num_envs = n;
+  options.pixels = spec.obs_type == envs::ObsType::kPixels;
   const int stack = config.env.frames.enabled ? config.env.frames.stack : 1;
-  std::vector<std::int64_t> frame_shape(spec.obs_shape.begin(), spec.obs_shape.end());
-  frame_shape[0] /= stack;
-  buffer_options.frame_shape = frame_shape;
-  buffer_options.stack = stack;
-  buffer_options.num_utilities = k;
-  ReplayBuffer buffer(buffer_options);
-  Rng sample_rng(derive_seed(config.seed, "replay"));
+  options.frame_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  options.frame_shape[0] /= stack;
+  options.stack = stack;
+  options.num_utilities = spec.num_utilities();
+  return options;
+}
 
+}  // namespace
+
+DqnLoop::DqnLoop(const TrainConfig& config, DqnAgent& agent)
+    : config_(config),
+      agent_(agent),
+      env_(envs::make_env_factory(config.env),
+           envs::VectorEnvOptions{config.num_envs, config.env_threads, derive_seed(config.seed, "envs"),
+                                  /*record_actions=*/true}),
+      buffer_(replay_options(config, env_.spec(), env_.num_envs())),
+      sample_rng_(derive_seed(config.seed, "replay")),
+      batch_(env_.batch_bytes()),
+      innate_return_(static_cast<std::size_t>(env_.num_envs()), 0.0),
+      log_(env_.spec().num_utilities(), env_.spec().frame_skip),
+      next_log_(config.log_interval),
+      next_target_(config.dqn.target_update_interval),
+      next_train_(config.dqn.learning_starts) {
   // Observations live in one host buffer that torch views without copying.
-  std::vector<std::uint8_t> batch(env.batch_bytes());
-  std::vector<std::int64_t> batch_shape = {n};
-  batch_shape.insert(batch_shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
-  const auto dtype = buffer_options.pixels ? torch::kUInt8 : torch::kFloat32;
-  const torch::Tensor obs = torch::from_blob(batch.data(), batch_shape, dtype);
-  std::vector<std::int64_t> one_shape(spec.obs_shape.begin(), spec.obs_shape.end());
+  const envs::EnvSpec& spec = env_.spec();
+  std::vector<std::int64_t> shape = {env_.num_envs()};
+  shape.insert(shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
+  dtype_ = spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32;
+  obs_ = torch::from_blob(batch_.data(), shape, dtype_);
+  one_shape_.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+}
 
-  env.reset(batch);
-  for (int i = 0; i < n; ++i) buffer.start_episode(i, obs[i]);
+DqnLoop::~DqnLoop() = default;
 
-  std::vector<double> innate_return(static_cast<std::size_t>(n), 0.0);
-  TrainingLog training_log(k, spec.frame_skip);
-  DqnMetrics last;
-  TrainResult result;
-  const auto start = std::chrono::steady_clock::now();
-  std::int64_t next_log = config.log_interval;
-  std::int64_t next_target = dqn.target_update_interval;
-  std::int64_t next_train = dqn.learning_starts;
+void DqnLoop::start() {
+  env_.reset(batch_);
+  for (int i = 0; i < env_.num_envs(); ++i) buffer_.start_episode(i, obs_[i]);
+  started_ = true;
+}
 
-  while (result.steps < config.steps) {
-    const double epsilon = agent.epsilon(result.steps, result.episodes, config.steps);
-    const DqnAction action = agent.act(obs, epsilon);
-    env.step(action.actions, batch);
-    const auto weights = action.weights.accessor<float, 2>();
-    for (int i = 0; i < n; ++i) {
-      const float* u = env.utilities().data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(k);
-      const float reward = agent.reward(env.rewards()[static_cast<std::size_t>(i)], u, &weights[i][0]);
-      innate_return[static_cast<std::size_t>(i)] += reward;
-      training_log.add_weights(&weights[i][0]);
-      const bool done = env.done(i);
-      const torch::Tensor next =
-          done ? torch::from_blob(const_cast<std::uint8_t*>(env.final_observation(i).data()), one_shape, dtype)
-               : obs[i];
-      buffer.add(i, action.actions[static_cast<std::size_t>(i)], reward, torch::from_blob(const_cast<float*>(u), {k}),
-                 action.weights[i], env.terminated()[static_cast<std::size_t>(i)] != 0,
-                 env.truncated()[static_cast<std::size_t>(i)] != 0, next);
-      if (done) {
-        buffer.start_episode(i, obs[i]);
-        training_log.end_episode(env.episode(i).score, innate_return[static_cast<std::size_t>(i)],
-                                 env.episode(i).length_tics);
-        innate_return[static_cast<std::size_t>(i)] = 0;
-        ++result.episodes;
-      }
-    }
-    result.steps += n;
-
-    if (result.steps >= next_train) {
-      next_train = result.steps + dqn.train_freq;
-      for (int g = 0; g < dqn.gradient_steps; ++g) {
-        last = agent.update(buffer.sample(dqn.batch_size, dqn.n_step, dqn.gamma, sample_rng));
-        if (dqn.target_update == "soft") agent.update_target(dqn.tau);
-      }
-    }
-    if (dqn.target_update == "hard" && result.steps >= next_target) {
-      next_target = result.steps + dqn.target_update_interval;
-      agent.update_target(1.0);
-    }
-    if (result.steps >= next_log || result.steps >= config.steps) {
-      next_log = result.steps + config.log_interval;
-      ProgressRow row = training_log.row(result.steps);
-      row.metrics = {epsilon, last.loss, last.q_mean};
-      log(row);
+void DqnLoop::step_envs(double epsilon) {
+  const int n = env_.num_envs();
+  const int k = env_.spec().num_utilities();
+  const DqnAction action = agent_.act(obs_, epsilon);
+  env_.step(action.actions, batch_);
+  const auto weights = action.weights.accessor<float, 2>();
+  for (int i = 0; i < n; ++i) {
+    const auto index = static_cast<std::size_t>(i);
+    const float* u = env_.utilities().data() + index * static_cast<std::size_t>(k);
+    const float reward = agent_.reward(env_.rewards()[index], u, &weights[i][0]);
+    innate_return_[index] += reward;
+    log_.add_weights(&weights[i][0]);
+    const bool done = env_.done(i);
+    const torch::Tensor next =
+        done ? torch::from_blob(const_cast<std::uint8_t*>(env_.final_observation(i).data()), one_shape_, dtype_)
+             : obs_[i];
+    buffer_.add(i, action.actions[index], reward, torch::from_blob(const_cast<float*>(u), {k}), action.weights[i],
+                env_.terminated()[index] != 0, env_.truncated()[index] != 0, next);
+    if (done) {
+      buffer_.start_episode(i, obs_[i]);
+      log_.end_episode(env_.episode(i).score, innate_return_[index], env_.episode(i).length_tics);
+      innate_return_[index] = 0;
+      ++episodes_;
     }
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  steps_ += n;
+}
+
+void DqnLoop::learn() {
+  const DqnConfig& dqn = config_.dqn;
+  if (steps_ >= next_train_) {
+    next_train_ = steps_ + dqn.train_freq;
+    for (int g = 0; g < dqn.gradient_steps; ++g) {
+      last_ = agent_.update(buffer_.sample(dqn.batch_size, dqn.n_step, dqn.gamma, sample_rng_));
+      check_finite(last_.loss, "TD loss", steps_);
+      if (dqn.target_update == "soft") agent_.update_target(dqn.tau);
+    }
+  }
+  if (dqn.target_update == "hard" && steps_ >= next_target_) {
+    next_target_ = steps_ + dqn.target_update_interval;
+    agent_.update_target(1.0);
+  }
+}
+
+TrainResult DqnLoop::run(const LoopHooks& hooks) {
+  if (!started_) start();
+  const double start = steady_seconds();
+  while (steps_ < config_.steps) {
+    const double epsilon = agent_.epsilon(steps_, episodes_, config_.steps);
+    step_envs(epsilon);
+    learn();
+    if (steps_ >= next_log_ || steps_ >= config_.steps) {
+      next_log_ = steps_ + config_.log_interval;
+      check_finite_parameters(agent_.network(), steps_);
+      ProgressRow row = log_.row(steps_);
+      row.metrics = {epsilon, last_.loss, last_.q_mean};
+      if (hooks.log) hooks.log(row);
+    }
+    if (hooks.at_boundary && !hooks.at_boundary(steps_)) break;
+  }
+  return TrainResult{steps_, episodes_, steady_seconds() - start};
+}
+
+void DqnLoop::save(torch::serialize::OutputArchive& archive) {
+  torch::serialize::OutputArchive agent;
+  agent_.save_state(agent);
+  archive.write("agent", agent);
+  put_int(archive, "has_replay", config_.checkpoint_replay ? 1 : 0);
+  if (config_.checkpoint_replay) {
+    torch::serialize::OutputArchive buffer;
+    buffer_.save(buffer);
+    archive.write("replay", buffer);
+  }
+  put_rng(archive, "sample_rng", sample_rng_);
+  put_int(archive, "steps", steps_);
+  put_int(archive, "episodes", episodes_);
+  put_int(archive, "next_log", next_log_);
+  put_int(archive, "next_target", next_target_);
+  put_int(archive, "next_train", next_train_);
+  put_doubles(archive, "innate_return", innate_return_);
+  save_env_states(archive, env_.episode_states());
+  save_log_state(archive, log_.state());
+}
+
+void DqnLoop::load(torch::serialize::InputArchive& archive) {
+  torch::serialize::InputArchive agent;
+  archive.read("agent", agent);
+  agent_.load_state(agent);
+  const bool has_replay = get_int(archive, "has_replay") != 0;
+  if (has_replay) {
+    torch::serialize::InputArchive buffer;
+    archive.read("replay", buffer);
+    buffer_.load(buffer);
+  }
+  get_rng(archive, "sample_rng", sample_rng_);
+  steps_ = get_int(archive, "steps");
+  episodes_ = get_int(archive, "episodes");
+  next_log_ = get_int(archive, "next_log");
+  next_target_ = get_int(archive, "next_target");
+  next_train_ = get_int(archive, "next_train");
+  innate_return_ = get_doubles(archive, "innate_return");
+  if (innate_return_.size() != static_cast<std::size_t>(env_.num_envs())) {
+    throw CheckpointError("checkpoint holds another number of envs than this run's num_envs");
+  }
+  env_.restore(load_env_states(archive, env_.num_envs()), batch_);
+  log_.restore(load_log_state(archive), steps_);
+  if (!has_replay) {
+    // Without the stored buffer the run goes on from an empty one, which fills before learning resumes.
+    for (int i = 0; i < env_.num_envs(); ++i) buffer_.start_episode(i, obs_[i]);
+    next_train_ = std::max(next_train_, steps_ + config_.dqn.learning_starts);
+  }
+  started_ = true;
+}
+
+void DqnLoop::save_model(const std::string& path) {
+  agent_.save(path);
+}
+
+envs::EpisodeLog DqnLoop::evaluate(int episodes, std::uint64_t seed) {
+  return agents::evaluate(agent_, config_.env, episodes, 0.0, seed);
+}
+
+const std::vector<std::string>& DqnLoop::metric_names() const {
+  return dqn_metric_names();
+}
+
+torch::nn::Module& DqnLoop::network() {
+  return agent_.network();
+}
+
+TrainResult train_dqn(const TrainConfig& config, DqnAgent& agent, const std::function<void(const ProgressRow&)>& log) {
+  DqnLoop loop(config, agent);
+  return loop.run(LoopHooks{log, nullptr});
 }
 
 envs::EpisodeLog evaluate(DqnAgent& agent, const envs::EnvConfig& env_config, int episodes, double epsilon,

@@ -3,12 +3,11 @@
 #include <torch/torch.h>
 
 #include "core/rng.h"
-#include "envs/vector_env.h"
 
 namespace ivrl::agents {
 
 envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& env_config, int episodes,
-                                 std::uint64_t seed) {
+                                 std::uint64_t seed, const StepObserver& observer) {
   envs::VectorEnv env(envs::make_env_factory(env_config), envs::VectorEnvOptions{1, 1, derive_seed(seed, "eval")});
   const envs::EnvSpec& spec = env.spec();
   std::vector<std::uint8_t> batch(env.batch_bytes());
@@ -21,6 +20,7 @@ envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& 
   const std::int64_t max_steps = static_cast<std::int64_t>(episodes) * kMaxEvalStepsPerEpisode;
   for (std::int64_t step = 0; static_cast<int>(log.size()) < episodes && step < max_steps; ++step) {
     env.step(policy(obs), batch);
+    if (observer) observer(env, batch);
     if (env.done(0)) log.add(env.episode(0));
   }
   return log;

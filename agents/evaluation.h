@@ -10,6 +10,7 @@
 
 #include "envs/episode_log.h"
 #include "envs/registry.h"
+#include "envs/vector_env.h"
 
 namespace ivrl::agents {
 
@@ -18,10 +19,12 @@ inline constexpr std::int64_t kMaxEvalStepsPerEpisode = 20000;
 
 /// Chooses one action per observation of obs [N, obs...].
 using PolicyFn = std::function<std::vector<int>(const torch::Tensor& obs)>;
+/// Sees the env after each step (the batch holds the next observation, or the next episode's first).
+using StepObserver = std::function<void(const envs::VectorEnv& env, const std::vector<std::uint8_t>& batch)>;
 
 /// Plays `episodes` episodes of `env_config` with `policy`, stopping early (with fewer episodes) after
 /// episodes × kMaxEvalStepsPerEpisode steps: a scenario without a timeout could otherwise run forever.
 envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& env_config, int episodes,
-                                 std::uint64_t seed);
+                                 std::uint64_t seed, const StepObserver& observer = nullptr);
 
 }  // namespace ivrl::agents

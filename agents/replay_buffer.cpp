@@ -2,8 +2,11 @@
 
 #include <torch/torch.h>
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "agents/state_archive.h"
 
 namespace ivrl::agents {
 
@@ -171,6 +174,47 @@ ReplayBatch ReplayBuffer::sample(std::int64_t batch, int n_step, double gamma, R
   out.weights = weights_.index_select(0, first_index).to(options_.device);
   out.discount = discount.to(options_.device);
   return out;
+}
+
+namespace {
+
+torch::Tensor host_tensor(const std::vector<std::int64_t>& values) {
+  return torch::tensor(values, torch::kInt64).view({static_cast<std::int64_t>(values.size())});
+}
+
+}  // namespace
+
+void ReplayBuffer::save(torch::serialize::OutputArchive& archive) const {
+  put_tensor(archive, "frames", frames_);
+  put_tensor(archive, "actions", actions_);
+  put_tensor(archive, "rewards", rewards_);
+  put_tensor(archive, "utilities", utilities_);
+  put_tensor(archive, "weights", weights_);
+  put_tensor(archive, "flags",
+             torch::from_blob(const_cast<std::uint8_t*>(flags_.data()), {static_cast<std::int64_t>(flags_.size())},
+                              torch::kUInt8)
+                 .clone());
+  put_tensor(archive, "head", host_tensor(head_));
+  put_tensor(archive, "written", host_tensor(written_));
+}
+
+void ReplayBuffer::load(torch::serialize::InputArchive& archive) {
+  get_tensor(archive, "frames", frames_);
+  get_tensor(archive, "actions", actions_);
+  get_tensor(archive, "rewards", rewards_);
+  get_tensor(archive, "utilities", utilities_);
+  get_tensor(archive, "weights", weights_);
+  torch::Tensor flags = torch::empty({static_cast<std::int64_t>(flags_.size())}, torch::kUInt8);
+  get_tensor(archive, "flags", flags);
+  std::memcpy(flags_.data(), flags.data_ptr<std::uint8_t>(), flags_.size());
+  torch::Tensor head = host_tensor(head_);
+  get_tensor(archive, "head", head);
+  torch::Tensor written = host_tensor(written_);
+  get_tensor(archive, "written", written);
+  for (std::size_t i = 0; i < head_.size(); ++i) {
+    head_[i] = head[static_cast<std::int64_t>(i)].item<std::int64_t>();
+    written_[i] = written[static_cast<std::int64_t>(i)].item<std::int64_t>();
+  }
 }
 
 }  // namespace ivrl::agents

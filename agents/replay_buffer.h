@@ -6,6 +6,8 @@
 // is stored once (1 M transitions of 4×84×84 cost ≤ 7.1 GB). An episode end spends one extra slot on the
 // final observation, which truncation bootstraps from. n-step returns are summed at sample time.
 
+#include <torch/serialize/input-archive.h>
+#include <torch/serialize/output-archive.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -56,6 +58,11 @@ class ReplayBuffer {
   /// Bytes of storage per slot (frames and transition fields).
   std::int64_t bytes_per_slot() const;
   const ReplayBufferOptions& options() const { return options_; }
+
+  /// Writes every stored slot and the rings' positions (a checkpoint's optional part).
+  void save(torch::serialize::OutputArchive& archive) const;
+  /// Restores what save() wrote into a buffer of the same options. Throws CheckpointError on a mismatch.
+  void load(torch::serialize::InputArchive& archive);
 
  private:
   enum Flags : std::uint8_t { kTransition = 1, kTerminated = 2, kTruncated = 4, kEpisodeStart = 8 };

@@ -28,6 +28,11 @@ void TrainConfig::describe(ConfigSchema& schema) {
   schema.add("device", &device, "cpu, cuda or auto").choices({"cpu", "cuda", "auto"});
   schema.add("log_interval", &log_interval, "agent steps between progress rows").min(1);
   schema.add("eval_episodes", &eval_episodes, "greedy evaluation episodes at the end").min(0);
+  schema.add("checkpoint_interval", &checkpoint_interval, "agent steps between writes of checkpoints/latest").min(1);
+  schema.add("checkpoint_replay", &checkpoint_replay, "DQN family: checkpoints hold the replay buffer (exact resume)");
+  schema.add("eval_interval", &eval_interval, "agent steps between evaluations that keep checkpoints/best (0: none)")
+      .min(0);
+  schema.add("eval_periodic_episodes", &eval_periodic_episodes, "greedy episodes per periodic evaluation").min(1);
   schema.section("dqn", &dqn, "DQN-family settings (dqn, double-dqn, dueling-dqn, iv-dqn)");
   schema.section("ac", &ac, "actor-critic settings (a2c, ppo, iv-a2c, iv-ppo)");
 }

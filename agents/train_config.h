@@ -22,18 +22,22 @@ const std::vector<std::string>& algorithm_names();
 bool is_dqn_family(const std::string& algo);
 
 struct TrainConfig {
-  std::string algo = "dqn";          ///< one of algorithm_names()
-  envs::EnvConfig env;               ///< the environment
-  std::int64_t steps = 50000;        ///< total agent steps (one action of one env)
-  std::uint64_t seed = 0;            ///< run seed
-  int num_envs = 1;                  ///< envs stepped together
-  int env_threads = 1;               ///< threads stepping them
-  int torch_threads = 1;             ///< torch intra-op threads
-  std::string device = "auto";       ///< cpu, cuda or auto
-  std::int64_t log_interval = 1000;  ///< agent steps between progress rows
-  int eval_episodes = 20;            ///< greedy episodes at the end
-  DqnConfig dqn;                     ///< the DQN-family settings
-  AcConfig ac;                       ///< the actor-critic settings
+  std::string algo = "dqn";                  ///< one of algorithm_names()
+  envs::EnvConfig env;                       ///< the environment
+  std::int64_t steps = 50000;                ///< total agent steps (one action of one env)
+  std::uint64_t seed = 0;                    ///< run seed
+  int num_envs = 1;                          ///< envs stepped together
+  int env_threads = 1;                       ///< threads stepping them
+  int torch_threads = 1;                     ///< torch intra-op threads
+  std::string device = "auto";               ///< cpu, cuda or auto
+  std::int64_t log_interval = 1000;          ///< agent steps between progress rows
+  int eval_episodes = 20;                    ///< greedy episodes at the end
+  std::int64_t checkpoint_interval = 50000;  ///< agent steps between writes of checkpoints/latest
+  bool checkpoint_replay = true;             ///< DQN family: checkpoints hold the replay buffer (exact resume)
+  std::int64_t eval_interval = 100000;       ///< agent steps between evaluations for checkpoints/best (0: none)
+  int eval_periodic_episodes = 10;           ///< greedy episodes per periodic evaluation
+  DqnConfig dqn;                             ///< the DQN-family settings
+  AcConfig ac;                               ///< the actor-critic settings
 
   void describe(ConfigSchema& schema);
   /// Sets the switches `algo` implies (dqn: double_q, dueling, innate; ac: method, innate).

@@ -57,4 +57,22 @@ ProgressRow TrainingLog::row(std::int64_t steps) {
   return row;
 }
 
+TrainingLogState TrainingLog::state() const {
+  return TrainingLogState{scores_.values(), innate_returns_.values(), tics_.values(), episodes_};
+}
+
+void TrainingLog::restore(const TrainingLogState& state, std::int64_t steps) {
+  scores_ = RecentMean();
+  innate_returns_ = RecentMean();
+  tics_ = RecentMean();
+  for (const double v : state.scores) scores_.push(v);
+  for (const double v : state.innate_returns) innate_returns_.push(v);
+  for (const double v : state.tics) tics_.push(v);
+  episodes_ = state.episodes;
+  std::fill(needs_sum_.begin(), needs_sum_.end(), 0.0);
+  needs_count_ = 0;
+  last_time_ = steady_seconds();
+  last_steps_ = steps;
+}
+
 }  // namespace ivrl::agents

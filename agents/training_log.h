@@ -27,10 +27,17 @@ class RecentMean {
   void push(double value);
   double mean() const;
   bool empty() const { return values_.empty(); }
+  std::vector<double> values() const { return {values_.begin(), values_.end()}; }
 
  private:
   std::deque<double> values_;
   double sum_ = 0;
+};
+
+/// What a checkpoint keeps of a TrainingLog, so score_mean goes on smoothly after a resume.
+struct TrainingLogState {
+  std::vector<double> scores, innate_returns, tics;  ///< the last (up to) 100 episodes
+  std::int64_t episodes = 0;
 };
 
 class TrainingLog {
@@ -44,6 +51,9 @@ class TrainingLog {
   /// The row after `steps` agent steps; resets the needs means and the rate window.
   ProgressRow row(std::int64_t steps);
   std::int64_t episodes() const { return episodes_; }
+  TrainingLogState state() const;
+  /// Restores a state after `steps` agent steps; the rate window and needs means restart now.
+  void restore(const TrainingLogState& state, std::int64_t steps);
 
  private:
   int num_utilities_;

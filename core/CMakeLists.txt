@@ -2,6 +2,7 @@
 add_library(ivrl_core STATIC
   allocator.cpp
   config.cpp
+  crc32c.cpp
   csv_writer.cpp
   files.cpp
   json_writer.cpp
@@ -9,8 +10,11 @@ add_library(ivrl_core STATIC
   progress.cpp
   rng.cpp
   run_dir.cpp
+  signals.cpp
+  tfevents.cpp
   thread_pool.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ivrl_core PUBLIC fmt::fmt Threads::Threads PRIVATE ${IVRL_YAML_TARGET})
 ivrl_set_warnings(ivrl_core)

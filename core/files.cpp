@@ -1,6 +1,7 @@
 #include "core/files.h"
 
 #include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -33,8 +35,10 @@ namespace {
 }
 }  // namespace
 
-void write_file_atomic(const std::string& path, std::string_view content) {
-  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+namespace {
+
+// Writes `content` to `tmp` and fsyncs it; on failure removes `tmp` and throws naming `path`.
+void write_synced(const std::string& path, const std::string& tmp, std::string_view content) {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail_write(path, tmp, -1, errno);
   std::size_t written = 0;
@@ -48,7 +52,44 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   }
   if (::fsync(fd) != 0) fail_write(path, tmp, fd, errno);
   if (::close(fd) != 0) fail_write(path, tmp, -1, errno);
+}
+
+// fsyncs directory `dir` so a rename inside it is durable.
+void sync_directory(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+  write_synced(path, tmp, content);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, -1, errno);
+}
+
+void write_file_synced(const std::string& path, std::string_view content) {
+  write_synced(path, path, content);
+}
+
+void replace_directory(const std::string& staged, const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string parent = fs::path(path).parent_path().string();
+  if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+    sync_directory(parent.empty() ? "." : parent);
+    std::error_code ignored;
+    fs::remove_all(staged, ignored);  // the old contents, now at `staged`
+    return;
+  }
+  if (errno != ENOENT) {
+    throw IoError(fmt::format("{}: cannot replace with {}: {}", path, staged, std::strerror(errno)));
+  }
+  if (std::rename(staged.c_str(), path.c_str()) != 0) {
+    throw IoError(fmt::format("{}: cannot move {} into place: {}", path, staged, std::strerror(errno)));
+  }
+  sync_directory(parent.empty() ? "." : parent);
 }
 
 }  // namespace ivrl

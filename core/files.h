@@ -14,4 +14,12 @@ std::string read_file(const std::string& path);
 /// never a mix; on failure the temporary is removed and IoError is thrown.
 void write_file_atomic(const std::string& path, std::string_view content);
 
+/// Writes `content` to `path` (a new file) and flushes it to disk. Throws IoError naming the path.
+void write_file_synced(const std::string& path, std::string_view content);
+
+/// Puts the finished directory `staged` at `path` atomically: swapped in one step with an existing `path`
+/// (renameat2 RENAME_EXCHANGE), whose old contents are then removed, or renamed into place when `path` does
+/// not exist. Readers see the old directory or the new one, never a mix or nothing. Throws IoError.
+void replace_directory(const std::string& staged, const std::string& path);
+
 }  // namespace ivrl

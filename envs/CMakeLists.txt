@@ -19,6 +19,7 @@ add_library(ivrl_envs STATIC
   throughput.cpp
   vector_env.cpp
   video_writer.cpp
+  agent_video.cpp
   game/assets.cpp
   game/buttons.cpp
   game/combat.cpp

@@ -22,7 +22,10 @@ bool same_interface(const EnvSpec& a, const EnvSpec& b) {
 }  // namespace
 
 VectorEnv::VectorEnv(const EnvFactory& factory, const VectorEnvOptions& options)
-    : num_envs_(options.num_envs), seed_(options.seed), pool_(options.num_threads) {
+    : num_envs_(options.num_envs),
+      seed_(options.seed),
+      pool_(options.num_threads),
+      record_actions_(options.record_actions) {
   if (options.num_envs < 1) {
     throw EnvError(fmt::format("num_envs = {}: a VectorEnv needs at least one env", options.num_envs));
   }
@@ -51,6 +54,10 @@ VectorEnv::VectorEnv(const EnvFactory& factory, const VectorEnvOptions& options)
   episodes_.assign(idx(num_envs_), EpisodeStats{});
   final_obs_.assign(batch_bytes(), 0);
   episode_counts_.assign(idx(num_envs_), 0);
+  if (record_actions_) {
+    actions_.resize(idx(num_envs_));
+    for (auto& actions : actions_) actions.reserve(4096);
+  }
 }
 
 void VectorEnv::check_batch(Span<std::uint8_t> batch) const {
@@ -62,12 +69,14 @@ void VectorEnv::check_batch(Span<std::uint8_t> batch) const {
 
 void VectorEnv::reset_env(int env, Span<std::uint8_t> batch) {
   const std::int64_t episode = episode_counts_[idx(env)]++;
+  if (record_actions_) actions_[idx(env)].clear();
   envs_[idx(env)]->reset(episode_seed(seed_, env, episode), slot(batch, env));
 }
 
 void VectorEnv::step_env(int env, int action, Span<std::uint8_t> batch) {
   const std::size_t i = idx(env);
   const StepResult result = envs_[i]->step(action, slot(batch, env));
+  if (record_actions_) actions_[i].push_back(action);
   rewards_[i] = result.reward;
   std::memcpy(&utilities_[i * num_utilities_], result.utilities.data(), num_utilities_ * sizeof(float));
   terminated_[i] = result.terminated ? 1 : 0;
@@ -108,6 +117,43 @@ void VectorEnv::step(Span<const int> actions, Span<std::uint8_t> batch) {
     for (int env = range.begin; env < range.end; ++env) step_env(env, actions[idx(env)], batch);
   };
   pool_.run_each(task);
+}
+
+std::vector<EnvEpisodeState> VectorEnv::episode_states() const {
+  if (!record_actions_) throw std::logic_error("VectorEnv::episode_states: construct with record_actions");
+  std::vector<EnvEpisodeState> states(idx(num_envs_));
+  for (int env = 0; env < num_envs_; ++env) states[idx(env)] = {episode_counts_[idx(env)], actions_[idx(env)]};
+  return states;
+}
+
+void VectorEnv::restore(const std::vector<EnvEpisodeState>& states, Span<std::uint8_t> batch) {
+  check_batch(batch);
+  if (states.size() != idx(num_envs_)) {
+    throw EnvError(fmt::format("restore: {} env states for {} envs", states.size(), num_envs_));
+  }
+  for (int env = 0; env < num_envs_; ++env) {
+    const EnvEpisodeState& state = states[idx(env)];
+    if (state.episodes_started < 1) throw EnvError(fmt::format("restore: env {} has started no episode", env));
+    episode_counts_[idx(env)] = state.episodes_started - 1;
+    reset_env(env, batch);
+    for (std::size_t t = 0; t < state.actions.size(); ++t) {
+      const int action = state.actions[t];
+      if (action < 0 || action >= spec_.num_actions) {
+        throw EnvError(fmt::format("restore: env {}'s action {} is out of range", env, action));
+      }
+      if (envs_[idx(env)]->step(action, slot(batch, env)).done()) {
+        throw EnvError(
+            fmt::format("restore: env {}'s episode ended at its step {} of {}; the env is not "
+                        "deterministic or the state belongs to another env",
+                        env, t + 1, state.actions.size()));
+      }
+    }
+    if (record_actions_) actions_[idx(env)] = state.actions;
+  }
+  std::fill(rewards_.begin(), rewards_.end(), 0.F);
+  std::fill(utilities_.begin(), utilities_.end(), 0.F);
+  std::fill(terminated_.begin(), terminated_.end(), 0);
+  std::fill(truncated_.begin(), truncated_.end(), 0);
 }
 
 }  // namespace ivrl::envs

@@ -21,9 +21,16 @@ namespace ivrl::envs {
 using EnvFactory = std::function<std::unique_ptr<Env>(int index)>;
 
 struct VectorEnvOptions {
-  int num_envs = 1;        ///< N, the number of envs
-  int num_threads = 1;     ///< threads stepping them, the caller's included
-  std::uint64_t seed = 0;  ///< the one seed every episode seed derives from
+  int num_envs = 1;             ///< N, the number of envs
+  int num_threads = 1;          ///< threads stepping them, the caller's included
+  std::uint64_t seed = 0;       ///< the one seed every episode seed derives from
+  bool record_actions = false;  ///< keep each env's actions since its episode began, so restore() works
+};
+
+/// What restore() needs to rebuild one env exactly: which episode it is in and the actions taken in it.
+struct EnvEpisodeState {
+  std::int64_t episodes_started = 0;  ///< episodes started so far, the current one included
+  std::vector<int> actions;           ///< the current episode's actions so far
 };
 
 class VectorEnv {
@@ -59,6 +66,13 @@ class VectorEnv {
   /// Episodes env `env` has started since construction (the first reset counts as one).
   std::int64_t episodes_started(int env) const { return episode_counts_[idx(env)]; }
 
+  /// Every env's episode state (needs record_actions).
+  std::vector<EnvEpisodeState> episode_states() const;
+  /// Rebuilds every env's current episode from its seed by replaying its recorded actions, writing the
+  /// observations into `batch`: the envs are deterministic, so this restores them bit for bit (a
+  /// checkpoint need not know an env's internals). Throws EnvError if a replay ends its episode early.
+  void restore(const std::vector<EnvEpisodeState>& states, Span<std::uint8_t> batch);
+
  private:
   static std::size_t idx(int env) { return static_cast<std::size_t>(env); }
   void check_batch(Span<std::uint8_t> batch) const;
@@ -80,6 +94,8 @@ class VectorEnv {
   std::vector<EpisodeStats> episodes_;
   std::vector<std::uint8_t> final_obs_;
   std::vector<std::int64_t> episode_counts_;
+  bool record_actions_;
+  std::vector<std::vector<int>> actions_;  ///< per env, the current episode's actions (record_actions)
 };
 
 /// Seed of episode number `episode` (0-based) of env `env` under the VectorEnv seed `seed`.

@@ -11,6 +11,7 @@ packages=(
   libtorch-dev libopenblas0-pthread
   libopencv-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
 )
 
 missing=()

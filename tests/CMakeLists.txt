@@ -50,3 +50,16 @@ ivrl_add_test(networks_actor_critic_test TORCH SOURCES networks/actor_critic_tes
 ivrl_add_test(agents_actor_critic_test TORCH SOURCES agents/actor_critic_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_actor_critic_learning_test TORCH SOURCES agents/actor_critic_learning_test.cpp
               LIBS ivrl_agents ivrl_presets)
+ivrl_add_test(core_crc32c_test SOURCES core/crc32c_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_tfevents_test SOURCES core/tfevents_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_signals_test SOURCES core/signals_test.cpp LIBS ivrl_core)
+ivrl_add_test(tools_ivrl_train_resume_test TORCH SOURCES tools/ivrl_train_resume_test.cpp LIBS ivrl_agents)
+target_compile_definitions(tools_ivrl_train_resume_test PRIVATE IVRL_TRAIN_PATH="$<TARGET_FILE:ivrl-train>")
+add_dependencies(tools_ivrl_train_resume_test ivrl-train)
+ivrl_add_test(tools_ivrl_eval_test SOURCES tools/ivrl_eval_test.cpp LIBS ivrl_core)
+target_compile_definitions(tools_ivrl_eval_test PRIVATE IVRL_EVAL_PATH="$<TARGET_FILE:ivrl-eval>"
+                           IVRL_TRAIN_PATH="$<TARGET_FILE:ivrl-train>")
+add_dependencies(tools_ivrl_eval_test ivrl-eval ivrl-train)
+ivrl_add_test(tools_ivrl_plot_test SOURCES tools/ivrl_plot_test.cpp)
+target_compile_definitions(tools_ivrl_plot_test PRIVATE IVRL_PLOT_PATH="$<TARGET_FILE:ivrl-plot>")
+add_dependencies(tools_ivrl_plot_test ivrl-plot)

@@ -21,3 +21,12 @@ add_executable(ivrl-train ivrl_train.cpp)
 target_link_libraries(ivrl-train PRIVATE ivrl_agents ivrl_presets CLI11::CLI11)
 ivrl_use_torch_pch(ivrl-train)
 ivrl_set_warnings(ivrl-train)
+
+add_executable(ivrl-eval ivrl_eval.cpp)
+target_link_libraries(ivrl-eval PRIVATE ivrl_agents CLI11::CLI11)
+ivrl_use_torch_pch(ivrl-eval)
+ivrl_set_warnings(ivrl-eval)
+
+add_executable(ivrl-plot ivrl_plot.cpp)
+target_link_libraries(ivrl-plot PRIVATE ivrl_agents CLI11::CLI11)
+ivrl_set_warnings(ivrl-plot)

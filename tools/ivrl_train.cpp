@@ -1,23 +1,28 @@
 // ivrl-train: trains an agent (DESIGN.md's command line) and writes the run directory: config.yaml,
-// progress.csv, model.pt and eval.json. Config resolution: defaults < preset < --config < flags < --set.
+// progress.csv, events.out.tfevents.*, checkpoints/{latest,best}, model.pt and eval.json. Config resolution:
+// defaults < preset < --config < flags < --set. Rerunning the same command with the same --run-dir resumes
+// from checkpoints/latest; SIGINT/SIGTERM finish the current update, write latest and exit 130.
 
 #include <fmt/format.h>
 #include <torch/torch.h>
 
 #include <filesystem>
-#include <functional>
-#include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
-#include "agents/actor_critic_training.h"
-#include "agents/dqn_training.h"
+#include "agents/checkpoint.h"
+#include "agents/training_loop.h"
 #include "core/config.h"
 #include "core/csv_writer.h"
 #include "core/files.h"
 #include "core/json_writer.h"
 #include "core/progress.h"
 #include "core/run_dir.h"
+#include "core/signals.h"
+#include "core/tfevents.h"
+#include "core/version.h"
 #include "networks/device.h"
 #include "tools/cli.h"
 #include "tools/presets.h"
@@ -25,9 +30,10 @@
 namespace {
 
 using namespace ivrl;
+namespace fs = std::filesystem;
 
 struct TrainFlags {
-  std::string algo, env, preset = "tuned", config, steps, seed, num_envs, device, run_dir;
+  std::string algo, env, preset = "tuned", config, steps, seed, num_envs, device, run_dir, stop_at;
   std::vector<std::string> sets;
 };
 
@@ -67,30 +73,70 @@ std::vector<double> progress_values(const agents::ProgressRow& row) {
   return values;
 }
 
-/// One algorithm family behind one interface: train, save, evaluate greedily.
-struct Trainer {
-  std::vector<std::string> metrics;
-  std::function<agents::TrainResult(const std::function<void(const agents::ProgressRow&)>&)> train;
-  std::function<void(const std::string&)> save;
-  std::function<envs::EpisodeLog(int episodes)> evaluate;
-};
-
-Trainer make_trainer(const agents::TrainConfig& config, const envs::EnvSpec& spec, torch::Device device) {
-  if (agents::is_dqn_family(config.algo)) {
-    auto agent = std::make_shared<agents::DqnAgent>(spec, config.dqn, device, config.seed);
-    return Trainer{
-        agents::dqn_metric_names(),
-        [agent, &config](const auto& log) { return agents::train_dqn(config, *agent, log); },
-        [agent](const std::string& path) { agent->save(path); },
-        [agent, &config](int episodes) { return agents::evaluate(*agent, config.env, episodes, 0.0, config.seed); }};
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("steps:", 0) != 0) lines.push_back(line);  // the total may change between sessions
   }
-  auto agent = std::make_shared<agents::ActorCriticAgent>(spec, config.ac, device, config.seed);
-  return Trainer{agents::actor_critic_metric_names(),
-                 [agent, &config](const auto& log) { return agents::train_actor_critic(config, *agent, log); },
-                 [agent](const std::string& path) { agent->save(path); },
-                 [agent, &config](int episodes) {
-                   return agents::evaluate(*agent, config.env, episodes, /*greedy=*/true, config.seed);
-                 }};
+  return lines;
+}
+
+/// Throws UsageError naming the first setting in which `now` differs from the run's stored config.
+void check_same_run(const std::string& run_path, const std::string& stored, const std::string& now) {
+  const std::vector<std::string> a = lines_of(stored);
+  const std::vector<std::string> b = lines_of(now);
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const std::string was = i < a.size() ? a[i] : "";
+    const std::string is = i < b.size() ? b[i] : "";
+    if (was != is) {
+      throw UsageError(
+          fmt::format("--run-dir {}: holds a run with another config (stored '{}', now '{}'); rerun "
+                      "with its settings to resume, or choose a new --run-dir",
+                      run_path, was.substr(0, was.find("  #")), is.substr(0, is.find("  #"))));
+    }
+  }
+}
+
+/// Keeps progress.csv's header and the rows up to `steps` (those after the checkpoint come again).
+void truncate_progress(const std::string& path, std::int64_t steps) {
+  if (!fs::exists(path)) return;
+  std::istringstream in(read_file(path));
+  std::string kept;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header || std::stoll(line.substr(0, line.find(','))) <= steps) kept += line + "\n";
+    header = false;
+  }
+  write_file_atomic(path, kept);
+}
+
+/// Removes checkpoint staging directories (`NAME.tmp-PID`) a killed session left behind.
+void remove_staging_leftovers(const std::string& checkpoints) {
+  if (!fs::is_directory(checkpoints)) return;
+  for (const auto& entry : fs::directory_iterator(checkpoints)) {
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos) {
+      std::error_code ignored;
+      fs::remove_all(entry.path(), ignored);
+    }
+  }
+}
+
+/// A checkpoint's meta for `loop` now.
+agents::CheckpointMeta meta_of(const agents::TrainConfig& config, const envs::EnvSpec& spec,
+                               const agents::TrainingLoop& loop) {
+  agents::CheckpointMeta meta;
+  meta.version = kVersion;
+  meta.algo = config.algo;
+  meta.env = spec.name;
+  meta.steps = loop.steps();
+  return meta;
+}
+
+/// The next multiple of `interval` after `steps`.
+std::int64_t next_multiple(std::int64_t steps, std::int64_t interval) {
+  return (steps / interval + 1) * interval;
 }
 
 int train(const TrainFlags& flags, bool preset_named) {
@@ -107,45 +153,111 @@ int train(const TrainFlags& flags, bool preset_named) {
   tools::apply_flag(schema, "device", "--device", flags.device);
   for (const std::string& assignment : flags.sets) apply_override(schema, assignment);
   config.apply_algorithm();
+  std::int64_t stop_at = 0;
+  if (!flags.stop_at.empty()) {
+    ConfigSchema stop_schema;
+    stop_schema.add("stop_at", &stop_at, "agent steps after which this session stops").min(1);
+    set_field(stop_schema, "stop_at", flags.stop_at, "--stop-at " + flags.stop_at);
+  }
 
   // Everything is validated and built before the run directory is touched.
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(config.torch_threads);
-  const auto probe = envs::make_env_factory(config.env)(0);
-  const envs::EnvSpec spec = probe->spec();
-  Trainer trainer = make_trainer(config, spec, device);
+  const envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
+  const std::unique_ptr<agents::TrainingLoop> loop = agents::make_training_loop(config, spec, device);
   const std::string run_path =
       flags.run_dir.empty() ? fmt::format("runs/{}-{}-seed{}", config.algo, spec.name, config.seed) : flags.run_dir;
-  if (std::filesystem::exists(std::filesystem::path(run_path) / "config.yaml")) {
-    throw UsageError(
-        fmt::format("--run-dir {}: already holds a run; resuming arrives with checkpoints, so choose a "
-                    "new --run-dir",
-                    run_path));
+  const std::string config_yaml = to_yaml(schema);
+  const fs::path latest = fs::path(run_path) / "checkpoints" / "latest";
+  const fs::path best = fs::path(run_path) / "checkpoints" / "best";
+  const bool resume = fs::exists(fs::path(run_path) / "config.yaml");
+  double best_score = -1e300;
+  if (resume) {
+    check_same_run(run_path, read_file((fs::path(run_path) / "config.yaml").string()), config_yaml);
+    if (fs::exists(latest)) agents::load_checkpoint(latest.string(), *loop, config.algo, spec.name);
+    if (fs::exists(best)) best_score = agents::verify_checkpoint(best.string()).eval_score;
   }
-  fmt::print(stderr, "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, {} agent steps -> {}\n",
+  fmt::print(stderr, "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, {} agent steps -> {}{}\n",
              config.algo, spec.name, spec.num_actions, spec.num_utilities(), device.str(),
-             config.device == "auto" ? " (auto)" : "", format_count(config.steps), run_path);
+             config.device == "auto" ? " (auto)" : "", format_count(config.steps), run_path,
+             resume ? fmt::format(" (resuming at step {})", format_count(loop->steps())) : "");
 
   const RunDir run = RunDir::open(run_path);
-  write_file_atomic(run.config_path(), to_yaml(schema));
-  CsvWriter csv(run.progress_path(), progress_columns(spec, trainer.metrics));
-  ProgressLine progress(stderr, ProgressOptions{config.steps, 0, is_terminal(stderr), 0.1, 10.0});
+  if (resume) {
+    truncate_progress(run.progress_path(), loop->steps());
+    remove_staging_leftovers(run.checkpoints_path());
+  }
+  write_file_atomic(run.config_path(), config_yaml);
+  CsvWriter csv(run.progress_path(), progress_columns(spec, loop->metric_names()));
+  const std::vector<std::string> columns = csv.columns();
+  TfEventWriter events(run.path());
+  ProgressLine progress(stderr, ProgressOptions{config.steps, loop->steps(), is_terminal(stderr), 0.1, 10.0});
   std::optional<double> last_score;
-  const agents::TrainResult result = trainer.train([&](const agents::ProgressRow& row) {
-    csv.write_row(progress_values(row));
+  const auto write_latest = [&] {
+    agents::write_checkpoint(latest.string(), *loop, config_yaml, meta_of(config, spec, *loop));
+  };
+
+  agents::LoopHooks hooks;
+  hooks.log = [&](const agents::ProgressRow& row) {
+    const std::vector<double> values = progress_values(row);
+    csv.write_row(values);
+    std::vector<std::pair<std::string, float>> scalars;
+    for (std::size_t i = 1; i < columns.size(); ++i) scalars.emplace_back(columns[i], static_cast<float>(values[i]));
+    events.write_scalars(row.env_steps, scalars);
     if (row.episodes > 0) last_score = row.score_mean;
     progress.update(ProgressSnapshot{row.env_steps, row.frames, last_score});
-  });
-  progress.finish(ProgressSnapshot{result.steps, result.steps * spec.frame_skip, last_score});
+  };
+  std::int64_t next_checkpoint = next_multiple(loop->steps(), config.checkpoint_interval);
+  std::int64_t next_eval = config.eval_interval > 0 ? next_multiple(loop->steps(), config.eval_interval) : 0;
+  hooks.at_boundary = [&](std::int64_t steps) {
+    if (StopSignals::requested() || (stop_at > 0 && steps >= stop_at)) return false;
+    if (steps >= next_checkpoint) {
+      next_checkpoint = next_multiple(steps, config.checkpoint_interval);
+      write_latest();
+    }
+    if (next_eval > 0 && steps >= next_eval) {
+      next_eval = next_multiple(steps, config.eval_interval);
+      const envs::EpisodeLog log = loop->evaluate(config.eval_periodic_episodes, derive_seed(config.seed, "periodic"));
+      const double score = log.size() > 0 ? log.summarize()[0].mean : -1e300;
+      if (score > best_score) {
+        best_score = score;
+        agents::CheckpointMeta meta = meta_of(config, spec, *loop);
+        meta.eval_score = score;
+        agents::write_checkpoint(best.string(), *loop, config_yaml, meta);
+      }
+    }
+    return true;
+  };
+
+  StopSignals::install();
+  agents::TrainResult result;
+  try {
+    result = loop->run(hooks);
+  } catch (const agents::NonFiniteError& e) {
+    const fs::path diagnostic = fs::path(run_path) / "checkpoints" / fmt::format("nonfinite-step{}", e.step());
+    agents::write_checkpoint(diagnostic.string(), *loop, config_yaml, meta_of(config, spec, *loop));
+    throw Error(fmt::format("{} [diagnostic checkpoint: {}]", e.what(), diagnostic.string()), kExitFailure);
+  }
+  write_latest();
+  progress.finish(ProgressSnapshot{loop->steps(), loop->steps() * spec.frame_skip, last_score});
+  if (StopSignals::requested()) {
+    fmt::print(stderr, "ivrl-train: interrupted at step {}; {} written; rerun the same command to resume\n",
+               loop->steps(), latest.string());
+    return kExitInterrupted;
+  }
+  if (loop->steps() < config.steps) {
+    fmt::print(stderr, "ivrl-train: stopped at step {} (--stop-at); rerun the same command to resume\n", loop->steps());
+    return kExitSuccess;
+  }
   const std::string model_tmp = run.file("model.pt.tmp");
-  trainer.save(model_tmp);
-  std::filesystem::rename(model_tmp, run.file("model.pt"));
+  loop->save_model(model_tmp);
+  fs::rename(model_tmp, run.file("model.pt"));
 
   JsonObject json;
-  json.add("algo", config.algo).add("env", spec.name).add("steps", static_cast<double>(result.steps));
+  json.add("algo", config.algo).add("env", spec.name).add("steps", static_cast<double>(loop->steps()));
   json.add("train_seconds", result.seconds);
   if (config.eval_episodes > 0) {
-    const envs::EpisodeLog eval = trainer.evaluate(config.eval_episodes);
+    const envs::EpisodeLog eval = loop->evaluate(config.eval_episodes, config.seed);
     for (const envs::MetricSummary& m : eval.summarize())
       json.add(m.name + "_mean", m.mean).add(m.name + "_std", m.std);
     json.add("episodes", static_cast<double>(eval.size()));
@@ -157,7 +269,8 @@ int train(const TrainFlags& flags, bool preset_named) {
                eval.summarize()[0].std);
   }
   json.write(run.file("eval.json"));
-  fmt::print("results: {}/ (config.yaml, progress.csv, model.pt, eval.json)\n", run.path());
+  fmt::print("results: {}/ (config.yaml, progress.csv, events.out.tfevents.*, checkpoints/, model.pt, eval.json)\n",
+             run.path());
   return kExitSuccess;
 }
 
@@ -165,7 +278,7 @@ int train(const TrainFlags& flags, bool preset_named) {
 
 int main(int argc, char** argv) {
   return ivrl::tools::run_tool("ivrl-train", [&] {
-    CLI::App app("ivrl-train: train an agent and write its run directory", "ivrl-train");
+    CLI::App app("ivrl-train: train an agent and write its run directory (rerun to resume)", "ivrl-train");
     TrainFlags flags;
     app.add_option("--algo", flags.algo, "dqn, double-dqn, dueling-dqn, iv-dqn, a2c, ppo, iv-a2c, iv-ppo")->required();
     app.add_option("--env", flags.env,
@@ -174,11 +287,13 @@ int main(int argc, char** argv) {
         ->required();
     app.add_option("--preset", flags.preset, "shipped settings for (algo, env): tuned (default) or paper");
     app.add_option("--config", flags.config, "YAML overlaid on the preset");
-    app.add_option("--steps", flags.steps, "total agent steps");
+    app.add_option("--steps", flags.steps, "total agent steps of the run (a rerun may raise it)");
     app.add_option("--seed", flags.seed, "run seed");
     app.add_option("--num-envs", flags.num_envs, "envs stepped together");
     app.add_option("--device", flags.device, "cpu, cuda or auto");
-    app.add_option("--run-dir", flags.run_dir, "run directory (default runs/ALGO-ENV-seedS)");
+    app.add_option("--run-dir", flags.run_dir, "run directory (default runs/ALGO-ENV-seedS); an existing one resumes");
+    app.add_option("--stop-at", flags.stop_at,
+                   "stop this session after N agent steps, writing latest (rerun to go on)");
     app.add_option("--set", flags.sets, "key=value override, applied last (repeatable)");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
     return train(flags, app.count("--preset") > 0);

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "envs/cartpole.h"
+#include "envs/registry.h"
 
 namespace ivrl::envs {
 namespace {
@@ -199,6 +200,60 @@ TEST(VectorEnv, RejectsBadActionsAndBuffers) {
 TEST(VectorEnv, RejectsBadSizes) {
   EXPECT_THROW(VectorEnv(cartpoles(), VectorEnvOptions{0, 1, 0}), EnvError);
   EXPECT_THROW(VectorEnv(cartpoles(), VectorEnvOptions{2, 3, 0}), EnvError);
+}
+
+}  // namespace
+}  // namespace ivrl::envs
+
+namespace ivrl::envs {
+namespace {
+
+// Steps `env` `steps` times with actions drawn from `rng`.
+void random_steps(VectorEnv& env, std::vector<std::uint8_t>& batch, Rng& rng, int steps) {
+  std::vector<int> actions(static_cast<std::size_t>(env.num_envs()));
+  for (int s = 0; s < steps; ++s) {
+    for (int& a : actions) a = static_cast<int>(rng.below(static_cast<std::uint32_t>(env.spec().num_actions)));
+    env.step(actions, batch);
+  }
+}
+
+TEST(VectorEnv, RestoreReplaysEachEnvsEpisodeToTheSameStateBitForBit) {
+  for (const char* name : {"cartpole", "defend_the_center"}) {
+    EnvConfig config;
+    config.name = name;
+    const VectorEnvOptions options{3, 1, 42, /*record_actions=*/true};
+    VectorEnv original(make_env_factory(config), options);
+    std::vector<std::uint8_t> batch(original.batch_bytes());
+    original.reset(batch);
+    Rng rng(5);
+    random_steps(original, batch, rng, 137);  // episodes end and restart along the way
+    const std::vector<EnvEpisodeState> states = original.episode_states();
+    ASSERT_EQ(states.size(), 3U);
+    EXPECT_GT(states[0].episodes_started, 0);
+
+    VectorEnv restored(make_env_factory(config), options);
+    std::vector<std::uint8_t> restored_batch(restored.batch_bytes());
+    restored.restore(states, restored_batch);
+    EXPECT_EQ(restored_batch, batch) << name;
+    // From here both go on identically, episode ends included.
+    Rng a(9);
+    Rng b(9);
+    random_steps(original, batch, a, 211);
+    random_steps(restored, restored_batch, b, 211);
+    EXPECT_EQ(restored_batch, batch) << name;
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(restored.episodes_started(i), original.episodes_started(i)) << name;
+  }
+}
+
+TEST(VectorEnv, RestoreRejectsStatesThatDoNotFit) {
+  const VectorEnvOptions options{2, 1, 1, /*record_actions=*/true};
+  VectorEnv env(scripted(3), options);
+  std::vector<std::uint8_t> batch(env.batch_bytes());
+  EXPECT_THROW(env.restore({EnvEpisodeState{1, {}}}, batch), EnvError);  // 1 state, 2 envs
+  EXPECT_THROW(env.restore({EnvEpisodeState{1, {0, 1, 2}}, EnvEpisodeState{1, {}}}, batch), EnvError);  // ends early
+  EXPECT_THROW(env.restore({EnvEpisodeState{0, {}}, EnvEpisodeState{1, {}}}, batch), EnvError);
+  VectorEnv plain(scripted(3), VectorEnvOptions{2, 1, 1});
+  EXPECT_THROW(plain.episode_states(), std::logic_error);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ TEST_F(IvrlTrain, WritesTheRunDirectory) {
   const CommandResult result = this->run("--algo iv-dqn --env cartpole --steps 600 --seed 3 --run-dir " + run +
                                          " --set dqn.learning_starts=100 --set log_interval=200 --set eval_episodes=2");
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  for (const char* file : {"config.yaml", "progress.csv", "model.pt", "eval.json"}) {
+  for (const char* file : {"config.yaml", "progress.csv", "model.pt", "eval.json", "checkpoints/latest/meta.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(run + "/" + file)) << file;
   }
   const std::string csv = slurp(run + "/progress.csv");
@@ -35,7 +35,8 @@ TEST_F(IvrlTrain, WritesTheRunDirectory) {
   EXPECT_NE(config.find("innate: true"), std::string::npos) << config;
   EXPECT_NE(config.find("learning_starts: 100"), std::string::npos) << config;
   EXPECT_NE(slurp(run + "/eval.json").find("\"score_mean\": "), std::string::npos);
-  expect_bad_input("--algo iv-dqn --env cartpole --run-dir " + run, "already holds a run");
+  expect_bad_input("--algo iv-dqn --env cartpole --run-dir " + run,
+                   "holds a run with another config (stored 'seed: 3'");
 }
 
 TEST_F(IvrlTrain, TrainsAnActorCriticWithItsOwnColumns) {

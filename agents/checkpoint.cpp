@@ -1,0 +1,118 @@
+#include "agents/checkpoint.h"
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/config.h"
+#include "core/crc32c.h"
+#include "core/error.h"
+#include "core/files.h"
+
+namespace ivrl::agents {
+
+namespace fs = std::filesystem;
+
+void CheckpointMeta::describe(ConfigSchema& schema) {
+  schema.add("version", &version, "the ivrl version that wrote the checkpoint");
+  schema.add("algo", &algo, "the algorithm");
+  schema.add("env", &env, "the environment's name");
+  schema.add("steps", &steps, "agent steps done").min(0);
+  schema.add("state_bytes", &state_bytes, "size of state.pt in bytes").min(0);
+  schema.add("state_crc32c", &state_crc32c, "CRC-32C of state.pt");
+  schema.add("eval_score", &eval_score, "best: the periodic evaluation's mean greedy score that chose it");
+}
+
+void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& config_yaml, CheckpointMeta meta) {
+  torch::serialize::OutputArchive archive;
+  loop.save(archive);
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  const std::string state = bytes.str();
+  meta.state_bytes = static_cast<std::int64_t>(state.size());
+  meta.state_crc32c = crc32c(state);
+  ConfigSchema schema;
+  meta.describe(schema);
+
+  const std::string staged = fmt::format("{}.tmp-{}", dir, ::getpid());
+  std::error_code ignored;
+  fs::remove_all(staged, ignored);
+  try {
+    fs::create_directories(staged);
+    write_file_synced(staged + "/state.pt", state);
+    write_file_synced(staged + "/config.yaml", config_yaml);
+    write_file_synced(staged + "/meta.yaml", to_yaml(schema));  // last: its presence marks a whole checkpoint
+    replace_directory(staged, dir);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(staged, ignored);
+    throw IoError(fmt::format("{}: cannot write the checkpoint: {}", dir, e.code().message()));
+  } catch (...) {
+    fs::remove_all(staged, ignored);
+    throw;
+  }
+}
+
+CheckpointMeta verify_checkpoint(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw CheckpointError(fmt::format("{}: no checkpoint there", dir));
+  const std::string meta_path = dir + "/meta.yaml";
+  if (!fs::exists(meta_path)) {
+    throw CheckpointError(fmt::format("{}: missing; the checkpoint is incomplete (use another one)", meta_path));
+  }
+  CheckpointMeta meta;
+  ConfigSchema schema;
+  meta.describe(schema);
+  try {
+    load_yaml_file(meta_path, schema);
+  } catch (const Error& e) {
+    throw CheckpointError(fmt::format("{} (the checkpoint is corrupted)", e.what()));
+  }
+  const std::string state_path = dir + "/state.pt";
+  if (!fs::exists(state_path))
+    throw CheckpointError(fmt::format("{}: missing; the checkpoint is incomplete", state_path));
+  const auto size = static_cast<std::int64_t>(fs::file_size(state_path));
+  if (size != meta.state_bytes) {
+    throw CheckpointError(
+        fmt::format("{}: {} bytes where meta.yaml records {}; the checkpoint is truncated or "
+                    "corrupted (use another one)",
+                    state_path, size, meta.state_bytes));
+  }
+  if (crc32c(read_file(state_path)) != meta.state_crc32c) {
+    throw CheckpointError(
+        fmt::format("{}: checksum mismatch; the checkpoint is corrupted (use another one)", state_path));
+  }
+  if (!fs::exists(dir + "/config.yaml")) {
+    throw CheckpointError(fmt::format("{}/config.yaml: missing; the checkpoint is incomplete", dir));
+  }
+  return meta;
+}
+
+std::string checkpoint_config(const std::string& dir) {
+  return read_file(dir + "/config.yaml");
+}
+
+CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
+                               const std::string& env) {
+  const CheckpointMeta meta = verify_checkpoint(dir);
+  if (meta.algo != algo || meta.env != env) {
+    throw CheckpointError(
+        fmt::format("{}: a checkpoint of {} on {}, not of {} on {}; use the matching run "
+                    "directory or a new --run-dir",
+                    dir, meta.algo, meta.env, algo, env));
+  }
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(dir + "/state.pt");
+    loop.load(archive);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what();
+    throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir,
+                                      what.substr(0, what.find('\n'))));
+  }
+  return meta;
+}
+
+}  // namespace ivrl::agents

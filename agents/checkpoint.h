@@ -1,0 +1,46 @@
+#pragma once
+// Checkpoint directories (DIR/checkpoints/latest, best, nonfinite-step<N>): state.pt (a training loop's
+// whole state), config.yaml (the resolved config) and meta.yaml (ivrl version, algo, env, steps, and the
+// size and CRC-32C of state.pt). Written into a staging directory, flushed, then swapped into place in one
+// atomic step, so a crash or a full disk never leaves a broken checkpoint. Reading verifies all of it.
+
+#include <cstdint>
+#include <string>
+
+#include "agents/training_loop.h"
+
+namespace ivrl {
+class ConfigSchema;
+}
+
+namespace ivrl::agents {
+
+struct CheckpointMeta {
+  std::string version;             ///< the ivrl version that wrote it
+  std::string algo;                ///< TrainConfig::algo
+  std::string env;                 ///< the env's name (EnvSpec::name)
+  std::int64_t steps = 0;          ///< agent steps done
+  std::int64_t state_bytes = 0;    ///< size of state.pt
+  std::uint64_t state_crc32c = 0;  ///< CRC-32C of state.pt
+  double eval_score = 0;           ///< best: the periodic evaluation's mean greedy score that chose it
+
+  void describe(ConfigSchema& schema);
+};
+
+/// Writes `loop`'s state with `config_yaml` and `meta` (its size and CRC filled in) to `dir` atomically.
+/// Throws IoError (a full disk included); `dir` is then left as it was.
+void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& config_yaml, CheckpointMeta meta);
+
+/// Reads and verifies `dir`'s meta.yaml and state.pt's size and checksum. Throws CheckpointError naming the
+/// file and what is wrong (missing, truncated, corrupted).
+CheckpointMeta verify_checkpoint(const std::string& dir);
+
+/// The config.yaml stored in checkpoint `dir`.
+std::string checkpoint_config(const std::string& dir);
+
+/// Verifies `dir` and loads its state into `loop`; `algo` and `env` must match the checkpoint's.
+/// Throws CheckpointError.
+CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
+                               const std::string& env);
+
+}  // namespace ivrl::agents

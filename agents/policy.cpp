@@ -1,0 +1,82 @@
+#include "agents/policy.h"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include "agents/actor_critic.h"
+#include "agents/checkpoint.h"
+#include "agents/dqn.h"
+#include "core/config.h"
+#include "core/error.h"
+#include "envs/registry.h"
+
+namespace ivrl::agents {
+
+namespace {
+
+class DqnPolicy : public Policy {
+ public:
+  DqnPolicy(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device)
+      : agent_(spec, config.dqn, device, config.seed) {}
+  PolicyStep act(const torch::Tensor& obs) override {
+    const DqnAction a = agent_.act(obs, 0.0);
+    return PolicyStep{a.actions, a.weights};
+  }
+  DqnAgent& agent() { return agent_; }
+
+ private:
+  DqnAgent agent_;
+};
+
+class ActorCriticPolicy : public Policy {
+ public:
+  ActorCriticPolicy(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device)
+      : agent_(spec, config.ac, device, config.seed) {}
+  PolicyStep act(const torch::Tensor& obs) override {
+    const AcAction a = agent_.act(obs, /*greedy=*/true);
+    return PolicyStep{a.actions, a.weights};
+  }
+  ActorCriticAgent& agent() { return agent_; }
+
+ private:
+  ActorCriticAgent agent_;
+};
+
+template <class P>
+std::unique_ptr<Policy> load_into(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device,
+                                  torch::serialize::InputArchive& agent_archive) {
+  auto policy = std::make_unique<P>(spec, config, device);
+  policy->agent().load_state(agent_archive);
+  return policy;
+}
+
+}  // namespace
+
+LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
+  const CheckpointMeta meta = verify_checkpoint(dir);
+  LoadedPolicy loaded;
+  ConfigSchema schema;
+  loaded.config.describe(schema);
+  load_yaml_string(checkpoint_config(dir), dir + "/config.yaml", schema);
+  loaded.config.apply_algorithm();
+  loaded.spec = envs::make_env_factory(loaded.config.env)(0)->spec();
+  if (loaded.spec.name != meta.env) {
+    throw CheckpointError(
+        fmt::format("{}: its config builds env '{}' but it was trained on '{}'", dir, loaded.spec.name, meta.env));
+  }
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(dir + "/state.pt", device);
+    torch::serialize::InputArchive agent;
+    archive.read("agent", agent);
+    loaded.policy = is_dqn_family(loaded.config.algo)
+                        ? load_into<DqnPolicy>(loaded.spec, loaded.config, device, agent)
+                        : load_into<ActorCriticPolicy>(loaded.spec, loaded.config, device, agent);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what();
+    throw CheckpointError(fmt::format("{}/state.pt: cannot be loaded ({})", dir, what.substr(0, what.find('\n'))));
+  }
+  return loaded;
+}
+
+}  // namespace ivrl::agents

@@ -1,0 +1,39 @@
+#pragma once
+// A trained agent rebuilt from a checkpoint for acting only (no envs, no replay buffer): what ivrl-eval
+// uses. The checkpoint's own config.yaml says how to build the env and the network.
+
+#include <torch/types.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/train_config.h"
+#include "envs/env_spec.h"
+
+namespace ivrl::agents {
+
+/// The greedy choice for N observations and the needs weights that go with it.
+struct PolicyStep {
+  std::vector<int> actions;  ///< [N]
+  torch::Tensor weights;     ///< [N, K] on the CPU (fixed 0.25 for the baselines)
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  /// Greedy actions (argmax Q, or the most probable action) for obs [N, obs...].
+  virtual PolicyStep act(const torch::Tensor& obs) = 0;
+};
+
+/// A checkpoint's policy and the config it was trained with.
+struct LoadedPolicy {
+  TrainConfig config;
+  envs::EnvSpec spec;
+  std::unique_ptr<Policy> policy;
+};
+
+/// Verifies checkpoint `dir`, reads its config and loads its agent onto `device`. Throws CheckpointError.
+LoadedPolicy load_policy(const std::string& dir, torch::Device device);
+
+}  // namespace ivrl::agents

@@ -1,0 +1,125 @@
+#include "agents/state_archive.h"
+
+#include <fmt/format.h>
+#include <torch/torch.h>
+
+#include <cstring>
+
+#include "core/error.h"
+
+namespace ivrl::agents {
+
+namespace {
+
+torch::Tensor read(torch::serialize::InputArchive& archive, const std::string& key) {
+  torch::Tensor tensor;
+  if (!archive.try_read(key, tensor)) throw CheckpointError(fmt::format("checkpoint has no '{}'", key));
+  return tensor;
+}
+
+torch::Tensor read_typed(torch::serialize::InputArchive& archive, const std::string& key, torch::ScalarType type) {
+  torch::Tensor tensor = read(archive, key);
+  if (tensor.scalar_type() != type || tensor.dim() != 1) {
+    throw CheckpointError(fmt::format("checkpoint's '{}' has the wrong type", key));
+  }
+  return tensor.contiguous();
+}
+
+}  // namespace
+
+void put_int(torch::serialize::OutputArchive& archive, const std::string& key, std::int64_t value) {
+  archive.write(key, torch::tensor(std::vector<std::int64_t>{value}, torch::kInt64));
+}
+
+void put_doubles(torch::serialize::OutputArchive& archive, const std::string& key, const std::vector<double>& values) {
+  archive.write(key, torch::tensor(values, torch::kFloat64).view({static_cast<std::int64_t>(values.size())}));
+}
+
+void put_ints(torch::serialize::OutputArchive& archive, const std::string& key, const std::vector<int>& values) {
+  archive.write(key, torch::tensor(values, torch::kInt32).view({static_cast<std::int64_t>(values.size())}));
+}
+
+void put_rng(torch::serialize::OutputArchive& archive, const std::string& key, const Rng& rng) {
+  std::vector<std::int64_t> words(rng.state().size());
+  std::memcpy(words.data(), rng.state().data(), sizeof(std::uint64_t) * words.size());
+  archive.write(key, torch::tensor(words, torch::kInt64));
+}
+
+void put_tensor(torch::serialize::OutputArchive& archive, const std::string& key, const torch::Tensor& tensor) {
+  archive.write(key, tensor);
+}
+
+std::int64_t get_int(torch::serialize::InputArchive& archive, const std::string& key) {
+  const torch::Tensor t = read_typed(archive, key, torch::kInt64);
+  if (t.numel() != 1) throw CheckpointError(fmt::format("checkpoint's '{}' is not one integer", key));
+  return t.item<std::int64_t>();
+}
+
+std::vector<double> get_doubles(torch::serialize::InputArchive& archive, const std::string& key) {
+  const torch::Tensor t = read_typed(archive, key, torch::kFloat64);
+  return std::vector<double>(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
+}
+
+std::vector<int> get_ints(torch::serialize::InputArchive& archive, const std::string& key) {
+  const torch::Tensor t = read_typed(archive, key, torch::kInt32);
+  return std::vector<int>(t.data_ptr<int>(), t.data_ptr<int>() + t.numel());
+}
+
+void get_rng(torch::serialize::InputArchive& archive, const std::string& key, Rng& rng) {
+  const torch::Tensor t = read_typed(archive, key, torch::kInt64);
+  Rng::State state{};
+  if (t.numel() != static_cast<std::int64_t>(state.size())) {
+    throw CheckpointError(fmt::format("checkpoint's '{}' is not an RNG state", key));
+  }
+  std::memcpy(state.data(), t.data_ptr<std::int64_t>(), sizeof(std::uint64_t) * state.size());
+  rng.set_state(state);
+}
+
+void get_tensor(torch::serialize::InputArchive& archive, const std::string& key, torch::Tensor& tensor) {
+  const torch::Tensor stored = read(archive, key);
+  if (stored.sizes() != tensor.sizes() || stored.scalar_type() != tensor.scalar_type()) {
+    throw CheckpointError(fmt::format("checkpoint's '{}' has shape {} where this run has {}", key,
+                                      fmt::join(stored.sizes(), "x"), fmt::join(tensor.sizes(), "x")));
+  }
+  torch::NoGradGuard no_grad;
+  tensor.copy_(stored);
+}
+
+void save_env_states(torch::serialize::OutputArchive& archive, const std::vector<envs::EnvEpisodeState>& states) {
+  put_int(archive, "num_envs", static_cast<std::int64_t>(states.size()));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    put_int(archive, fmt::format("env/{}/episodes_started", i), states[i].episodes_started);
+    put_ints(archive, fmt::format("env/{}/actions", i), states[i].actions);
+  }
+}
+
+std::vector<envs::EnvEpisodeState> load_env_states(torch::serialize::InputArchive& archive, int num_envs) {
+  const std::int64_t stored = get_int(archive, "num_envs");
+  if (stored != num_envs) {
+    throw CheckpointError(fmt::format("checkpoint holds {} envs where this run has num_envs = {}", stored, num_envs));
+  }
+  std::vector<envs::EnvEpisodeState> states(static_cast<std::size_t>(num_envs));
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    states[i].episodes_started = get_int(archive, fmt::format("env/{}/episodes_started", i));
+    states[i].actions = get_ints(archive, fmt::format("env/{}/actions", i));
+  }
+  return states;
+}
+
+void save_log_state(torch::serialize::OutputArchive& archive, const TrainingLogState& state) {
+  put_doubles(archive, "log/scores", state.scores);
+  put_doubles(archive, "log/innate_returns", state.innate_returns);
+  put_doubles(archive, "log/tics", state.tics);
+  put_int(archive, "log/episodes", state.episodes);
+}
+
+TrainingLogState load_log_state(torch::serialize::InputArchive& archive) {
+  TrainingLogState state;
+  state.scores = get_doubles(archive, "log/scores");
+  state.innate_returns = get_doubles(archive, "log/innate_returns");
+  state.tics = get_doubles(archive, "log/tics");
+  state.episodes = get_int(archive, "log/episodes");
+  return state;
+}
+
+}  // namespace ivrl::agents

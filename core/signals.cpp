@@ -1,0 +1,40 @@
+#include "core/signals.h"
+
+#include <csignal>
+
+namespace ivrl {
+
+namespace {
+
+// The one piece of process-wide state a signal handler can touch.
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_signal == sig) std::signal(sig, SIG_DFL);  // the second one of the same kind: default action
+  g_signal = sig;
+}
+
+}  // namespace
+
+void StopSignals::install() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool StopSignals::requested() {
+  return g_signal != 0;
+}
+
+int StopSignals::signal() {
+  return static_cast<int>(g_signal);
+}
+
+void StopSignals::clear() {
+  g_signal = 0;
+}
+
+}  // namespace ivrl

@@ -1,0 +1,23 @@
+#pragma once
+// Graceful stops: SIGINT and SIGTERM set a flag that long-running loops poll at safe points (after an
+// update), so they can write their state and exit 130 instead of dying mid-write. A second signal of the
+// same kind restores the default action, so a repeated Ctrl-C still kills a stuck process.
+
+namespace ivrl {
+
+class StopSignals {
+ public:
+  /// Installs the handlers for SIGINT and SIGTERM (idempotent).
+  static void install();
+  /// True once SIGINT or SIGTERM arrived.
+  static bool requested();
+  /// The signal that arrived (0: none).
+  static int signal();
+  /// Forgets an arrived signal (tests).
+  static void clear();
+};
+
+/// The conventional exit code after a stop by SIGINT: 128 + 2.
+inline constexpr int kExitInterrupted = 130;
+
+}  // namespace ivrl

@@ -1,0 +1,70 @@
+// ivrl-eval's contract: a run or a checkpoint in, the stored config rebuilds env and network, a table and
+// the JSON out, an MP4 with the needs panel on request; bad input is one line and exit 2.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/files.h"
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class IvrlEval : public ToolTest {
+ protected:
+  IvrlEval() : ToolTest(IVRL_EVAL_PATH) {}
+  std::string train(const std::string& args) {
+    const std::string run = dir_.file("run");
+    const CommandResult result = run_command(std::string(IVRL_TRAIN_PATH) + " " + args + " --run-dir " + run, dir_);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return run;
+  }
+};
+
+TEST_F(IvrlEval, EvaluatesARunFromItsStoredConfigAndRecordsTheNeedsPanel) {
+  const std::string run = train(
+      "--algo iv-a2c --env defend_the_center --steps 1200 --set num_envs=4 --set eval_episodes=0 "
+      "--set eval_interval=600 --set eval_periodic_episodes=1");
+  ASSERT_TRUE(fs::exists(run + "/checkpoints/best/meta.yaml"));
+  const std::string json = dir_.file("eval.json");
+  const std::string video = dir_.file("agent.mp4");
+  const CommandResult result =
+      this->run("--run " + run + " --episodes 2 --seed 3 --json " + json + " --video " + video);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("checkpoints/best"), std::string::npos) << result.err;
+  EXPECT_NE(result.out.find("score"), std::string::npos) << result.out;
+  const std::string summary = slurp(json);
+  for (const char* key :
+       {"\"score_mean\"", "\"kills_mean\"", "\"died_std\"", "\"episodes\": 2", "\"algo\": \"iv-a2c\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
+  }
+  ASSERT_TRUE(fs::exists(video));
+  EXPECT_GT(fs::file_size(video), 10000U);
+  EXPECT_NE(result.out.find("x336"), std::string::npos) << result.out;  // the view scaled to 336 rows
+
+  const CommandResult epsilon = this->run("--checkpoint " + run + "/checkpoints/latest --episodes 1 --epsilon 0.5");
+  EXPECT_EQ(epsilon.exit_code, 0) << epsilon.err;
+  EXPECT_NE(epsilon.out.find("epsilon 0.5"), std::string::npos) << epsilon.out;
+}
+
+TEST_F(IvrlEval, BadInputIsOneLine) {
+  expect_bad_input("--episodes 2", "give --run DIR or --checkpoint PATH");
+  expect_bad_input("--run " + dir_.file("nothing"), "no such run directory");
+  fs::create_directories(dir_.file("empty"));
+  expect_bad_input("--run " + dir_.file("empty"), "holds no checkpoints/best or checkpoints/latest");
+  const std::string run = train("--algo dqn --env cartpole --steps 300 --set eval_interval=0 --set eval_episodes=0");
+  expect_bad_input("--run " + run + " --epsilon 2", "--epsilon 2");
+  const std::string state = run + "/checkpoints/latest/state.pt";
+  std::string bytes = read_file(state);
+  bytes[bytes.size() / 3] = static_cast<char>(bytes[bytes.size() / 3] ^ 1);
+  write_file_atomic(state, bytes);
+  expect_bad_input("--run " + run, "checksum mismatch");
+}
+
+}  // namespace
+}  // namespace ivrl::testing
