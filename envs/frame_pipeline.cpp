@@ -74,21 +74,36 @@ void FramePipelineEnv::process_into(std::size_t slot) {
     cv::resize(src(roi), out, out_size, 0, 0, cv::INTER_AREA);
     return;
   }
-  // Planar RGB → interleaved, then gray or a planar RGB resize.
   const std::size_t plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
+  if (out_channels_ == 1) {
+    // Gray straight from the planar channels over the crop only, with OpenCV's own RGB2GRAY fixed point
+    // (BT.601 weights in 15 bits, rounded, as OpenCV 4.6's 8-bit path), so the result is cv::cvtColor's to
+    // the bit (a test compares them).
+    constexpr std::uint32_t kR = 9798;
+    constexpr std::uint32_t kG = 19235;
+    constexpr std::uint32_t kB = 3735;
+    for (int y = crop_y_; y < crop_y_ + crop_h_; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(in_width_);
+      const std::uint8_t* r = raw_.data() + row;
+      const std::uint8_t* g = r + plane;
+      const std::uint8_t* b = g + plane;
+      std::uint8_t* out = gray_.data() + row;
+      for (int x = crop_x_; x < crop_x_ + crop_w_; ++x) {
+        out[x] = static_cast<std::uint8_t>((kR * r[x] + kG * g[x] + kB * b[x] + (1U << 14U)) >> 15U);
+      }
+    }
+    const cv::Mat gray(in_height_, in_width_, CV_8UC1, gray_.data());
+    cv::Mat out(out_size, CV_8UC1, dst);
+    cv::resize(gray(roi), out, out_size, 0, 0, cv::INTER_AREA);
+    return;
+  }
+  // Planar RGB → interleaved for a colour resize.
   for (std::size_t i = 0; i < plane; ++i) {
     interleaved_[3 * i] = raw_[i];
     interleaved_[3 * i + 1] = raw_[plane + i];
     interleaved_[3 * i + 2] = raw_[2 * plane + i];
   }
   const cv::Mat rgb(in_height_, in_width_, CV_8UC3, interleaved_.data());
-  if (out_channels_ == 1) {
-    cv::Mat gray(in_height_, in_width_, CV_8UC1, gray_.data());
-    cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
-    cv::Mat out(out_size, CV_8UC1, dst);
-    cv::resize(gray(roi), out, out_size, 0, 0, cv::INTER_AREA);
-    return;
-  }
   cv::Mat resized(out_size, CV_8UC3, resized_.data());
   cv::resize(rgb(roi), resized, out_size, 0, 0, cv::INTER_AREA);
   for (std::size_t i = 0; i < out_plane; ++i) {

@@ -10,7 +10,7 @@ ivrl_add_test(core_run_dir_test SOURCES core/run_dir_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_thread_pool_test SOURCES core/thread_pool_test.cpp LIBS ivrl_core)
 
 ivrl_add_test(envs_cartpole_test SOURCES envs/cartpole_test.cpp LIBS ivrl_envs)
-ivrl_add_test(envs_frame_pipeline_test SOURCES envs/frame_pipeline_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_frame_pipeline_test SOURCES envs/frame_pipeline_test.cpp LIBS ivrl_envs opencv_imgproc)
 ivrl_add_test(envs_registry_test SOURCES envs/registry_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_throughput_test SOURCES envs/throughput_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_vector_env_test SOURCES envs/vector_env_test.cpp LIBS ivrl_envs)

@@ -1,11 +1,13 @@
 #include "envs/frame_pipeline.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <memory>
 #include <vector>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "envs/cartpole.h"
 
 namespace ivrl::envs {
@@ -105,8 +107,59 @@ TEST(FramePipeline, RgbBecomesBt601Gray) {
   FramePipelineEnv env(std::make_unique<BlockEnv>(3, 2, 2), config(1, 1, 1));
   std::vector<std::uint8_t> obs(env.spec().obs_bytes());
   env.reset(0, ObsSlot(obs.data(), obs.size()));
-  // R = 0, G = 50, B = 100: (0·4899 + 50·9617 + 100·1868 + 8192) >> 14 = 41.
+  // R = 0, G = 50, B = 100: (0·9798 + 50·19235 + 100·3735 + 16384) >> 15 = 41 (OpenCV's fixed point).
   EXPECT_EQ(obs[0], 41);
+}
+
+// A pixel env of uniformly random bytes.
+class NoiseEnv final : public Env {
+ public:
+  NoiseEnv(int channels, int height, int width) {
+    spec_.name = "noise";
+    spec_.obs_type = ObsType::kPixels;
+    spec_.obs_shape = {channels, height, width};
+    spec_.num_actions = 1;
+    spec_.utilities = {{"u", 1.F, ""}};
+  }
+  const EnvSpec& spec() const override { return spec_; }
+  void reset(std::uint64_t seed, ObsSlot obs) override {
+    rng_ = Rng(seed);
+    for (auto& byte : obs) byte = static_cast<std::uint8_t>(rng_.below(256));
+  }
+  StepResult step(int, ObsSlot obs) override {
+    for (auto& byte : obs) byte = static_cast<std::uint8_t>(rng_.below(256));
+    return StepResult{};
+  }
+
+ private:
+  EnvSpec spec_;
+  Rng rng_{0};
+};
+
+TEST(FramePipeline, RgbGrayIsOpenCvsCvtColorBitForBitUnderACrop) {
+  FramePipelineConfig c = config(1, 1, 1);
+  c.crop.left = 0.1;  // 4 of 40 columns
+  c.crop.top = 0.2;   // 6 of 30 rows
+  c.width = 36;       // the crop's own size: the resize copies
+  c.height = 24;
+  FramePipelineEnv env(std::make_unique<NoiseEnv>(3, 30, 40), c);
+  std::vector<std::uint8_t> obs(env.spec().obs_bytes());
+  env.reset(17, ObsSlot(obs.data(), obs.size()));
+
+  std::vector<std::uint8_t> raw(3 * 30 * 40);
+  NoiseEnv(3, 30, 40).reset(17, ObsSlot(raw.data(), raw.size()));
+  std::vector<std::uint8_t> interleaved(raw.size());
+  for (std::size_t i = 0; i < 1200; ++i) {
+    for (std::size_t ch = 0; ch < 3; ++ch) interleaved[3 * i + ch] = raw[ch * 1200 + i];
+  }
+  cv::Mat gray;
+  cv::cvtColor(cv::Mat(30, 40, CV_8UC3, interleaved.data()), gray, cv::COLOR_RGB2GRAY);
+  const cv::Mat expected = gray(cv::Rect(4, 6, 36, 24)).clone();
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < 36; ++x) {
+      ASSERT_EQ(obs[static_cast<std::size_t>(y * 36 + x)], expected.at<std::uint8_t>(y, x)) << y << "," << x;
+    }
+  }
 }
 
 TEST(FramePipeline, RgbCanStayColour) {

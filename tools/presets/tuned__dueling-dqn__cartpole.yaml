@@ -1,4 +1,5 @@
-# dueling-dqn on CartPole, tuned here: solves it (greedy return >= 195) in about 40k steps, ~30 s on 2 cores.
+# dueling-dqn on CartPole, tuned here: solves it (greedy return >= 195) in about 40k steps, ~30 s on 2 cores;
+# linear value and advantage heads on the 128-128 trunk.
 steps: 40000
 log_interval: 2000
 dqn:
@@ -13,4 +14,4 @@ dqn:
   epsilon_fraction: 0.25
   epsilon_end: 0.02
   mlp_hidden: [128, 128]
-  hidden: 64
+  hidden: 0
