@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The README's main-job command: set up (install, configure, build), then train IV-DQN on the built-in
-# Defend the Center for a short budget (IVRL_STEPS, default 20000 agent steps, about 5 minutes on 2 cores)
-# and say where the results are. Extra arguments go to ivrl-train, e.g. scripts/main.sh --run-dir runs/mine
+# The README's main-job command: set up (install, configure, build), then train IV-A2C on the built-in
+# Defend the Center (tuned preset: 160x120 gray, frame skip 4, 84x84 x4, 16 envs) for IVRL_STEPS agent steps
+# (default 300000, about 2 minutes of training on 2 cores) and say where the results are. Extra arguments go
+# to ivrl-train, e.g. scripts/main.sh --run-dir runs/mine. Rerunning it resumes (or re-evaluates) the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh release
-exec build/release/tools/ivrl-train --algo iv-dqn --env defend_the_center --steps "${IVRL_STEPS:-20000}" "$@"
+exec build/release/tools/ivrl-train --algo iv-a2c --env defend_the_center --steps "${IVRL_STEPS:-300000}" "$@"

@@ -144,12 +144,13 @@ int plot(const std::vector<std::string>& runs, const std::string& out, const std
   const std::string work = (fs::temp_directory_path() / fmt::format("ivrl-plot-{}", ::getpid())).string();
   fs::create_directories(work);
   const Curve& first = groups.begin()->second.runs.front();
+  // The needs weights are the needs_<utility> columns; needs_loss is an actor-critic metric.
   std::vector<std::string> needs;
   for (const std::string& c : first.columns) {
-    if (c.rfind("needs_", 0) == 0) needs.push_back(c);
+    if (c.rfind("needs_", 0) == 0 && c != "needs_loss") needs.push_back(c);
   }
 
-  std::string script = "set terminal pngcairo size 1000,560 enhanced font 'DejaVu Sans,11'\n";
+  std::string script = "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\n";
   script += fmt::format("set output {}\nset key top left\nset grid\nset xlabel 'agent steps'\n", quoted(out));
   if (metric == "needs") {
     const int n = static_cast<int>(groups.size());
@@ -197,7 +198,11 @@ int plot(const std::vector<std::string>& runs, const std::string& out, const std
     }
     throw Error(fmt::format("gnuplot failed: {}", err.substr(0, err.find('\n'))), kExitFailure);
   }
-  fmt::print("plot: {} ({}, {} runs in {} groups)\n", out, metric, runs.size(), groups.size());
+  std::vector<std::string> utilities;
+  for (const std::string& n : needs) utilities.push_back(n.substr(6));
+  fmt::print("plot: {} ({}{}, {} runs in {} groups)\n", out, metric,
+             metric == "needs" ? fmt::format(": {}", fmt::join(utilities, ", ")) : std::string(), runs.size(),
+             groups.size());
   return kExitSuccess;
 }
 

@@ -22,7 +22,7 @@ class IvrlPlot : public ToolTest {
     fs::create_directories(run);
     write_text(run + "/config.yaml", "algo: \"" + algo + "\"\n");
     std::string csv =
-        "env_steps,frames,episodes,score_mean,innate_return_mean,episode_tics_mean,agent_steps_per_s,loss,"
+        "env_steps,frames,episodes,score_mean,innate_return_mean,episode_tics_mean,agent_steps_per_s,needs_loss,"
         "needs_health,needs_kills\n";
     for (int i = 1; i <= 20; ++i) {
       csv += std::to_string(i * 1000) + ",0," + std::to_string(i) + "," + std::to_string(slope * i) + "," +
@@ -47,6 +47,9 @@ TEST_F(IvrlPlot, DrawsScoreBandsInnateReturnAndNeedsTrajectories) {
     const CommandResult result = run(runs + " --metric " + metric + " --out " + out);
     ASSERT_EQ(result.exit_code, 0) << result.err;
     EXPECT_NE(result.out.find("3 runs in 2 groups"), std::string::npos) << result.out;
+    if (std::string(metric) == "needs") {
+      EXPECT_NE(result.out.find("needs: health, kills,"), std::string::npos) << result.out;  // not needs_loss
+    }
     expect_png(out);
   }
 }
