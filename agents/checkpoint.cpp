@@ -21,10 +21,20 @@ void CheckpointMeta::describe(ConfigSchema& schema) {
   schema.add("version", &version, "the ivrl version that wrote the checkpoint");
   schema.add("algo", &algo, "the algorithm");
   schema.add("env", &env, "the environment's name");
+  schema.add("obs_shape", &obs_shape, "the env's observation shape");
+  schema.add("num_actions", &num_actions, "the env's number of actions").min(0);
+  schema.add("utilities", &utilities, "the env's utility names");
   schema.add("steps", &steps, "agent steps done").min(0);
   schema.add("state_bytes", &state_bytes, "size of state.pt in bytes").min(0);
   schema.add("state_crc32c", &state_crc32c, "CRC-32C of state.pt");
   schema.add("eval_score", &eval_score, "best: the periodic evaluation's mean greedy score that chose it");
+}
+
+void CheckpointMeta::set_spec(const envs::EnvSpec& spec) {
+  env = spec.name;
+  obs_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  num_actions = spec.num_actions;
+  utilities = spec.utility_names();
 }
 
 void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& config_yaml, CheckpointMeta meta) {
@@ -94,15 +104,29 @@ std::string checkpoint_config(const std::string& dir) {
   return read_file(dir + "/config.yaml");
 }
 
-CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
-                               const std::string& env) {
-  const CheckpointMeta meta = verify_checkpoint(dir);
-  if (meta.algo != algo || meta.env != env) {
+void check_matches(const std::string& dir, const CheckpointMeta& meta, const std::string& algo,
+                   const envs::EnvSpec& spec) {
+  if (meta.algo != algo || meta.env != spec.name) {
     throw CheckpointError(
         fmt::format("{}: a checkpoint of {} on {}, not of {} on {}; use the matching run "
                     "directory or a new --run-dir",
-                    dir, meta.algo, meta.env, algo, env));
+                    dir, meta.algo, meta.env, algo, spec.name));
   }
+  CheckpointMeta now;
+  now.set_spec(spec);
+  if (meta.obs_shape != now.obs_shape || meta.num_actions != now.num_actions || meta.utilities != now.utilities) {
+    throw CheckpointError(
+        fmt::format("{}: written for {} with observations [{}], {} actions and utilities [{}]; "
+                    "the env now has [{}], {} actions, [{}] (did the scenario or its config change?)",
+                    dir, meta.env, fmt::join(meta.obs_shape, ", "), meta.num_actions, fmt::join(meta.utilities, ", "),
+                    fmt::join(now.obs_shape, ", "), now.num_actions, fmt::join(now.utilities, ", ")));
+  }
+}
+
+CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
+                               const envs::EnvSpec& spec) {
+  const CheckpointMeta meta = verify_checkpoint(dir);
+  check_matches(dir, meta, algo, spec);
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(dir + "/state.pt");

@@ -6,8 +6,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "agents/training_loop.h"
+#include "envs/env_spec.h"
 
 namespace ivrl {
 class ConfigSchema;
@@ -16,15 +18,20 @@ class ConfigSchema;
 namespace ivrl::agents {
 
 struct CheckpointMeta {
-  std::string version;             ///< the ivrl version that wrote it
-  std::string algo;                ///< TrainConfig::algo
-  std::string env;                 ///< the env's name (EnvSpec::name)
-  std::int64_t steps = 0;          ///< agent steps done
-  std::int64_t state_bytes = 0;    ///< size of state.pt
-  std::uint64_t state_crc32c = 0;  ///< CRC-32C of state.pt
-  double eval_score = 0;           ///< best: the periodic evaluation's mean greedy score that chose it
+  std::string version;                  ///< the ivrl version that wrote it
+  std::string algo;                     ///< TrainConfig::algo
+  std::string env;                      ///< the env's name (EnvSpec::name)
+  std::vector<std::int64_t> obs_shape;  ///< the EnvSpec's observation shape
+  int num_actions = 0;                  ///< the EnvSpec's action count
+  std::vector<std::string> utilities;   ///< the EnvSpec's utility names
+  std::int64_t steps = 0;               ///< agent steps done
+  std::int64_t state_bytes = 0;         ///< size of state.pt
+  std::uint64_t state_crc32c = 0;       ///< CRC-32C of state.pt
+  double eval_score = 0;                ///< best: the periodic evaluation's mean greedy score that chose it
 
   void describe(ConfigSchema& schema);
+  /// Records `spec`'s interface (name, observation shape, actions, utilities).
+  void set_spec(const envs::EnvSpec& spec);
 };
 
 /// Writes `loop`'s state with `config_yaml` and `meta` (its size and CRC filled in) to `dir` atomically.
@@ -38,9 +45,14 @@ CheckpointMeta verify_checkpoint(const std::string& dir);
 /// The config.yaml stored in checkpoint `dir`.
 std::string checkpoint_config(const std::string& dir);
 
-/// Verifies `dir` and loads its state into `loop`; `algo` and `env` must match the checkpoint's.
+/// Throws CheckpointError unless checkpoint `dir` (with `meta`) was written for `algo` on an env with
+/// `spec`'s interface.
+void check_matches(const std::string& dir, const CheckpointMeta& meta, const std::string& algo,
+                   const envs::EnvSpec& spec);
+
+/// Verifies `dir` and loads its state into `loop`; it must match `algo` and `spec` (check_matches).
 /// Throws CheckpointError.
 CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
-                               const std::string& env);
+                               const envs::EnvSpec& spec);
 
 }  // namespace ivrl::agents

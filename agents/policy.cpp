@@ -60,10 +60,7 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
   load_yaml_string(checkpoint_config(dir), dir + "/config.yaml", schema);
   loaded.config.apply_algorithm();
   loaded.spec = envs::make_env_factory(loaded.config.env)(0)->spec();
-  if (loaded.spec.name != meta.env) {
-    throw CheckpointError(
-        fmt::format("{}: its config builds env '{}' but it was trained on '{}'", dir, loaded.spec.name, meta.env));
-  }
+  check_matches(dir, meta, loaded.config.algo, loaded.spec);
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(dir + "/state.pt", device);

@@ -129,7 +129,7 @@ agents::CheckpointMeta meta_of(const agents::TrainConfig& config, const envs::En
   agents::CheckpointMeta meta;
   meta.version = kVersion;
   meta.algo = config.algo;
-  meta.env = spec.name;
+  meta.set_spec(spec);
   meta.steps = loop.steps();
   return meta;
 }
@@ -174,7 +174,7 @@ int train(const TrainFlags& flags, bool preset_named) {
   double best_score = -1e300;
   if (resume) {
     check_same_run(run_path, read_file((fs::path(run_path) / "config.yaml").string()), config_yaml);
-    if (fs::exists(latest)) agents::load_checkpoint(latest.string(), *loop, config.algo, spec.name);
+    if (fs::exists(latest)) agents::load_checkpoint(latest.string(), *loop, config.algo, spec);
     if (fs::exists(best)) best_score = agents::verify_checkpoint(best.string()).eval_score;
   }
   fmt::print(stderr, "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, {} agent steps -> {}{}\n",

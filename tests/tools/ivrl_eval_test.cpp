@@ -59,6 +59,13 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   expect_bad_input("--run " + dir_.file("empty"), "holds no checkpoints/best or checkpoints/latest");
   const std::string run = train("--algo dqn --env cartpole --steps 300 --set eval_interval=0 --set eval_episodes=0");
   expect_bad_input("--run " + run + " --epsilon 2", "--epsilon 2");
+  const std::string meta_path = run + "/checkpoints/latest/meta.yaml";
+  const std::string meta = read_file(meta_path);
+  std::string other = meta;
+  other.replace(other.find("num_actions: 2"), 14, "num_actions: 3");
+  write_file_atomic(meta_path, other);  // as if the env had changed since training
+  expect_bad_input("--run " + run, "written for cartpole with observations [4], 3 actions");
+  write_file_atomic(meta_path, meta);
   const std::string state = run + "/checkpoints/latest/state.pt";
   std::string bytes = read_file(state);
   bytes[bytes.size() / 3] = static_cast<char>(bytes[bytes.size() / 3] ^ 1);

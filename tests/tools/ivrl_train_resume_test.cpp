@@ -178,7 +178,7 @@ TEST_F(IvrlTrainResume, LatestAlwaysLoadsAfterSigkillAtRandomMoments) {
     const agents::TrainConfig config = config_of(run_dir);
     const envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
     const auto loop = agents::make_training_loop(config, spec, torch::kCPU);
-    EXPECT_NO_THROW(agents::load_checkpoint(latest, *loop, "dqn", "cartpole")) << "kill " << kill_number;
+    EXPECT_NO_THROW(agents::load_checkpoint(latest, *loop, "dqn", spec)) << "kill " << kill_number;
     EXPECT_GE(meta.steps, last_steps);  // every session resumed from the previous one's latest
     last_steps = meta.steps;
     ++checked;
