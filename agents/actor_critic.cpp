@@ -302,20 +302,11 @@ AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress
 }
 
 void ActorCriticAgent::save(const std::string& path) {
-  torch::serialize::OutputArchive archive;
-  network().save(archive);
-  archive.save_to(path);
+  save_module(network(), path);
 }
 
 void ActorCriticAgent::load(const std::string& path) {
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(path, device_);
-    network().load(archive);
-  } catch (const c10::Error& e) {
-    throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path,
-                                      std::string(e.what()).substr(0, std::string(e.what()).find('\n'))));
-  }
+  load_module(network(), path, device_);
 }
 
 void ActorCriticAgent::save_state(torch::serialize::OutputArchive& archive) {

@@ -66,7 +66,7 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::str
   }
 }
 
-CheckpointMeta verify_checkpoint(const std::string& dir) {
+CheckpointMeta read_checkpoint_meta(const std::string& dir) {
   if (!fs::is_directory(dir)) throw CheckpointError(fmt::format("{}: no checkpoint there", dir));
   const std::string meta_path = dir + "/meta.yaml";
   if (!fs::exists(meta_path)) {
@@ -80,6 +80,14 @@ CheckpointMeta verify_checkpoint(const std::string& dir) {
   } catch (const Error& e) {
     throw CheckpointError(fmt::format("{} (the checkpoint is corrupted)", e.what()));
   }
+  return meta;
+}
+
+namespace {
+
+// Reads checkpoint `dir`'s meta into `meta` and returns state.pt's bytes once they match its size and checksum.
+std::string read_verified_state(const std::string& dir, CheckpointMeta& meta) {
+  meta = read_checkpoint_meta(dir);
   const std::string state_path = dir + "/state.pt";
   if (!fs::exists(state_path))
     throw CheckpointError(fmt::format("{}: missing; the checkpoint is incomplete", state_path));
@@ -90,12 +98,33 @@ CheckpointMeta verify_checkpoint(const std::string& dir) {
                     "corrupted (use another one)",
                     state_path, size, meta.state_bytes));
   }
-  if (crc32c(read_file(state_path)) != meta.state_crc32c) {
+  std::string state = read_file(state_path);
+  if (crc32c(state) != meta.state_crc32c) {
     throw CheckpointError(
         fmt::format("{}: checksum mismatch; the checkpoint is corrupted (use another one)", state_path));
   }
   if (!fs::exists(dir + "/config.yaml")) {
     throw CheckpointError(fmt::format("{}/config.yaml: missing; the checkpoint is incomplete", dir));
+  }
+  return state;
+}
+
+}  // namespace
+
+CheckpointMeta verify_checkpoint(const std::string& dir) {
+  CheckpointMeta meta;
+  read_verified_state(dir, meta);
+  return meta;
+}
+
+CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive) {
+  CheckpointMeta meta;
+  std::istringstream state(read_verified_state(dir, meta));
+  try {
+    archive.load_from(state, device);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what();
+    throw CheckpointError(fmt::format("{}/state.pt: cannot be read ({})", dir, what.substr(0, what.find('\n'))));
   }
   return meta;
 }
@@ -125,11 +154,10 @@ void check_matches(const std::string& dir, const CheckpointMeta& meta, const std
 
 CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
                                const envs::EnvSpec& spec) {
-  const CheckpointMeta meta = verify_checkpoint(dir);
+  torch::serialize::InputArchive archive;
+  const CheckpointMeta meta = open_checkpoint(dir, torch::kCPU, archive);
   check_matches(dir, meta, algo, spec);
   try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(dir + "/state.pt");
     loop.load(archive);
   } catch (const c10::Error& e) {
     const std::string what = e.what();

@@ -4,6 +4,9 @@
 // size and CRC-32C of state.pt). Written into a staging directory, flushed, then swapped into place in one
 // atomic step, so a crash or a full disk never leaves a broken checkpoint. Reading verifies all of it.
 
+#include <torch/serialize/input-archive.h>
+#include <torch/types.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -41,6 +44,13 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::str
 /// Reads and verifies `dir`'s meta.yaml and state.pt's size and checksum. Throws CheckpointError naming the
 /// file and what is wrong (missing, truncated, corrupted).
 CheckpointMeta verify_checkpoint(const std::string& dir);
+
+/// Reads `dir`'s meta.yaml alone (state.pt unchecked). Throws CheckpointError.
+CheckpointMeta read_checkpoint_meta(const std::string& dir);
+
+/// Verifies `dir` (as verify_checkpoint, reading state.pt once) and opens its state in `archive`, tensors on
+/// `device`. Throws CheckpointError.
+CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive);
 
 /// The config.yaml stored in checkpoint `dir`.
 std::string checkpoint_config(const std::string& dir);

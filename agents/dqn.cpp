@@ -180,21 +180,12 @@ double DqnAgent::epsilon(std::int64_t steps, std::int64_t episodes, std::int64_t
 }
 
 void DqnAgent::save(const std::string& path) {
-  torch::serialize::OutputArchive archive;
-  network().save(archive);
-  archive.save_to(path);
+  save_module(network(), path);
 }
 
 void DqnAgent::load(const std::string& path) {
-  try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(path, device_);
-    network().load(archive);
-    update_target(1.0);
-  } catch (const c10::Error& e) {
-    throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path,
-                                      std::string(e.what()).substr(0, std::string(e.what()).find('\n'))));
-  }
+  load_module(network(), path, device_);
+  update_target(1.0);
 }
 
 void DqnAgent::save_state(torch::serialize::OutputArchive& archive) {

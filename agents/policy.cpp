@@ -53,7 +53,8 @@ std::unique_ptr<Policy> load_into(const envs::EnvSpec& spec, const TrainConfig& 
 }  // namespace
 
 LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
-  const CheckpointMeta meta = verify_checkpoint(dir);
+  torch::serialize::InputArchive archive;
+  const CheckpointMeta meta = open_checkpoint(dir, device, archive);
   LoadedPolicy loaded;
   ConfigSchema schema;
   loaded.config.describe(schema);
@@ -62,8 +63,6 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
   loaded.spec = envs::make_env_factory(loaded.config.env)(0)->spec();
   check_matches(dir, meta, loaded.config.algo, loaded.spec);
   try {
-    torch::serialize::InputArchive archive;
-    archive.load_from(dir + "/state.pt", device);
     torch::serialize::InputArchive agent;
     archive.read("agent", agent);
     loaded.policy = is_dqn_family(loaded.config.algo)

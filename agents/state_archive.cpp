@@ -27,6 +27,24 @@ torch::Tensor read_typed(torch::serialize::InputArchive& archive, const std::str
 
 }  // namespace
 
+void save_module(torch::nn::Module& module, const std::string& path) {
+  torch::serialize::OutputArchive archive;
+  module.save(archive);
+  archive.save_to(path);
+}
+
+void load_module(torch::nn::Module& module, const std::string& path, torch::Device device) {
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path, device);
+    module.load(archive);
+  } catch (const c10::Error& e) {
+    const std::string what = e.what();
+    throw CheckpointError(
+        fmt::format("{}: cannot load the model ({}); check the file", path, what.substr(0, what.find('\n'))));
+  }
+}
+
 void put_int(torch::serialize::OutputArchive& archive, const std::string& key, std::int64_t value) {
   archive.write(key, torch::tensor(std::vector<std::int64_t>{value}, torch::kInt64));
 }

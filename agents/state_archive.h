@@ -2,6 +2,7 @@
 // Scalars, vectors and RNG states in torch archives, so a training loop's whole state goes into one
 // checkpoint file next to its tensors. Reads throw CheckpointError naming the missing or mistyped key.
 
+#include <torch/nn/module.h>
 #include <torch/serialize/input-archive.h>
 #include <torch/serialize/output-archive.h>
 
@@ -14,6 +15,11 @@
 #include "envs/vector_env.h"
 
 namespace ivrl::agents {
+
+/// Writes `module`'s parameters and buffers to `path` (model.pt).
+void save_module(torch::nn::Module& module, const std::string& path);
+/// Loads what save_module wrote into `module` on `device`. Throws CheckpointError naming the file.
+void load_module(torch::nn::Module& module, const std::string& path, torch::Device device);
 
 void put_int(torch::serialize::OutputArchive& archive, const std::string& key, std::int64_t value);
 void put_doubles(torch::serialize::OutputArchive& archive, const std::string& key, const std::vector<double>& values);

@@ -39,11 +39,11 @@ struct Curve {
   }
   /// The value of `col` in the last row at or before `steps` (the first row if none).
   double at(std::int64_t steps, int col) const {
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i][0] <= static_cast<double>(steps)) best = i;
-    }
-    return rows[best][static_cast<std::size_t>(col)];
+    // Rows are in step order.
+    const auto after = std::upper_bound(rows.begin(), rows.end(), static_cast<double>(steps),
+                                        [](double s, const std::vector<double>& row) { return s < row[0]; });
+    const auto& row = after == rows.begin() ? rows.front() : *(after - 1);
+    return row[static_cast<std::size_t>(col)];
   }
 };
 

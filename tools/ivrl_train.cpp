@@ -175,7 +175,7 @@ int train(const TrainFlags& flags, bool preset_named) {
   if (resume) {
     check_same_run(run_path, read_file((fs::path(run_path) / "config.yaml").string()), config_yaml);
     if (fs::exists(latest)) agents::load_checkpoint(latest.string(), *loop, config.algo, spec);
-    if (fs::exists(best)) best_score = agents::verify_checkpoint(best.string()).eval_score;
+    if (fs::exists(best)) best_score = agents::read_checkpoint_meta(best.string()).eval_score;
   }
   fmt::print(stderr, "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, {} agent steps -> {}{}\n",
              config.algo, spec.name, spec.num_actions, spec.num_utilities(), device.str(),
