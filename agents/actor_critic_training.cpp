@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "agents/evaluation.h"
+#include "agents/obs_view.h"
 #include "agents/state_archive.h"
 #include "core/progress.h"
 
@@ -50,14 +51,9 @@ ActorCriticLoop::ActorCriticLoop(const TrainConfig& config, ActorCriticAgent& ag
       log_(env_.spec().num_utilities(), env_.spec().frame_skip),
       next_log_(config.log_interval) {
   // Observations live in one host buffer that torch views without copying.
-  const envs::EnvSpec& spec = env_.spec();
   const int n = env_.num_envs();
   const int v = agent.value_outputs();
-  std::vector<std::int64_t> shape = {n};
-  shape.insert(shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
-  dtype_ = spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32;
-  obs_ = torch::from_blob(batch_.data(), shape, dtype_);
-  one_shape_.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  obs_ = batch_view(batch_, env_.spec(), n);
   rewards_ = torch::zeros({n, v});
   terminated_ = torch::zeros({n});
   truncated_ = torch::zeros({n});
@@ -103,8 +99,7 @@ void ActorCriticLoop::collect_step(int t) {
     trunc[i] = env_.truncated()[index] != 0 ? 1.F : 0.F;
     if (env_.truncated()[index] != 0 && env_.terminated()[index] == 0) {
       truncated_envs_.push_back(i);
-      final_obs_.push_back(
-          torch::from_blob(const_cast<std::uint8_t*>(env_.final_observation(i).data()), one_shape_, dtype_));
+      final_obs_.push_back(observation_view(env_.final_observation(i).data(), env_.spec()));
     }
     if (env_.done(i)) {
       log_.end_episode(env_.episode(i).score, innate_return_[index], env_.episode(i).length_tics);

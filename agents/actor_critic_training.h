@@ -51,8 +51,6 @@ class ActorCriticLoop : public TrainingLoop {
   RolloutBuffer rollout_;
   std::vector<std::uint8_t> batch_;
   torch::Tensor obs_;
-  torch::ScalarType dtype_ = torch::kFloat32;
-  std::vector<std::int64_t> one_shape_;
   torch::Tensor rewards_, terminated_, truncated_, final_values_, actions_;
   std::vector<torch::Tensor> final_obs_;
   std::vector<int> truncated_envs_;

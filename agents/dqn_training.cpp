@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "agents/evaluation.h"
+#include "agents/obs_view.h"
 #include "agents/state_archive.h"
 #include "core/progress.h"
 #include "envs/vector_env.h"
@@ -48,12 +49,7 @@ DqnLoop::DqnLoop(const TrainConfig& config, DqnAgent& agent)
       next_target_(config.dqn.target_update_interval),
       next_train_(config.dqn.learning_starts) {
   // Observations live in one host buffer that torch views without copying.
-  const envs::EnvSpec& spec = env_.spec();
-  std::vector<std::int64_t> shape = {env_.num_envs()};
-  shape.insert(shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
-  dtype_ = spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32;
-  obs_ = torch::from_blob(batch_.data(), shape, dtype_);
-  one_shape_.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  obs_ = batch_view(batch_, env_.spec(), env_.num_envs());
 }
 
 DqnLoop::~DqnLoop() = default;
@@ -77,9 +73,7 @@ void DqnLoop::step_envs(double epsilon) {
     innate_return_[index] += reward;
     log_.add_weights(&weights[i][0]);
     const bool done = env_.done(i);
-    const torch::Tensor next =
-        done ? torch::from_blob(const_cast<std::uint8_t*>(env_.final_observation(i).data()), one_shape_, dtype_)
-             : obs_[i];
+    const torch::Tensor next = done ? observation_view(env_.final_observation(i).data(), env_.spec()) : obs_[i];
     buffer_.add(i, action.actions[index], reward, torch::from_blob(const_cast<float*>(u), {k}), action.weights[i],
                 env_.terminated()[index] != 0, env_.truncated()[index] != 0, next);
     if (done) {

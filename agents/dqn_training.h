@@ -48,8 +48,6 @@ class DqnLoop : public TrainingLoop {
   Rng sample_rng_;
   std::vector<std::uint8_t> batch_;
   torch::Tensor obs_;
-  torch::ScalarType dtype_ = torch::kFloat32;
-  std::vector<std::int64_t> one_shape_;
   std::vector<double> innate_return_;
   TrainingLog log_;
   DqnMetrics last_;

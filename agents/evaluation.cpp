@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include "agents/obs_view.h"
 #include "core/rng.h"
 
 namespace ivrl::agents {
@@ -11,10 +12,7 @@ envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& 
   envs::VectorEnv env(envs::make_env_factory(env_config), envs::VectorEnvOptions{1, 1, derive_seed(seed, "eval")});
   const envs::EnvSpec& spec = env.spec();
   std::vector<std::uint8_t> batch(env.batch_bytes());
-  std::vector<std::int64_t> shape = {1};
-  shape.insert(shape.end(), spec.obs_shape.begin(), spec.obs_shape.end());
-  const torch::Tensor obs =
-      torch::from_blob(batch.data(), shape, spec.obs_type == envs::ObsType::kPixels ? torch::kUInt8 : torch::kFloat32);
+  const torch::Tensor obs = batch_view(batch, spec, 1);
   envs::EpisodeLog log;
   env.reset(batch);
   const std::int64_t max_steps = static_cast<std::int64_t>(episodes) * kMaxEvalStepsPerEpisode;
