@@ -3,7 +3,9 @@ add_library(ivrl_core STATIC
   allocator.cpp
   config.cpp
   crc32c.cpp
+  csv_reader.cpp
   csv_writer.cpp
+  error.cpp
   files.cpp
   json_writer.cpp
   logging.cpp
@@ -11,10 +13,13 @@ add_library(ivrl_core STATIC
   rng.cpp
   run_dir.cpp
   signals.cpp
+  subprocess.cpp
+  text.cpp
   tfevents.cpp
   thread_pool.cpp
+  yaml_document.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ivrl_core PUBLIC fmt::fmt Threads::Threads PRIVATE ${IVRL_YAML_TARGET})
+target_link_libraries(ivrl_core PUBLIC fmt::fmt Threads::Threads ${IVRL_YAML_TARGET})
 ivrl_set_warnings(ivrl_core)

@@ -6,11 +6,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/files.h"
+#include "core/text.h"
+#include "core/yaml_document.h"
 
 namespace ivrl {
 
@@ -33,6 +37,11 @@ ConfigField& ConfigField::max(double bound) {
 
 ConfigField& ConfigField::choices(std::vector<std::string> allowed) {
   choices_ = std::move(allowed);
+  return *this;
+}
+
+ConfigField& ConfigField::max_items(std::size_t count) {
+  max_items_ = count;
   return *this;
 }
 
@@ -130,6 +139,14 @@ void check_range(const Site& site, double value, const std::string& text) {
   if (field.max_bound() && !(value <= *field.max_bound())) site.fail(text);
 }
 
+// Strings never hold control characters (they end up in file names, CSV headers and messages).
+void check_text(const Site& site, const std::string& value) {
+  if (has_control_characters(value)) {
+    throw ConfigError(
+        fmt::format("{}: {} = '{}': contains a control character; remove it", site.where, site.key, printable(value)));
+  }
+}
+
 void check_choice(const Site& site, const std::string& value) {
   const auto& allowed = site.field.allowed();
   if (allowed.empty() || std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
@@ -203,14 +220,20 @@ void assign(const Site& site, const YAML::Node& node) {
           *ptr = static_cast<T>(value);
         } else if constexpr (std::is_same_v<T, std::string>) {
           const std::string& text = scalar_of(site, node);
+          check_text(site, text);
           check_choice(site, text);
           *ptr = text;
         } else {
           if (!node.IsSequence()) site.fail(node.IsScalar() ? "'" + node.Scalar() + "'" : "(not a list)");
+          if (node.size() > site.field.max_item_count()) {
+            throw ConfigError(fmt::format("{}: {}: a list of {} items; at most {} are allowed ({})", site.where,
+                                          site.key, node.size(), site.field.max_item_count(), site.field.doc()));
+          }
           T parsed;
           for (const YAML::Node& item : node) {
             const std::string& text = scalar_of(site, item);
             if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+              check_text(site, text);
               check_choice(site, text);
               parsed.push_back(text);
             } else if constexpr (std::is_same_v<T, std::vector<std::int64_t>>) {
@@ -223,6 +246,7 @@ void assign(const Site& site, const YAML::Node& node) {
         }
       },
       site.field.target());
+  const_cast<ConfigField&>(site.field).mark_assigned(site.where);
 }
 
 std::vector<std::string> keys_of(const ConfigSchema& schema) {
@@ -256,7 +280,7 @@ void overlay(const YAML::Node& map, const std::string& source, ConfigSchema& sch
                                   schema.path().empty() ? "the document" : schema.path()));
   }
   for (const auto& pair : map) {
-    const std::string key = pair.first.as<std::string>();
+    const std::string& key = pair.first.Scalar();  // parse_yaml_document admits only scalar keys
     const std::string where = location(source, pair.first);
     const ConfigSchema::Entry* entry = schema.find(key);
     if (entry == nullptr) fail_unknown_key(where, schema, key);
@@ -304,14 +328,36 @@ std::string emit_value(const FieldTarget& target) {
       target);
 }
 
-void emit(const ConfigSchema& schema, int indent, std::string& out) {
+void emit(const ConfigSchema& schema, int indent, bool docs, std::string& out) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   for (const auto& entry : schema.entries()) {
     if (entry.section) {
-      out += fmt::format("{}{}:  # {}\n", pad, entry.key, entry.doc);
-      emit(*entry.section, indent + 2, out);
+      out += docs ? fmt::format("{}{}:  # {}\n", pad, entry.key, entry.doc) : fmt::format("{}{}:\n", pad, entry.key);
+      emit(*entry.section, indent + 2, docs, out);
     } else {
-      out += fmt::format("{}{}: {}  # {}\n", pad, entry.key, emit_value(entry.field->target()), entry.doc);
+      const std::string value = emit_value(entry.field->target());
+      out += docs ? fmt::format("{}{}: {}  # {}\n", pad, entry.key, value, entry.doc)
+                  : fmt::format("{}{}: {}\n", pad, entry.key, value);
+    }
+  }
+}
+
+void collect_assigned(const ConfigSchema& schema, std::vector<AssignedField>& out) {
+  for (const auto& entry : schema.entries()) {
+    if (entry.section) {
+      collect_assigned(*entry.section, out);
+    } else if (!entry.field->assigned_from().empty()) {
+      out.push_back(AssignedField{full_key(schema, entry.key), entry.field->assigned_from()});
+    }
+  }
+}
+
+void forget(const ConfigSchema& schema) {
+  for (const auto& entry : schema.entries()) {
+    if (entry.section) {
+      forget(*entry.section);
+    } else {
+      entry.field->mark_assigned("");
     }
   }
 }
@@ -343,22 +389,21 @@ const ConfigSchema::Entry& resolve(ConfigSchema& schema, const std::string& dott
 }  // namespace
 
 void load_yaml_string(const std::string& text, const std::string& source, ConfigSchema& schema) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(
-        fmt::format("{}:{}: YAML syntax error: {}; fix the file's syntax", source, e.mark.line + 1, e.msg));
-  }
-  overlay(root, source, schema);
+  overlay(parse_yaml_document(text, source), source, schema);
 }
 
 void load_yaml_file(const std::string& path, ConfigSchema& schema) {
-  std::ifstream file(path);
-  if (!file) throw ConfigError(fmt::format("{}: cannot open config file; check the path", path));
-  std::stringstream text;
-  text << file.rdbuf();
-  load_yaml_string(text.str(), path, schema);
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    throw ConfigError(fmt::format("{}: cannot open config file; check the path", path));
+  }
+  std::string text;
+  try {
+    text = read_file(path, kMaxConfigFileBytes);
+  } catch (const IoError& e) {
+    throw ConfigError(fmt::format("{} (a config file)", e.what()));
+  }
+  load_yaml_string(text, path, schema);
 }
 
 void set_field(ConfigSchema& schema, const std::string& dotted_key, const std::string& value,
@@ -366,15 +411,17 @@ void set_field(ConfigSchema& schema, const std::string& dotted_key, const std::s
   const ConfigSchema::Entry& entry = resolve(schema, dotted_key, source);
   const Site site{source, dotted_key, *entry.field};
   if (std::holds_alternative<std::string*>(entry.field->target())) {
+    check_text(site, value);
     check_choice(site, value);  // a string takes the text verbatim, whatever YAML would make of it
     *std::get<std::string*>(entry.field->target()) = value;
+    entry.field->mark_assigned(source);
     return;
   }
   YAML::Node node;
   try {
-    node = YAML::Load(value);
-  } catch (const YAML::Exception&) {
-    site.fail("'" + value + "'");
+    node = parse_yaml_document(value, source);
+  } catch (const ConfigError&) {
+    site.fail("'" + printable(value) + "'");
   }
   assign(site, node);
 }
@@ -390,8 +437,24 @@ void apply_override(ConfigSchema& schema, const std::string& assignment) {
 
 std::string to_yaml(const ConfigSchema& schema) {
   std::string out;
-  emit(schema, 0, out);
+  emit(schema, 0, true, out);
   return out;
+}
+
+std::string to_plain_yaml(const ConfigSchema& schema) {
+  std::string out;
+  emit(schema, 0, false, out);
+  return out;
+}
+
+std::vector<AssignedField> assigned_fields(const ConfigSchema& schema) {
+  std::vector<AssignedField> out;
+  collect_assigned(schema, out);
+  return out;
+}
+
+void forget_assignments(ConfigSchema& schema) {
+  forget(schema);
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {

@@ -32,6 +32,8 @@ class ConfigField {
   ConfigField& max(double bound);
   /// Strings (or each list element) must be one of `allowed`.
   ConfigField& choices(std::vector<std::string> allowed);
+  /// Lists may hold at most `count` elements (default kDefaultMaxItems).
+  ConfigField& max_items(std::size_t count);
 
   const std::string& key() const { return key_; }
   const std::string& doc() const { return doc_; }
@@ -40,6 +42,13 @@ class ConfigField {
   bool min_is_strict() const { return min_strict_; }
   const std::optional<double>& max_bound() const { return max_; }
   const std::vector<std::string>& allowed() const { return choices_; }
+  std::size_t max_item_count() const { return max_items_; }
+  /// Where the value was last set from ("file.yaml:12", "--set a=b"); empty while it holds its default.
+  const std::string& assigned_from() const { return assigned_from_; }
+  void mark_assigned(std::string where) { assigned_from_ = std::move(where); }
+
+  /// The longest list a field accepts unless it says otherwise.
+  static constexpr std::size_t kDefaultMaxItems = 256;
 
  private:
   std::string key_;
@@ -49,6 +58,8 @@ class ConfigField {
   bool min_strict_ = false;
   std::optional<double> max_;
   std::vector<std::string> choices_;
+  std::size_t max_items_ = kDefaultMaxItems;
+  std::string assigned_from_;
 };
 
 /// The fields and nested sections of one config struct, pointing into a live instance of it.
@@ -94,7 +105,12 @@ class ConfigSchema {
   std::vector<Entry> entries_;
 };
 
-/// Overlays the YAML file at `path` onto the fields of `schema`. Throws ConfigError naming the file and line.
+/// The largest config file load_yaml_file reads.
+inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
+
+/// Overlays the YAML file at `path` (a regular file of at most kMaxConfigFileBytes) onto the fields of
+/// `schema`. Throws ConfigError naming the file and line. The YAML is strict (parse_yaml_document): one
+/// document, no duplicate keys, no anchors or aliases, plain keys.
 void load_yaml_file(const std::string& path, ConfigSchema& schema);
 /// Overlays YAML `text` onto `schema`; `source` names it in messages (e.g. a file name).
 void load_yaml_string(const std::string& text, const std::string& source, ConfigSchema& schema);
@@ -105,6 +121,19 @@ void set_field(ConfigSchema& schema, const std::string& dotted_key, const std::s
                const std::string& source);
 /// The schema's current values as YAML, each field followed by its doc as a comment.
 std::string to_yaml(const ConfigSchema& schema);
+/// The schema's current values as YAML without the doc comments: what two configs are compared by.
+std::string to_plain_yaml(const ConfigSchema& schema);
+
+/// A field that was set (not left at its default), with where from.
+struct AssignedField {
+  std::string key;     ///< dotted key
+  std::string source;  ///< "file.yaml:12", "--set a=b", "--steps 10"
+};
+/// The fields of `schema` set since it was built or since the last forget_assignments, in schema order.
+std::vector<AssignedField> assigned_fields(const ConfigSchema& schema);
+/// Forgets where every field of `schema` was set from (values are kept): after shipped presets, so that only
+/// what the user set is reported.
+void forget_assignments(ConfigSchema& schema);
 
 /// The closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);

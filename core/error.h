@@ -48,10 +48,15 @@ class CheckpointError : public Error {
   using Error::Error;
 };
 
-/// A file or directory cannot be read or written (missing, permissions, full disk).
+/// A file or directory cannot be read or written (missing, permissions, full disk). Reads of files the
+/// user named are bad input (exit 2); failures of the machine (a full disk, an I/O error) exit 1.
 class IoError : public Error {
  public:
   using Error::Error;
 };
+
+/// The exit code for an operation that failed with `error` (an errno value): 1 when the machine failed it
+/// (no space, quota, I/O error, out of memory), 2 when the path or the input was at fault.
+int exit_code_for_errno(int error);
 
 }  // namespace ivrl

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -10,20 +11,46 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 
 namespace ivrl {
 
-std::string read_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw IoError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(errno)));
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw IoError(fmt::format("{}: read failed", path));
-  return text.str();
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  // Opened without blocking (a FIFO would wait for a writer) and checked with fstat before any read.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    const int error = errno;
+    throw IoError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(error)),
+                  exit_code_for_errno(error));
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    throw IoError(fmt::format("{}: is not a regular file ({}); give a file", path,
+                              S_ISDIR(info.st_mode) ? "a directory" : "a device, FIFO or socket"));
+  }
+  if (static_cast<std::uint64_t>(info.st_size) > max_bytes) {
+    ::close(fd);
+    throw IoError(
+        fmt::format("{}: is {} bytes, more than the {} allowed for this file", path, info.st_size, max_bytes));
+  }
+  std::string text(static_cast<std::size_t>(info.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw IoError(fmt::format("{}: read failed: {}", path, std::strerror(error)), exit_code_for_errno(error));
+    }
+    if (n == 0) break;  // the file shrank while being read
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(got);
+  return text;
 }
 
 namespace {
@@ -31,7 +58,8 @@ namespace {
   if (fd >= 0) ::close(fd);
   ::unlink(tmp.c_str());
   throw IoError(fmt::format("{}: cannot write: {}{}", path, std::strerror(error),
-                            error == ENOSPC ? " (free some disk space and rerun)" : ""));
+                            error == ENOSPC ? " (free some disk space and rerun)" : ""),
+                exit_code_for_errno(error));
 }
 }  // namespace
 
@@ -84,10 +112,14 @@ void replace_directory(const std::string& staged, const std::string& path) {
     return;
   }
   if (errno != ENOENT) {
-    throw IoError(fmt::format("{}: cannot replace with {}: {}", path, staged, std::strerror(errno)));
+    const int error = errno;
+    throw IoError(fmt::format("{}: cannot replace with {}: {}", path, staged, std::strerror(error)),
+                  exit_code_for_errno(error));
   }
   if (std::rename(staged.c_str(), path.c_str()) != 0) {
-    throw IoError(fmt::format("{}: cannot move {} into place: {}", path, staged, std::strerror(errno)));
+    const int error = errno;
+    throw IoError(fmt::format("{}: cannot move {} into place: {}", path, staged, std::strerror(error)),
+                  exit_code_for_errno(error));
   }
   sync_directory(parent.empty() ? "." : parent);
 }

@@ -1,17 +1,24 @@
 #pragma once
 // Whole-file reads and crash-safe writes. Errors are IoError naming the path and the OS's reason.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
 namespace ivrl {
 
-/// The contents of `path`. Throws IoError if it cannot be read.
-std::string read_file(const std::string& path);
+/// The largest file read_file reads unless told otherwise (configs, scenarios, metadata, CSV logs).
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{256} << 20;
+
+/// The contents of the regular file `path`, at most `max_bytes` long. Throws IoError (exit 2) naming the
+/// path if it is missing, unreadable, not a regular file (a directory, a device such as /dev/zero, a FIFO)
+/// or larger than `max_bytes`; the size is checked before anything is allocated.
+std::string read_file(const std::string& path, std::size_t max_bytes = kMaxTextFileBytes);
 
 /// Replaces `path` with `content` atomically: writes `path.tmp-<pid>` in the same directory, flushes it to
 /// disk, then renames it over `path`. A crash or a full disk leaves either the old file or the new one,
-/// never a mix; on failure the temporary is removed and IoError is thrown.
+/// never a mix; on failure the temporary is removed and IoError is thrown (exit 1 for a full disk or an I/O
+/// error, 2 for a path that cannot be written).
 void write_file_atomic(const std::string& path, std::string_view content);
 
 /// Writes `content` to `path` (a new file) and flushes it to disk. Throws IoError naming the path.

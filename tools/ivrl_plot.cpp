@@ -4,6 +4,8 @@
 //   --metric innate   the paper's own y-axis: 100 × the moving mean of the per-episode innate return;
 //   --metric needs    the needs-weight trajectories per utility, one panel per algorithm.
 // Runs are grouped by the algo in their config.yaml; rows are aligned on the first run's env_steps.
+// gnuplot runs without a shell and without temporary files: the script (data inline as datablocks) goes to
+// its stdin and the PNG comes back on its stdout, then is written atomically to --out.
 
 #include <unistd.h>
 
@@ -14,13 +16,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "agents/train_config.h"
 #include "core/config.h"
+#include "core/csv_reader.h"
 #include "core/files.h"
+#include "core/subprocess.h"
+#include "core/text.h"
 #include "tools/cli.h"
 
 namespace {
@@ -28,18 +32,14 @@ namespace {
 using namespace ivrl;
 namespace fs = std::filesystem;
 
-/// One run's progress.csv, by column.
+/// One run's progress.csv.
 struct Curve {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
+  CsvTable table;
 
-  int column(const std::string& name) const {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
-  }
   /// The value of `col` in the last row at or before `steps` (the first row if none).
   double at(std::int64_t steps, int col) const {
     // Rows are in step order.
+    const auto& rows = table.rows;
     const auto after = std::upper_bound(rows.begin(), rows.end(), static_cast<double>(steps),
                                         [](double s, const std::vector<double>& row) { return s < row[0]; });
     const auto& row = after == rows.begin() ? rows.front() : *(after - 1);
@@ -47,35 +47,19 @@ struct Curve {
   }
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  return fields;
-}
-
 Curve read_curve(const std::string& run) {
   const std::string path = (fs::path(run) / "progress.csv").string();
   if (!fs::exists(path)) throw UsageError(fmt::format("{}: no progress.csv; is {} a run directory?", path, run));
-  std::istringstream in(read_file(path));
-  Curve curve;
-  std::string line;
-  std::getline(in, line);
-  curve.columns = split(line);
-  if (curve.columns.empty() || curve.columns[0] != "env_steps") {
+  Curve curve{read_csv_numbers(path)};
+  if (curve.table.columns[0] != "env_steps") {
     throw UsageError(fmt::format("{}: not a progress.csv (its first column is not env_steps)", path));
   }
-  for (int number = 2; std::getline(in, line); ++number) {
-    const std::vector<std::string> fields = split(line);
-    if (fields.size() != curve.columns.size()) {
-      throw UsageError(
-          fmt::format("{}:{}: {} fields where the header has {}", path, number, fields.size(), curve.columns.size()));
+  if (curve.table.rows.empty()) throw UsageError(fmt::format("{}: holds no rows yet", path));
+  for (std::size_t i = 1; i < curve.table.rows.size(); ++i) {
+    if (!(curve.table.rows[i][0] >= curve.table.rows[i - 1][0])) {
+      throw UsageError(fmt::format("{}:{}: env_steps goes backwards; the file is damaged", path, i + 2));
     }
-    std::vector<double> row;
-    for (const std::string& f : fields) row.push_back(std::strtod(f.c_str(), nullptr));
-    curve.rows.push_back(row);
   }
-  if (curve.rows.empty()) throw UsageError(fmt::format("{}: holds no rows yet", path));
   return curve;
 }
 
@@ -92,43 +76,128 @@ struct Group {
   std::vector<Curve> runs;
 };
 
-/// Writes one data file per group: steps, then per series its mean and std over the group's runs.
-std::string write_data(const std::string& dir, const Group& group, const std::vector<std::string>& series,
-                       double scale) {
+/// A gnuplot datablock named `name`: steps, then per series its mean and std over the group's runs. Throws
+/// UsageError when a series has no finite value at all (nothing to draw).
+std::string datablock(const std::string& name, const Group& group, const std::vector<std::string>& series,
+                      double scale) {
   const Curve& first = group.runs.front();
-  std::string text;
-  for (const auto& row : first.rows) {
+  std::string text = fmt::format("${} << EOD\n", name);
+  std::vector<bool> finite(series.size(), false);
+  for (const auto& row : first.table.rows) {
     const auto steps = static_cast<std::int64_t>(row[0]);
     text += fmt::format("{}", steps);
-    for (const std::string& name : series) {
+    for (std::size_t s = 0; s < series.size(); ++s) {
       double sum = 0;
       double sq = 0;
       for (const Curve& run : group.runs) {
-        const int col = run.column(name);
-        if (col < 0) throw UsageError(fmt::format("a {} run has no column '{}' in its progress.csv", group.algo, name));
+        const int col = run.table.column(series[s]);
+        if (col < 0) {
+          throw UsageError(fmt::format("a {} run has no column '{}' in its progress.csv", group.algo, series[s]));
+        }
         const double v = scale * run.at(steps, col);
         sum += v;
         sq += v * v;
       }
       const double n = static_cast<double>(group.runs.size());
       const double mean = sum / n;
-      text += fmt::format(" {} {}", mean, std::sqrt(std::max(0.0, sq / n - mean * mean)));
+      const double std = std::sqrt(std::max(0.0, sq / n - mean * mean));
+      if (std::isfinite(mean)) {
+        finite[s] = true;
+        text += fmt::format(" {} {}", mean, std::isfinite(std) ? std : 0.0);
+      } else {
+        text += " NaN NaN";  // gnuplot leaves the point out
+      }
     }
     text += "\n";
   }
-  const std::string path = fmt::format("{}/{}.dat", dir, group.algo);
-  write_file_atomic(path, text);
-  return path;
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    if (!finite[s]) {
+      throw UsageError(fmt::format("the {} runs have no finite '{}' value yet (no episode has ended?); nothing to plot",
+                                   group.algo, series[s]));
+    }
+  }
+  return text + "EOD\n";
 }
 
+/// `s` as a gnuplot single-quoted string: inside one, only '' is special (no backquote or macro
+/// substitution); control characters, which would end the command, become spaces.
 std::string quoted(const std::string& s) {
   std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (const char c : s) {
+    if (c == '\'') {
+      out += "''";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
   return out + "'";
+}
+
+/// Refuses an --out that cannot be written, before any work: a directory, a missing or read-only folder.
+void check_output(const std::string& out) {
+  if (has_control_characters(out)) throw UsageError(fmt::format("--out {}: contains a control character", out));
+  if (fs::is_directory(out)) throw UsageError(fmt::format("--out {}: is a directory; give a .png file name", out));
+  const fs::path out_dir = fs::absolute(out).parent_path();
+  if (!fs::is_directory(out_dir)) {
+    throw UsageError(fmt::format("--out {}: directory {} does not exist", out, out_dir.string()));
+  }
+  if (::access(out_dir.c_str(), W_OK) != 0) {
+    throw UsageError(fmt::format("--out {}: directory {} is not writable", out, out_dir.string()));
+  }
+  if (fs::exists(out) && ::access(out.c_str(), W_OK) != 0) {
+    throw UsageError(fmt::format("--out {}: the file exists and is read-only", out));
+  }
+}
+
+/// The gnuplot script drawing `metric` for `groups`; the data go inline as datablocks, the PNG to stdout.
+std::string plot_script(const std::map<std::string, Group>& groups, const std::string& metric, const std::string& title,
+                        const std::vector<std::string>& needs) {
+  std::string script = "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\nset output\n";
+  script += "set key top left\nset grid\nset xlabel 'agent steps'\n";
+  int index = 0;
+  if (metric == "needs") {
+    for (const auto& [algo, group] : groups) script += datablock(fmt::format("d{}", index++), group, needs, 1.0);
+    const int n = static_cast<int>(groups.size());
+    script += fmt::format("set multiplot layout 1,{} title {}\nset yrange [0:1]\nset ylabel 'needs weight'\n", n,
+                          quoted(title.empty() ? "needs weights per utility" : title));
+    index = 0;
+    for (const auto& [algo, group] : groups) {
+      script += fmt::format("set title {}\nplot ", quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
+      for (std::size_t k = 0; k < needs.size(); ++k) {
+        script += fmt::format("{}$d{} using 1:{} with lines lw 2 title {}", k > 0 ? ", " : "", index, 2 + 2 * k,
+                              quoted(needs[k].substr(6)));
+      }
+      script += "\n";
+      ++index;
+    }
+    return script + "unset multiplot\n";
+  }
+  const bool innate = metric == "innate";
+  const std::string column = innate ? "innate_return_mean" : "score_mean";
+  for (const auto& [algo, group] : groups) {
+    script += datablock(fmt::format("d{}", index++), group, {column}, innate ? 100.0 : 1.0);
+  }
+  script += fmt::format("set title {}\nset ylabel {}\nset style fill transparent solid 0.2 noborder\nplot ",
+                        quoted(title.empty() ? (innate ? "innate return" : "scenario score") : title),
+                        quoted(innate ? "100 x moving mean of the innate return (last 100 episodes)"
+                                      : "score, mean of the last 100 episodes"));
+  index = 0;
+  for (const auto& [algo, group] : groups) {
+    const int colour = index + 1;
+    script += fmt::format(
+        "{}$d{} using 1:($2-$3):($2+$3) with filledcurves lc {} notitle, $d{} using 1:2 with lines lw 2 lc {} title {}",
+        index > 0 ? ", " : "", index, colour, index, colour,
+        quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
+    ++index;
+  }
+  return script + "\n";
 }
 
 int plot(const std::vector<std::string>& runs, const std::string& out, const std::string& metric,
          const std::string& title) {
+  check_output(out);
   std::map<std::string, Group> groups;
   for (const std::string& run : runs) {
     Curve curve = read_curve(run);
@@ -137,67 +206,33 @@ int plot(const std::vector<std::string>& runs, const std::string& out, const std
     g.algo = algo;
     g.runs.push_back(std::move(curve));
   }
-  const fs::path out_dir = fs::absolute(out).parent_path();
-  if (!fs::is_directory(out_dir)) {
-    throw UsageError(fmt::format("--out {}: directory {} does not exist", out, out_dir.string()));
-  }
-  const std::string work = (fs::temp_directory_path() / fmt::format("ivrl-plot-{}", ::getpid())).string();
-  fs::create_directories(work);
   const Curve& first = groups.begin()->second.runs.front();
   // The needs weights are the needs_<utility> columns; needs_loss is an actor-critic metric.
   std::vector<std::string> needs;
-  for (const std::string& c : first.columns) {
+  for (const std::string& c : first.table.columns) {
     if (c.rfind("needs_", 0) == 0 && c != "needs_loss") needs.push_back(c);
   }
+  if (metric == "needs" && needs.empty()) {
+    throw UsageError(fmt::format("{}: progress.csv has no needs_<utility> columns", runs.front()));
+  }
 
-  std::string script = "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\n";
-  script += fmt::format("set output {}\nset key top left\nset grid\nset xlabel 'agent steps'\n", quoted(out));
-  if (metric == "needs") {
-    const int n = static_cast<int>(groups.size());
-    script += fmt::format("set multiplot layout 1,{} title {}\nset yrange [0:1]\nset ylabel 'needs weight'\n", n,
-                          quoted(title.empty() ? "needs weights per utility" : title));
-    for (const auto& [algo, group] : groups) {
-      const std::string data = write_data(work, group, needs, 1.0);
-      script += fmt::format("set title {}\nplot ", quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
-      for (std::size_t k = 0; k < needs.size(); ++k) {
-        script += fmt::format("{}{} using 1:{} with lines lw 2 title {}", k > 0 ? ", " : "", quoted(data), 2 + 2 * k,
-                              quoted(needs[k].substr(6)));
-      }
-      script += "\n";
-    }
-    script += "unset multiplot\n";
-  } else {
-    const bool innate = metric == "innate";
-    const std::string column = innate ? "innate_return_mean" : "score_mean";
-    script += fmt::format("set title {}\nset ylabel {}\nset style fill transparent solid 0.2 noborder\nplot ",
-                          quoted(title.empty() ? (innate ? "innate return" : "scenario score") : title),
-                          quoted(innate ? "100 x moving mean of the innate return (last 100 episodes)"
-                                        : "score, mean of the last 100 episodes"));
-    int colour = 1;
-    for (const auto& [algo, group] : groups) {
-      const std::string data = write_data(work, group, {column}, innate ? 100.0 : 1.0);
-      script += fmt::format(
-          "{}{} using 1:($2-$3):($2+$3) with filledcurves lc {} notitle, {} using 1:2 with lines lw 2 lc {} title {}",
-          colour > 1 ? ", " : "", quoted(data), colour, quoted(data), colour,
-          quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
-      ++colour;
-    }
-    script += "\n";
+  // No shell, no script or data file: the script goes to gnuplot's stdin, the PNG comes back on its stdout.
+  const ProcessResult gnuplot = run_process({"gnuplot"}, plot_script(groups, metric, title, needs), 256 << 20,
+                                            "install it with 'apt-get install gnuplot-nox' (scripts/setup.sh does)");
+  const std::string png_magic("\x89PNG\r\n\x1a\n", 8);
+  if (!gnuplot.ok() || gnuplot.out.compare(0, png_magic.size(), png_magic) != 0) {
+    const std::string& err = gnuplot.err;
+    std::string reason = err.empty() ? "no message" : err;
+    // gnuplot echoes the failing line, then "line N: reason"; keep the reason.
+    const std::size_t line = reason.find("line ");
+    if (line != std::string::npos) reason = reason.substr(line);
+    throw Error(fmt::format("gnuplot failed ({}): {}",
+                            gnuplot.exited ? fmt::format("exit {}", gnuplot.exit_status)
+                                           : fmt::format("signal {}", gnuplot.signal),
+                            reason.substr(0, reason.find('\n'))),
+                kExitFailure);
   }
-  const std::string script_path = work + "/plot.gp";
-  write_file_atomic(script_path, script);
-  const int status = std::system(fmt::format("gnuplot {} 2>{}/gnuplot.err", quoted(script_path), quoted(work)).c_str());
-  std::string err;
-  if (fs::exists(work + "/gnuplot.err")) err = read_file(work + "/gnuplot.err");
-  std::error_code ignored;
-  fs::remove_all(work, ignored);
-  if (status != 0) {
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-      throw Error("gnuplot is not installed; install it with 'apt-get install gnuplot-nox' (scripts/setup.sh does)",
-                  kExitFailure);
-    }
-    throw Error(fmt::format("gnuplot failed: {}", err.substr(0, err.find('\n'))), kExitFailure);
-  }
+  write_file_atomic(out, gnuplot.out);
   std::vector<std::string> utilities;
   for (const std::string& n : needs) utilities.push_back(n.substr(6));
   fmt::print("plot: {} ({}{}, {} runs in {} groups)\n", out, metric,

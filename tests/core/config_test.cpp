@@ -205,6 +205,86 @@ TEST(ConfigSchema, IntegerListsAreCheckedElementByElement) {
   EXPECT_NE(to_yaml(schema).find("sizes: [128, 32, 8]  # layer sizes"), std::string::npos);
 }
 
+// Hostile or careless YAML is refused with one located line instead of being merged, expanded or cut short.
+TEST_F(ConfigTest, DuplicateKeysSecondDocumentsAliasesAndComplexKeysAreRefused) {
+  EXPECT_EQ(load_error("threads: 2\nthreads: 3\n"),
+            "run.yaml:2: key 'threads' appears twice in the same mapping; keep one");
+  EXPECT_EQ(load_error("optimizer:\n  lr: 0.1\noptimizer:\n  kind: adam\n"),
+            "run.yaml:3: key 'optimizer' appears twice in the same mapping; keep one");
+  EXPECT_EQ(load_error("threads: 2\n---\nthreads: 3\n"),
+            "run.yaml:2: a second YAML document ('---'); give one document per file");
+  EXPECT_NE(load_error("a: &x 1\nthreads: *x\n").find("anchors and aliases are not supported"), std::string::npos);
+  EXPECT_EQ(load_error("? [a, b]\n: 1\n"),
+            "run.yaml:1: a mapping key that is a list or a mapping; keys must be plain names");
+  EXPECT_EQ(load_error("? {a: 1}\n: 1\n"),
+            "run.yaml:1: a mapping key that is a list or a mapping; keys must be plain names");
+  std::string deep;
+  for (int i = 0; i < 40; ++i) deep = "[" + deep + "]";
+  EXPECT_NE(load_error("weights: " + deep + "\n").find("nested deeper than 32 levels"), std::string::npos);
+  EXPECT_EQ(config_.threads, 1);  // nothing was applied
+}
+
+TEST_F(ConfigTest, ListsAreBounded) {
+  std::string list = "weights: [";
+  for (int i = 0; i < 300; ++i) list += "1, ";
+  list += "1]\n";
+  EXPECT_EQ(load_error(list),
+            "run.yaml:1: weights: a list of 301 items; at most 256 are allowed (fixed utility weights)");
+  EXPECT_EQ(config_.weights.size(), 2U);
+}
+
+TEST_F(ConfigTest, StringsWithControlCharactersAreRefused) {
+  EXPECT_EQ(load_error("optimizer:\n  kind: \"ad\\nam\"\n"),
+            "run.yaml:2: optimizer.kind = 'ad\\nam': contains a control character; remove it");
+  EXPECT_NE(override_error("optimizer.kind=a\x1b[2Jb").find("contains a control character"), std::string::npos);
+}
+
+TEST_F(ConfigTest, FilesThatAreNotRegularOrTooBigAreRefusedBeforeReading) {
+  try {
+    load_yaml_file("/dev/zero", schema_);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: is not a regular file"), std::string::npos) << e.what();
+  }
+  try {
+    load_yaml_file("/tmp", schema_);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp: is not a regular file (a directory)"), std::string::npos) << e.what();
+  }
+  const std::string big = ::testing::TempDir() + "ivrl-big-config.yaml";
+  {
+    std::ofstream out(big);
+    out << "# " << std::string(kMaxConfigFileBytes, 'x') << "\n";
+  }
+  try {
+    load_yaml_file(big, schema_);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the 1048576 allowed"), std::string::npos) << e.what();
+  }
+  std::remove(big.c_str());
+}
+
+TEST_F(ConfigTest, AssignedFieldsNameWhereTheyCameFrom) {
+  load_yaml_string("threads: 2\noptimizer:\n  lr: 0.5\n", "preset.yaml", schema_);
+  forget_assignments(schema_);
+  load_yaml_string("steps: 10\n", "user.yaml", schema_);
+  apply_override(schema_, "optimizer.kind=rmsprop");
+  const std::vector<AssignedField> assigned = assigned_fields(schema_);
+  ASSERT_EQ(assigned.size(), 2U);
+  EXPECT_EQ(assigned[0].key, "steps");
+  EXPECT_EQ(assigned[0].source, "user.yaml:1");
+  EXPECT_EQ(assigned[1].key, "optimizer.kind");
+  EXPECT_EQ(assigned[1].source, "--set optimizer.kind=rmsprop");
+  EXPECT_EQ(config_.threads, 2);  // forgetting keeps the values
+}
+
+TEST_F(ConfigTest, PlainYamlLeavesTheDocsOut) {
+  EXPECT_EQ(to_plain_yaml(schema_).find('#'), std::string::npos);
+  EXPECT_NE(to_yaml(schema_).find("# worker threads"), std::string::npos);
+}
+
 TEST(ClosestMatch, FindsNearbyWordsOnly) {
   EXPECT_EQ(closest_match("gama", {"gamma", "lr"}), "gamma");
   EXPECT_EQ(closest_match("xyz", {"gamma", "lr"}), "");

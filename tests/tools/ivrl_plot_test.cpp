@@ -1,5 +1,7 @@
 // ivrl-plot: PNG figures from run directories through gnuplot; bad input is one line and exit 2.
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -59,6 +61,65 @@ TEST_F(IvrlPlot, BadInputIsOneLine) {
   const std::string run = fake_run("a", "ppo", 1.0);
   expect_bad_input(run + " --metric loss --out " + dir_.file("x.png"), "--metric");
   expect_bad_input(run + " --out " + dir_.file("missing/x.png"), "does not exist");
+  expect_bad_input(run + " --out " + dir_.path().string(), "is a directory");
+  expect_bad_input(run + " --out ''", "--out: the value is empty");
+  fs::create_directories(dir_.file("ro"));
+  write_text(dir_.file("ro/x.png"), "old");
+  fs::permissions(dir_.file("ro/x.png"), fs::perms::owner_read);
+  if (::geteuid() != 0) expect_bad_input(run + " --out " + dir_.file("ro/x.png"), "read-only");
+}
+
+TEST_F(IvrlPlot, RunsWithNoFiniteScoreAndDamagedCsvAreOneLine) {
+  const std::string run = fake_run("nan", "ppo", 1.0);
+  write_text(run + "/progress.csv",
+             "env_steps,frames,episodes,score_mean,innate_return_mean,episode_tics_mean,agent_steps_per_s\n"
+             "1000,0,0,nan,nan,nan,1000\n2000,0,0,nan,nan,nan,1000\n");
+  expect_bad_input(run + " --out " + dir_.file("x.png"), "no finite 'score_mean'");
+  write_text(run + "/progress.csv", "env_steps,frames\n1000,x\n");
+  expect_bad_input(run + " --out " + dir_.file("x.png"), "progress.csv:2: frames = 'x' is not a number");
+  write_text(run + "/progress.csv", "env_steps,env_steps\n1,1\n");
+  expect_bad_input(run + " --out " + dir_.file("x.png"), "appears twice");
+  EXPECT_FALSE(fs::exists(dir_.file("x.png")));
+}
+
+// The title and the output path cannot break out of gnuplot's quotes: a newline, a double quote or a
+// backquote in them never reaches gnuplot as a command.
+TEST_F(IvrlPlot, TitlesCannotInjectGnuplotCommands) {
+  const std::string r = fake_run("a", "ppo", 1.0);
+  const std::string owned = dir_.file("owned");
+  const std::string title = "$'x\"\nsystem \"touch " + owned + "\"\nset title \"y'";
+  const CommandResult result = run(r + " --title " + title + " --out " + dir_.file("t.png"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  expect_png(dir_.file("t.png"));
+  const CommandResult quoted = run(r + " --title \"a'\\`touch " + owned + "\\`'b\" --out " + dir_.file("q.png"));
+  ASSERT_EQ(quoted.exit_code, 0) << quoted.err;
+  EXPECT_FALSE(fs::exists(owned));
+  // The output name never reaches gnuplot ('set output "|cmd"' would run cmd): a leading pipe is a file name.
+  const CommandResult piped = run(r + " --out '" + dir_.file("|touch") + "'");
+  EXPECT_EQ(piped.exit_code, 0) << piped.err;
+  expect_png(dir_.file("|touch"));
+}
+
+// Nothing is read from or written to the temp directory, so another user who plants a script there (the old
+// $TMPDIR/ivrl-plot-<pid>/plot.gp) gets nothing run; a missing or unwritable TMPDIR does not matter.
+TEST_F(IvrlPlot, UsesNoTemporaryFiles) {
+  const std::string run = fake_run("a", "ppo", 1.0);
+  const std::string tmp = dir_.file("tmp");
+  const std::string owned = dir_.file("owned");
+  for (int pid = 1; pid < 400; ++pid) {
+    fs::create_directories(tmp + "/ivrl-plot-" + std::to_string(pid));
+    write_text(tmp + "/ivrl-plot-" + std::to_string(pid) + "/plot.gp", "system 'touch " + owned + "'\n");
+  }
+  const auto before = std::distance(fs::recursive_directory_iterator(tmp), fs::recursive_directory_iterator());
+  const CommandResult result =
+      run_command("TMPDIR=" + tmp + " " + binary_ + " " + run + " --out " + dir_.file("p.png"), dir_);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_FALSE(fs::exists(owned));
+  EXPECT_EQ(std::distance(fs::recursive_directory_iterator(tmp), fs::recursive_directory_iterator()), before);
+  const CommandResult no_tmp =
+      run_command("TMPDIR=/nonexistent " + binary_ + " " + run + " --out " + dir_.file("n.png"), dir_);
+  EXPECT_EQ(no_tmp.exit_code, 0) << no_tmp.err;
+  expect_png(dir_.file("n.png"));
 }
 
 }  // namespace

@@ -1,0 +1,31 @@
+#pragma once
+// Reads the numeric CSV files ivrl writes (progress.csv): a header of column names, then rows of numbers
+// (nan and inf allowed). Every malformed line is an error naming the file, the line and the field.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ivrl {
+
+/// A numeric CSV table.
+struct CsvTable {
+  std::vector<std::string> columns;       ///< the header's names, unique
+  std::vector<std::vector<double>> rows;  ///< one value per column each
+  std::vector<std::size_t> row_ends;      ///< byte offset just past each row's line (incl. its newline)
+  std::size_t header_end = 0;             ///< byte offset just past the header line
+
+  /// The index of `name` among the columns, or -1.
+  int column(std::string_view name) const;
+};
+
+/// Parses `text` as a numeric CSV table; `source` names it in errors. Throws Error (exit 2)
+/// "source:line: problem" for an empty or duplicate column name, a row with another number of fields, or a
+/// field that is not a number.
+CsvTable parse_csv_numbers(std::string_view text, const std::string& source);
+
+/// Reads and parses the CSV file at `path` (a regular file of at most read_file's limit).
+CsvTable read_csv_numbers(const std::string& path);
+
+}  // namespace ivrl
