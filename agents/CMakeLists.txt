@@ -4,6 +4,7 @@ add_library(ivrl_agents STATIC
   dqn.cpp
   dqn_training.cpp
   replay_buffer.cpp
+  run_memory.cpp
   rollout_buffer.cpp
   train_config.cpp
   training_log.cpp

@@ -324,8 +324,9 @@ void ActorCriticAgent::load_state(torch::serialize::InputArchive& archive) {
   torch::serialize::InputArchive optimizer;
   archive.read("network", net);
   archive.read("optimizer", optimizer);
-  network().load(net);
+  load_module_checked(network(), net);
   optimizer_->load(optimizer);
+  check_optimizer_state(*optimizer_);
   get_rng(archive, "rng", rng_);
 }
 

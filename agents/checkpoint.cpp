@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "core/crc32c.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/memory.h"
 
 namespace ivrl::agents {
 
@@ -27,6 +29,10 @@ void CheckpointMeta::describe(ConfigSchema& schema) {
   schema.add("steps", &steps, "agent steps done").min(0);
   schema.add("state_bytes", &state_bytes, "size of state.pt in bytes").min(0);
   schema.add("state_crc32c", &state_crc32c, "CRC-32C of state.pt");
+  schema.add("config_bytes", &config_bytes, "size of config.yaml in bytes").min(0);
+  schema.add("config_crc32c", &config_crc32c, "CRC-32C of config.yaml");
+  schema.add("scenario_bytes", &scenario_bytes, "size of scenario.yaml in bytes (0: none)").min(0);
+  schema.add("scenario_crc32c", &scenario_crc32c, "CRC-32C of scenario.yaml");
   schema.add("eval_score", &eval_score, "best: the periodic evaluation's mean greedy score that chose it");
 }
 
@@ -37,7 +43,7 @@ void CheckpointMeta::set_spec(const envs::EnvSpec& spec) {
   utilities = spec.utility_names();
 }
 
-void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& config_yaml, CheckpointMeta meta) {
+void write_checkpoint(const std::string& dir, TrainingLoop& loop, const CheckpointTexts& texts, CheckpointMeta meta) {
   torch::serialize::OutputArchive archive;
   loop.save(archive);
   std::ostringstream bytes;
@@ -45,6 +51,10 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::str
   const std::string state = bytes.str();
   meta.state_bytes = static_cast<std::int64_t>(state.size());
   meta.state_crc32c = crc32c(state);
+  meta.config_bytes = static_cast<std::int64_t>(texts.config_yaml.size());
+  meta.config_crc32c = crc32c(texts.config_yaml);
+  meta.scenario_bytes = static_cast<std::int64_t>(texts.scenario_yaml.size());
+  meta.scenario_crc32c = crc32c(texts.scenario_yaml);
   ConfigSchema schema;
   meta.describe(schema);
 
@@ -54,12 +64,14 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::str
   try {
     fs::create_directories(staged);
     write_file_synced(staged + "/state.pt", state);
-    write_file_synced(staged + "/config.yaml", config_yaml);
+    write_file_synced(staged + "/config.yaml", texts.config_yaml);
+    if (!texts.scenario_yaml.empty()) write_file_synced(staged + "/scenario.yaml", texts.scenario_yaml);
     write_file_synced(staged + "/meta.yaml", to_yaml(schema));  // last: its presence marks a whole checkpoint
     replace_directory(staged, dir);
   } catch (const fs::filesystem_error& e) {
     fs::remove_all(staged, ignored);
-    throw IoError(fmt::format("{}: cannot write the checkpoint: {}", dir, e.code().message()));
+    throw IoError(fmt::format("{}: cannot write the checkpoint: {}", dir, e.code().message()),
+                  exit_code_for_errno(e.code().value()));
   } catch (...) {
     fs::remove_all(staged, ignored);
     throw;
@@ -69,44 +81,88 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::str
 CheckpointMeta read_checkpoint_meta(const std::string& dir) {
   if (!fs::is_directory(dir)) throw CheckpointError(fmt::format("{}: no checkpoint there", dir));
   const std::string meta_path = dir + "/meta.yaml";
-  if (!fs::exists(meta_path)) {
+  if (!fs::exists(fs::symlink_status(meta_path))) {
     throw CheckpointError(fmt::format("{}: missing; the checkpoint is incomplete (use another one)", meta_path));
   }
   CheckpointMeta meta;
   ConfigSchema schema;
   meta.describe(schema);
   try {
-    load_yaml_file(meta_path, schema);
+    load_yaml_string(read_file(meta_path, 64 << 10), meta_path, schema);
   } catch (const Error& e) {
     throw CheckpointError(fmt::format("{} (the checkpoint is corrupted)", e.what()));
+  }
+  const std::vector<std::string> required = {"state_bytes",   "state_crc32c",   "config_bytes",
+                                             "config_crc32c", "scenario_bytes", "scenario_crc32c"};
+  const std::vector<AssignedField> present = assigned_fields(schema);
+  for (const std::string& key : required) {
+    const bool found =
+        std::any_of(present.begin(), present.end(), [&](const AssignedField& f) { return f.key == key; });
+    if (!found) {
+      throw CheckpointError(
+          fmt::format("{}: has no {}; the checkpoint is incomplete or from an older ivrl (use "
+                      "another one or start a new run)",
+                      meta_path, key));
+    }
   }
   return meta;
 }
 
 namespace {
 
-// Reads checkpoint `dir`'s meta into `meta` and returns state.pt's bytes once they match its size and checksum.
-std::string read_verified_state(const std::string& dir, CheckpointMeta& meta) {
-  meta = read_checkpoint_meta(dir);
-  const std::string state_path = dir + "/state.pt";
-  if (!fs::exists(state_path))
-    throw CheckpointError(fmt::format("{}: missing; the checkpoint is incomplete", state_path));
-  const auto size = static_cast<std::int64_t>(fs::file_size(state_path));
-  if (size != meta.state_bytes) {
+// The bytes of checkpoint file `name` once they match the size and checksum meta.yaml records for it.
+std::string read_verified(const std::string& dir, const std::string& name, std::int64_t bytes, std::uint64_t crc) {
+  const std::string path = dir + "/" + name;
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(path))) {
+    throw CheckpointError(fmt::format("{}: missing; the checkpoint is incomplete (use another one)", path));
+  }
+  if (!fs::is_regular_file(fs::symlink_status(path))) {
+    throw CheckpointError(fmt::format("{}: is not a regular file; the checkpoint is damaged (use another one)", path));
+  }
+  const auto size = static_cast<std::int64_t>(fs::file_size(path, error));
+  if (error || size != bytes) {
     throw CheckpointError(
         fmt::format("{}: {} bytes where meta.yaml records {}; the checkpoint is truncated or "
                     "corrupted (use another one)",
-                    state_path, size, meta.state_bytes));
+                    path, size, bytes));
   }
-  std::string state = read_file(state_path);
-  if (crc32c(state) != meta.state_crc32c) {
+  if (static_cast<std::uint64_t>(bytes) > available_memory_bytes()) {
     throw CheckpointError(
-        fmt::format("{}: checksum mismatch; the checkpoint is corrupted (use another one)", state_path));
+        fmt::format("{}: {} do not fit in the {} of memory available", path,
+                    format_bytes(static_cast<std::uint64_t>(bytes)), format_bytes(available_memory_bytes())),
+        kExitFailure);
   }
-  if (!fs::exists(dir + "/config.yaml")) {
-    throw CheckpointError(fmt::format("{}/config.yaml: missing; the checkpoint is incomplete", dir));
+  std::string text;
+  try {
+    text = read_file(path, static_cast<std::size_t>(bytes));
+  } catch (const IoError& e) {
+    throw CheckpointError(e.what());
   }
-  return state;
+  if (crc32c(text) != crc) {
+    throw CheckpointError(
+        fmt::format("{}: checksum mismatch; the checkpoint is corrupted or was edited (use another "
+                    "one)",
+                    path));
+  }
+  return text;
+}
+
+// The checkpoint's config.yaml and scenario.yaml, verified against `meta`.
+CheckpointTexts read_verified_texts(const std::string& dir, const CheckpointMeta& meta) {
+  CheckpointTexts texts;
+  texts.config_yaml = read_verified(dir, "config.yaml", meta.config_bytes, meta.config_crc32c);
+  if (meta.scenario_bytes > 0) {
+    texts.scenario_yaml = read_verified(dir, "scenario.yaml", meta.scenario_bytes, meta.scenario_crc32c);
+  }
+  return texts;
+}
+
+// Reads checkpoint `dir`'s meta into `meta`, verifies its texts and returns state.pt's verified bytes.
+std::string read_verified_state(const std::string& dir, CheckpointMeta& meta) {
+  meta = read_checkpoint_meta(dir);
+  read_verified_texts(dir, meta);
+  return read_verified(dir, "state.pt", meta.state_bytes, meta.state_crc32c);
 }
 
 }  // namespace
@@ -129,8 +185,8 @@ CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, tor
   return meta;
 }
 
-std::string checkpoint_config(const std::string& dir) {
-  return read_file(dir + "/config.yaml");
+CheckpointTexts checkpoint_texts(const std::string& dir) {
+  return read_verified_texts(dir, read_checkpoint_meta(dir));
 }
 
 void check_matches(const std::string& dir, const CheckpointMeta& meta, const std::string& algo,
@@ -159,6 +215,8 @@ CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const
   check_matches(dir, meta, algo, spec);
   try {
     loop.load(archive);
+  } catch (const std::out_of_range& e) {
+    throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, e.what()));
   } catch (const c10::Error& e) {
     const std::string what = e.what();
     throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir,

@@ -1,8 +1,9 @@
 #pragma once
 // Checkpoint directories (DIR/checkpoints/latest, best, nonfinite-step<N>): state.pt (a training loop's
-// whole state), config.yaml (the resolved config) and meta.yaml (ivrl version, algo, env, steps, and the
-// size and CRC-32C of state.pt). Written into a staging directory, flushed, then swapped into place in one
-// atomic step, so a crash or a full disk never leaves a broken checkpoint. Reading verifies all of it.
+// whole state), config.yaml (the resolved config), scenario.yaml (the scenario's text, for game envs) and
+// meta.yaml (ivrl version, algo, env, steps, and the size and CRC-32C of each of the other files). Written into a
+// staging directory, flushed, then swapped into place in one atomic step, so a crash or a full disk never leaves a
+// broken checkpoint. Reading verifies all of it.
 
 #include <torch/serialize/input-archive.h>
 #include <torch/types.h>
@@ -30,6 +31,10 @@ struct CheckpointMeta {
   std::int64_t steps = 0;               ///< agent steps done
   std::int64_t state_bytes = 0;         ///< size of state.pt
   std::uint64_t state_crc32c = 0;       ///< CRC-32C of state.pt
+  std::int64_t config_bytes = 0;        ///< size of config.yaml
+  std::uint64_t config_crc32c = 0;      ///< CRC-32C of config.yaml
+  std::int64_t scenario_bytes = 0;      ///< size of scenario.yaml (0: no scenario, e.g. CartPole)
+  std::uint64_t scenario_crc32c = 0;    ///< CRC-32C of scenario.yaml
   double eval_score = 0;                ///< best: the periodic evaluation's mean greedy score that chose it
 
   void describe(ConfigSchema& schema);
@@ -37,12 +42,18 @@ struct CheckpointMeta {
   void set_spec(const envs::EnvSpec& spec);
 };
 
-/// Writes `loop`'s state with `config_yaml` and `meta` (its size and CRC filled in) to `dir` atomically.
-/// Throws IoError (a full disk included); `dir` is then left as it was.
-void write_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& config_yaml, CheckpointMeta meta);
+/// What a checkpoint holds besides the loop's state.
+struct CheckpointTexts {
+  std::string config_yaml;    ///< the resolved config
+  std::string scenario_yaml;  ///< the scenario's text ("" for envs without one)
+};
 
-/// Reads and verifies `dir`'s meta.yaml and state.pt's size and checksum. Throws CheckpointError naming the
-/// file and what is wrong (missing, truncated, corrupted).
+/// Writes `loop`'s state with `texts` and `meta` (sizes and CRCs filled in) to `dir` atomically. Throws
+/// IoError (exit 1 for a full disk); `dir` is then left as it was.
+void write_checkpoint(const std::string& dir, TrainingLoop& loop, const CheckpointTexts& texts, CheckpointMeta meta);
+
+/// Reads and verifies `dir`'s meta.yaml and the size and checksum of state.pt, config.yaml and scenario.yaml.
+/// Throws CheckpointError naming the file and what is wrong (missing, truncated, corrupted, edited).
 CheckpointMeta verify_checkpoint(const std::string& dir);
 
 /// Reads `dir`'s meta.yaml alone (state.pt unchecked). Throws CheckpointError.
@@ -52,8 +63,9 @@ CheckpointMeta read_checkpoint_meta(const std::string& dir);
 /// `device`. Throws CheckpointError.
 CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive);
 
-/// The config.yaml stored in checkpoint `dir`.
-std::string checkpoint_config(const std::string& dir);
+/// The config.yaml and scenario.yaml stored in checkpoint `dir`, verified against its meta.yaml. Throws
+/// CheckpointError.
+CheckpointTexts checkpoint_texts(const std::string& dir);
 
 /// Throws CheckpointError unless checkpoint `dir` (with `meta`) was written for `algo` on an env with
 /// `spec`'s interface.

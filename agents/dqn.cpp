@@ -208,9 +208,10 @@ void DqnAgent::load_state(torch::serialize::InputArchive& archive) {
   archive.read("network", net);
   archive.read("target", target);
   archive.read("optimizer", optimizer);
-  network().load(net);
-  (config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_).load(target);
+  load_module_checked(network(), net);
+  load_module_checked(config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_, target);
   optimizer_->load(optimizer);
+  check_optimizer_state(*optimizer_);
   get_rng(archive, "rng", rng_);
 }
 

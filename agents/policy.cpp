@@ -58,8 +58,10 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
   LoadedPolicy loaded;
   ConfigSchema schema;
   loaded.config.describe(schema);
-  load_yaml_string(checkpoint_config(dir), dir + "/config.yaml", schema);
+  const CheckpointTexts texts = checkpoint_texts(dir);
+  load_yaml_string(texts.config_yaml, dir + "/config.yaml", schema);
   loaded.config.apply_algorithm();
+  loaded.config.env.scenario_text = texts.scenario_yaml;  // the scenario the agent was trained on
   loaded.spec = envs::make_env_factory(loaded.config.env)(0)->spec();
   check_matches(dir, meta, loaded.config.algo, loaded.spec);
   try {

@@ -1,12 +1,15 @@
 #include "agents/replay_buffer.h"
 
+#include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "agents/state_archive.h"
+#include "core/error.h"
 
 namespace ivrl::agents {
 
@@ -184,37 +187,66 @@ torch::Tensor host_tensor(const std::vector<std::int64_t>& values) {
 
 }  // namespace
 
+std::int64_t ReplayBuffer::filled(int env) const {
+  return std::min(written_[static_cast<std::size_t>(env)], ring_);
+}
+
 void ReplayBuffer::save(torch::serialize::OutputArchive& archive) const {
-  put_tensor(archive, "frames", frames_);
-  put_tensor(archive, "actions", actions_);
-  put_tensor(archive, "rewards", rewards_);
-  put_tensor(archive, "utilities", utilities_);
-  put_tensor(archive, "weights", weights_);
-  put_tensor(archive, "flags",
-             torch::from_blob(const_cast<std::uint8_t*>(flags_.data()), {static_cast<std::int64_t>(flags_.size())},
-                              torch::kUInt8)
-                 .clone());
+  // Only the written slots: each env's ring fills from its slot 0, so they are its first filled(env) slots.
   put_tensor(archive, "head", host_tensor(head_));
   put_tensor(archive, "written", host_tensor(written_));
+  const torch::Tensor flags = torch::from_blob(const_cast<std::uint8_t*>(flags_.data()),
+                                               {static_cast<std::int64_t>(flags_.size())}, torch::kUInt8);
+  for (int env = 0; env < options_.num_envs; ++env) {
+    const std::int64_t begin = env * ring_;
+    const std::int64_t n = filled(env);
+    const std::string prefix = fmt::format("env{}/", env);
+    put_tensor(archive, prefix + "frames", frames_.narrow(0, begin, n).cpu().clone());
+    put_tensor(archive, prefix + "actions", actions_.narrow(0, begin, n).clone());
+    put_tensor(archive, prefix + "rewards", rewards_.narrow(0, begin, n).clone());
+    put_tensor(archive, prefix + "utilities", utilities_.narrow(0, begin, n).clone());
+    put_tensor(archive, prefix + "weights", weights_.narrow(0, begin, n).clone());
+    put_tensor(archive, prefix + "flags", flags.narrow(0, begin, n).clone());
+  }
 }
 
 void ReplayBuffer::load(torch::serialize::InputArchive& archive) {
-  get_tensor(archive, "frames", frames_);
-  get_tensor(archive, "actions", actions_);
-  get_tensor(archive, "rewards", rewards_);
-  get_tensor(archive, "utilities", utilities_);
-  get_tensor(archive, "weights", weights_);
-  torch::Tensor flags = torch::empty({static_cast<std::int64_t>(flags_.size())}, torch::kUInt8);
-  get_tensor(archive, "flags", flags);
-  std::memcpy(flags_.data(), flags.data_ptr<std::uint8_t>(), flags_.size());
   torch::Tensor head = host_tensor(head_);
   get_tensor(archive, "head", head);
   torch::Tensor written = host_tensor(written_);
   get_tensor(archive, "written", written);
+  std::vector<std::int64_t> heads(head_.size());
+  std::vector<std::int64_t> writes(written_.size());
   for (std::size_t i = 0; i < head_.size(); ++i) {
-    head_[i] = head[static_cast<std::int64_t>(i)].item<std::int64_t>();
-    written_[i] = written[static_cast<std::int64_t>(i)].item<std::int64_t>();
+    heads[i] = head[static_cast<std::int64_t>(i)].item<std::int64_t>();
+    writes[i] = written[static_cast<std::int64_t>(i)].item<std::int64_t>();
+    if (writes[i] < 0 || heads[i] != writes[i] - 1) {
+      throw CheckpointError(
+          fmt::format("the replay buffer's env {} has {} frames written and its last at {}; the "
+                      "checkpoint is inconsistent",
+                      i, writes[i], heads[i]));
+    }
   }
+  written_ = writes;  // filled() reads it
+  for (int env = 0; env < options_.num_envs; ++env) {
+    const std::int64_t begin = env * ring_;
+    const std::int64_t n = filled(env);
+    const std::string prefix = fmt::format("env{}/", env);
+    torch::Tensor frames = frames_.narrow(0, begin, n);
+    torch::Tensor actions = actions_.narrow(0, begin, n);
+    torch::Tensor rewards = rewards_.narrow(0, begin, n);
+    torch::Tensor utilities = utilities_.narrow(0, begin, n);
+    torch::Tensor weights = weights_.narrow(0, begin, n);
+    torch::Tensor flags = torch::empty({n}, torch::kUInt8);
+    get_tensor(archive, prefix + "frames", frames);
+    get_tensor(archive, prefix + "actions", actions);
+    get_tensor(archive, prefix + "rewards", rewards);
+    get_tensor(archive, prefix + "utilities", utilities);
+    get_tensor(archive, prefix + "weights", weights);
+    get_tensor(archive, prefix + "flags", flags);
+    std::memcpy(flags_.data() + begin, flags.data_ptr<std::uint8_t>(), static_cast<std::size_t>(n));
+  }
+  head_ = heads;
 }
 
 }  // namespace ivrl::agents

@@ -59,7 +59,8 @@ class ReplayBuffer {
   std::int64_t bytes_per_slot() const;
   const ReplayBufferOptions& options() const { return options_; }
 
-  /// Writes every stored slot and the rings' positions (a checkpoint's optional part).
+  /// Writes the slots written so far (not the whole preallocated rings) and the rings' positions (a
+  /// checkpoint's optional part).
   void save(torch::serialize::OutputArchive& archive) const;
   /// Restores what save() wrote into a buffer of the same options. Throws CheckpointError on a mismatch.
   void load(torch::serialize::InputArchive& archive);
@@ -67,6 +68,8 @@ class ReplayBuffer {
  private:
   enum Flags : std::uint8_t { kTransition = 1, kTerminated = 2, kTruncated = 4, kEpisodeStart = 8 };
   std::int64_t slot(int env, std::int64_t t) const { return env * ring_ + t % ring_; }
+  /// Slots of env `env`'s ring written so far (its first ones: a ring fills from slot 0).
+  std::int64_t filled(int env) const;
   void write_frame(int env, std::int64_t t, const torch::Tensor& obs);
   /// True when transition (env, t) and everything its n-step return and stacks need are still stored.
   bool sampleable(int env, std::int64_t t, int n_step) const;

@@ -27,6 +27,81 @@ torch::Tensor read_typed(torch::serialize::InputArchive& archive, const std::str
 
 }  // namespace
 
+namespace {
+
+void load_checked(torch::nn::Module& module, torch::serialize::InputArchive& archive, const std::string& prefix) {
+  torch::NoGradGuard no_grad;
+  const auto copy_in = [&](const std::string& key, torch::Tensor& target, bool is_buffer) {
+    torch::Tensor stored;
+    if (!archive.try_read(key, stored, is_buffer)) {
+      throw CheckpointError(fmt::format("the network has no '{}{}' in the checkpoint", prefix, key));
+    }
+    if (stored.sizes() != target.sizes() || stored.scalar_type() != target.scalar_type()) {
+      throw CheckpointError(fmt::format("the network's '{}{}' has shape [{}] in the checkpoint where this run has [{}]",
+                                        prefix, key, fmt::join(stored.sizes(), ", "), fmt::join(target.sizes(), ", ")));
+    }
+    target.copy_(stored);
+  };
+  for (auto& item : module.named_parameters(/*recurse=*/false)) copy_in(item.key(), item.value(), false);
+  for (auto& item : module.named_buffers(/*recurse=*/false)) copy_in(item.key(), item.value(), true);
+  for (const auto& child : module.named_children()) {
+    torch::serialize::InputArchive child_archive;
+    if (!archive.try_read(child.key(), child_archive)) {
+      throw CheckpointError(fmt::format("the network has no '{}{}' in the checkpoint", prefix, child.key()));
+    }
+    load_checked(*child.value(), child_archive, prefix + child.key() + ".");
+  }
+}
+
+// The optimizer's state map is keyed by the parameter's TensorImpl: as a string in LibTorch 1.x, as the
+// pointer itself in 2.x.
+template <class Key>
+Key state_key(const torch::Tensor& parameter);
+template <>
+[[maybe_unused]] std::string state_key<std::string>(const torch::Tensor& parameter) {
+  return c10::guts::to_string(parameter.unsafeGetTensorImpl());
+}
+template <>
+[[maybe_unused]] void* state_key<void*>(const torch::Tensor& parameter) {
+  return parameter.unsafeGetTensorImpl();
+}
+
+void check_moment(const torch::Tensor& moment, const torch::Tensor& parameter, std::size_t index, const char* name) {
+  if (moment.defined() && moment.sizes() != parameter.sizes()) {
+    throw CheckpointError(fmt::format("the optimizer's {} of parameter {} has shape [{}] where the parameter has [{}]",
+                                      name, index, fmt::join(moment.sizes(), ", "),
+                                      fmt::join(parameter.sizes(), ", ")));
+  }
+}
+
+}  // namespace
+
+void load_module_checked(torch::nn::Module& module, torch::serialize::InputArchive& archive) {
+  load_checked(module, archive, "");
+}
+
+void check_optimizer_state(const torch::optim::Optimizer& optimizer) {
+  using Key = std::decay_t<decltype(optimizer.state().begin()->first)>;
+  std::size_t index = 0;
+  for (const auto& group : optimizer.param_groups()) {
+    for (const torch::Tensor& parameter : group.params()) {
+      const auto found = optimizer.state().find(state_key<Key>(parameter));
+      if (found != optimizer.state().end()) {
+        if (const auto* adam = dynamic_cast<const torch::optim::AdamParamState*>(found->second.get())) {
+          check_moment(adam->exp_avg(), parameter, index, "exp_avg");
+          check_moment(adam->exp_avg_sq(), parameter, index, "exp_avg_sq");
+          check_moment(adam->max_exp_avg_sq(), parameter, index, "max_exp_avg_sq");
+        } else if (const auto* rms = dynamic_cast<const torch::optim::RMSpropParamState*>(found->second.get())) {
+          check_moment(rms->square_avg(), parameter, index, "square_avg");
+          check_moment(rms->momentum_buffer(), parameter, index, "momentum_buffer");
+          check_moment(rms->grad_avg(), parameter, index, "grad_avg");
+        }
+      }
+      ++index;
+    }
+  }
+}
+
 void save_module(torch::nn::Module& module, const std::string& path) {
   torch::serialize::OutputArchive archive;
   module.save(archive);
@@ -37,7 +112,7 @@ void load_module(torch::nn::Module& module, const std::string& path, torch::Devi
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(path, device);
-    module.load(archive);
+    load_module_checked(module, archive);
   } catch (const c10::Error& e) {
     const std::string what = e.what();
     throw CheckpointError(

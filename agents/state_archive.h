@@ -3,6 +3,7 @@
 // checkpoint file next to its tensors. Reads throw CheckpointError naming the missing or mistyped key.
 
 #include <torch/nn/module.h>
+#include <torch/optim/optimizer.h>
 #include <torch/serialize/input-archive.h>
 #include <torch/serialize/output-archive.h>
 
@@ -15,6 +16,15 @@
 #include "envs/vector_env.h"
 
 namespace ivrl::agents {
+
+/// Loads `module`'s parameters and buffers from `archive` (as Module::save wrote them), each of which must be
+/// there with this module's shape and dtype; torch's own Module::load would silently take any shape. Throws
+/// CheckpointError naming the first tensor that is missing or differs.
+void load_module_checked(torch::nn::Module& module, torch::serialize::InputArchive& archive);
+
+/// Throws CheckpointError unless every state tensor of `optimizer` (Adam's or RMSprop's moments) has its
+/// parameter's shape: a hostile or foreign checkpoint would otherwise fail inside the next update.
+void check_optimizer_state(const torch::optim::Optimizer& optimizer);
 
 /// Writes `module`'s parameters and buffers to `path` (model.pt).
 void save_module(torch::nn::Module& module, const std::string& path);

@@ -47,4 +47,27 @@ void TrainConfig::apply_algorithm() {
   if (algo == "a2c" || algo == "ppo") ac.innate = false;
 }
 
+void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema) {
+  const bool dqn = is_dqn_family(config.algo);
+  const bool cartpole = config.env.name == "cartpole";
+  for (const AssignedField& field : assigned_fields(schema)) {
+    const auto starts = [&](const char* prefix) { return field.key.rfind(prefix, 0) == 0; };
+    std::string why;
+    if (starts("dqn.") && !dqn) {
+      why = fmt::format("a DQN-family setting, and --algo {} is an actor-critic (its settings are under ac.)",
+                        config.algo);
+    } else if (starts("ac.") && dqn) {
+      why = fmt::format("an actor-critic setting, and --algo {} is of the DQN family (its settings are under dqn.)",
+                        config.algo);
+    } else if ((starts("env.game.") || starts("env.frames.")) && cartpole) {
+      why = "a setting of the first-person scenarios, and the env is cartpole";
+    } else if (starts("env.cartpole.") && !cartpole) {
+      why = fmt::format("a CartPole setting, and the env is {}", config.env.name);
+    }
+    if (!why.empty()) {
+      throw ConfigError(fmt::format("{}: {} is {}; it would be ignored, so remove it", field.source, field.key, why));
+    }
+  }
+}
+
 }  // namespace ivrl::agents

@@ -44,6 +44,11 @@ struct TrainConfig {
   void apply_algorithm();
 };
 
+/// Throws ConfigError naming the first key the user set in `schema` (its assigned fields) that this run
+/// would ignore: dqn.* for an actor-critic, ac.* for the DQN family, env.game.* and env.frames.* on
+/// CartPole, env.cartpole.* on a scenario. A setting that silently does nothing is a mistake.
+void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema);
+
 struct TrainResult {
   std::int64_t steps = 0;
   std::int64_t episodes = 0;

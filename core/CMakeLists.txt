@@ -9,6 +9,7 @@ add_library(ivrl_core STATIC
   files.cpp
   json_writer.cpp
   logging.cpp
+  memory.cpp
   progress.cpp
   rng.cpp
   run_dir.cpp

@@ -1,30 +1,51 @@
 #pragma once
-// A run directory (DESIGN.md's contract): config.yaml, progress.csv, event files, checkpoints/.
+// A run directory (DESIGN.md's contract): config.yaml, progress.csv, event files, checkpoints/, and ivrl's
+// marker file .ivrl-run. A directory is a run directory only when it holds the marker or was new (missing or
+// empty); while a process trains in it, it holds an exclusive advisory lock (flock) on the marker, so a second
+// process on the same directory is refused instead of mixing two runs.
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ivrl {
 
 class RunDir {
  public:
-  /// Opens the run directory at `path`, creating it and its parents if needed. Throws IoError.
+  /// The marker file naming a directory as ivrl's.
+  static constexpr const char* kMarker = ".ivrl-run";
+
+  /// Claims `path` for this process: creates it (and its parents) when missing; an existing directory must be
+  /// empty or hold the marker; then locks the marker until the object dies. Throws IoError (exit 2) naming
+  /// the path and the fix when the path is not a directory, is someone else's directory, is locked by
+  /// another process (whose pid the message names), or cannot be created (exit 1 for a full disk).
   /// Call it only once all inputs are validated, so bad input never leaves a half-made directory.
-  static RunDir open(const std::string& path);
+  static RunDir claim(const std::string& path);
+
+  RunDir(RunDir&& other) noexcept;
+  RunDir& operator=(RunDir&&) = delete;
+  RunDir(const RunDir&) = delete;
+  RunDir& operator=(const RunDir&) = delete;
+  ~RunDir();
 
   const std::string& path() const { return path_; }
   /// The path of `name` inside the run directory.
   std::string file(std::string_view name) const;
   /// True if `name` exists inside the run directory.
   bool has(std::string_view name) const;
+  /// The names in the directory other than the marker (what a run has written), sorted.
+  std::vector<std::string> contents() const;
   /// The run's resolved config; resumes compare against it.
   std::string config_path() const { return file("config.yaml"); }
   std::string progress_path() const { return file("progress.csv"); }
   std::string checkpoints_path() const { return file("checkpoints"); }
+  /// The copy of the scenario file the run was started with.
+  std::string scenario_path() const { return file("scenario.yaml"); }
 
  private:
-  explicit RunDir(std::string path) : path_(std::move(path)) {}
+  RunDir(std::string path, int lock_fd) : path_(std::move(path)), lock_fd_(lock_fd) {}
   std::string path_;
+  int lock_fd_ = -1;
 };
 
 }  // namespace ivrl

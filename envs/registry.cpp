@@ -27,21 +27,43 @@ bool looks_like_path(const std::string& name) {
   return name.find('/') != std::string::npos || (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0);
 }
 
-std::shared_ptr<const game::Scenario> find_scenario(const std::string& name) {
+const BuiltinText* builtin_scenario(const std::string& name) {
   for (const BuiltinText& scenario : game::builtin_scenarios()) {
-    if (scenario.name == name) return game::parse_scenario(scenario.text, "envs/scenarios/" + name + ".yaml");
+    if (scenario.name == name) return &scenario;
   }
-  if (looks_like_path(name)) return game::load_scenario_file(name);
+  return nullptr;
+}
+
+std::shared_ptr<const game::Scenario> find_scenario(const EnvConfig& config) {
+  if (!config.scenario_text.empty()) {
+    return game::parse_scenario(config.scenario_text, config.name + " (the run's stored copy)");
+  }
+  if (const BuiltinText* scenario = builtin_scenario(config.name)) {
+    return game::parse_scenario(scenario->text, "envs/scenarios/" + config.name + ".yaml");
+  }
+  if (looks_like_path(config.name)) return game::load_scenario_file(config.name);
   return nullptr;
 }
 }  // namespace
+
+bool is_scenario(const EnvConfig& config) {
+  return config.name != "cartpole";
+}
+
+std::string scenario_text_of(const EnvConfig& config) {
+  if (!is_scenario(config)) return "";
+  if (!config.scenario_text.empty()) return config.scenario_text;
+  if (const BuiltinText* scenario = builtin_scenario(config.name)) return scenario->text;
+  if (looks_like_path(config.name)) return game::read_scenario_file(config.name);
+  return "";  // an unknown name: make_env_factory says so
+}
 
 EnvFactory make_env_factory(const EnvConfig& config) {
   if (config.name == "cartpole") {
     const CartPoleConfig cartpole = config.cartpole;
     return [cartpole](int) { return std::make_unique<CartPole>(cartpole); };
   }
-  if (auto scenario = find_scenario(config.name)) {
+  if (auto scenario = find_scenario(config)) {
     auto assets = game::make_assets();
     const game::GameEnvConfig settings = config.game;
     game::render_options(settings);  // rejects bad settings before any env is built

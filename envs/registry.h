@@ -22,12 +22,23 @@ struct EnvConfig {
   CartPoleConfig cartpole;        ///< used when name is cartpole
   game::GameEnvConfig game;       ///< used for scenarios
   FramePipelineConfig frames;     ///< preprocessing of pixel observations (off by default)
+  /// Not a config key: the scenario's YAML as captured when a run started (the run directory and every
+  /// checkpoint keep a copy). When set, the env is built from it and `name`'s file is not read again, so an
+  /// edited or moved scenario file changes nothing for an existing run.
+  std::string scenario_text;
 
   void describe(ConfigSchema& schema);
 };
 
 /// The built-in names `EnvConfig::name` accepts (a scenario file path is accepted too).
 std::vector<std::string> builtin_env_names();
+
+/// True when `config` names a first-person scenario (built-in or a file), false for cartpole.
+bool is_scenario(const EnvConfig& config);
+
+/// The YAML text of the scenario `config` names: its captured scenario_text, the built-in's text, or the
+/// file's contents (read once, at most 1 MiB); "" for an env without a scenario. Throws EnvError.
+std::string scenario_text_of(const EnvConfig& config);
 
 /// A factory for the env `config` names; scenario files are parsed and art is generated once, then shared
 /// by every env the factory builds. Throws EnvError naming the value and the choices if unknown.

@@ -8,16 +8,20 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "agents/checkpoint.h"
+#include "agents/run_memory.h"
 #include "agents/training_loop.h"
 #include "core/config.h"
+#include "core/csv_reader.h"
 #include "core/csv_writer.h"
 #include "core/files.h"
 #include "core/json_writer.h"
+#include "core/memory.h"
 #include "core/progress.h"
 #include "core/run_dir.h"
 #include "core/signals.h"
@@ -73,19 +77,26 @@ std::vector<double> progress_values(const agents::ProgressRow& row) {
   return values;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
+/// The lines of a config as plain YAML (no doc comments, so rewording a doc line changes nothing), without
+/// the top-level steps (the total may change between sessions).
+std::vector<std::string> comparable_lines(const std::string& yaml, const std::string& source) {
+  agents::TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
+  load_yaml_string(yaml, source, schema);
   std::vector<std::string> lines;
-  std::istringstream in(text);
+  std::istringstream in(to_plain_yaml(schema));
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("steps:", 0) != 0) lines.push_back(line);  // the total may change between sessions
+    if (line.rfind("steps:", 0) != 0) lines.push_back(line);
   }
   return lines;
 }
 
 /// Throws UsageError naming the first setting in which `now` differs from the run's stored config.
-void check_same_run(const std::string& run_path, const std::string& stored, const std::string& now) {
-  const std::vector<std::string> a = lines_of(stored);
-  const std::vector<std::string> b = lines_of(now);
+void check_same_run(const RunDir& run, const std::string& now) {
+  const std::vector<std::string> a =
+      comparable_lines(read_file(run.config_path(), kMaxConfigFileBytes), run.config_path());
+  const std::vector<std::string> b = comparable_lines(now, "the resolved config");
   for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
     const std::string was = i < a.size() ? a[i] : "";
     const std::string is = i < b.size() ? b[i] : "";
@@ -93,7 +104,7 @@ void check_same_run(const std::string& run_path, const std::string& stored, cons
       throw UsageError(
           fmt::format("--run-dir {}: holds a run with another config (stored '{}', now '{}'); rerun "
                       "with its settings to resume, or choose a new --run-dir",
-                      run_path, was.substr(0, was.find("  #")), is.substr(0, is.find("  #"))));
+                      run.path(), was, is));
     }
   }
 }
@@ -101,16 +112,60 @@ void check_same_run(const std::string& run_path, const std::string& stored, cons
 /// Keeps progress.csv's header and the rows up to `steps` (those after the checkpoint come again).
 void truncate_progress(const std::string& path, std::int64_t steps) {
   if (!fs::exists(path)) return;
-  std::istringstream in(read_file(path));
-  std::string kept;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header || std::stoll(line.substr(0, line.find(','))) <= steps) kept += line + "\n";
-    header = false;
+  const std::string text = read_file(path);
+  const CsvTable table = parse_csv_numbers(text, path);
+  std::size_t keep = table.header_end;
+  for (std::size_t i = 0; i < table.rows.size() && table.rows[i][0] <= static_cast<double>(steps); ++i) {
+    keep = table.row_ends[i];
   }
+  std::string kept = text.substr(0, keep);
+  if (!kept.empty() && kept.back() != '\n') kept += '\n';
   write_file_atomic(path, kept);
 }
+
+/// Throws EnvError when two progress.csv columns would share a name (a utility named like a metric).
+void check_columns(const std::vector<std::string>& columns, const agents::TrainConfig& config) {
+  std::set<std::string> seen;
+  for (const std::string& column : columns) {
+    if (!seen.insert(column).second) {
+      throw EnvError(
+          fmt::format("env {}: its utility '{}' makes the progress.csv column '{}', which {} also logs; "
+                      "rename the utility in the scenario file",
+                      config.env.name, column.substr(6), column, config.algo));
+    }
+  }
+}
+
+/// A run directory claimed by this session; until commit(), a failure removes what the claim created, so
+/// bad input found after the claim leaves no half-made directory behind.
+class ClaimedRun {
+ public:
+  explicit ClaimedRun(const std::string& path)
+      : created_(!fs::exists(path)),
+        marker_existed_(fs::exists(fs::symlink_status(fs::path(path) / RunDir::kMarker))),
+        run_(RunDir::claim(path)) {}
+  ~ClaimedRun() {
+    if (committed_) return;
+    std::error_code ignored;
+    if (created_) {
+      fs::remove_all(run_.path(), ignored);
+    } else if (!marker_existed_) {
+      fs::remove(run_.file(RunDir::kMarker), ignored);
+    }
+  }
+  ClaimedRun(const ClaimedRun&) = delete;
+  ClaimedRun& operator=(const ClaimedRun&) = delete;
+
+  const RunDir& run() const { return run_; }
+  /// The run now exists (its config.yaml is written): keep it whatever happens next.
+  void commit() { committed_ = true; }
+
+ private:
+  bool created_;
+  bool marker_existed_;
+  RunDir run_;
+  bool committed_ = false;
+};
 
 /// Removes checkpoint staging directories (`NAME.tmp-PID`) a killed session left behind.
 void remove_staging_leftovers(const std::string& checkpoints) {
@@ -146,6 +201,7 @@ int train(const TrainFlags& flags, bool preset_named) {
   tools::apply_flag(schema, "algo", "--algo", flags.algo);
   tools::apply_flag(schema, "env.name", "--env", flags.env);
   apply_preset(schema, flags, preset_named);
+  forget_assignments(schema);  // from here on, what is set is the user's
   if (!flags.config.empty()) load_yaml_file(flags.config, schema);
   tools::apply_flag(schema, "steps", "--steps", flags.steps);
   tools::apply_flag(schema, "seed", "--seed", flags.seed);
@@ -153,6 +209,7 @@ int train(const TrainFlags& flags, bool preset_named) {
   tools::apply_flag(schema, "device", "--device", flags.device);
   for (const std::string& assignment : flags.sets) apply_override(schema, assignment);
   config.apply_algorithm();
+  agents::check_settings_apply(config, schema);
   std::int64_t stop_at = 0;
   if (!flags.stop_at.empty()) {
     ConfigSchema stop_schema;
@@ -160,21 +217,52 @@ int train(const TrainFlags& flags, bool preset_named) {
     set_field(stop_schema, "stop_at", flags.stop_at, "--stop-at " + flags.stop_at);
   }
 
-  // Everything is validated and built before the run directory is touched.
+  // Everything the flags name is validated before the run directory is claimed.
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(config.torch_threads);
-  const envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
-  const std::unique_ptr<agents::TrainingLoop> loop = agents::make_training_loop(config, spec, device);
+  config.env.scenario_text = envs::scenario_text_of(config.env);  // the scenario file is read once, here
+  envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
+  agents::check_run_memory(config, spec, available_memory_bytes());
   const std::string run_path =
       flags.run_dir.empty() ? fmt::format("runs/{}-{}-seed{}", config.algo, spec.name, config.seed) : flags.run_dir;
+
+  // The run directory, locked for this session; what it holds decides between a new run and a resume.
+  ClaimedRun claimed(run_path);
+  const RunDir& run = claimed.run();
+  const bool resume = run.has("config.yaml");
+  if (!resume && !run.contents().empty()) {
+    throw UsageError(
+        fmt::format("--run-dir {}: holds {} but no config.yaml, so the run is damaged; restore "
+                    "config.yaml (checkpoints/latest/config.yaml is a copy) or choose a new --run-dir",
+                    run_path, fmt::join(run.contents(), ", ")));
+  }
+  if (resume && run.has("scenario.yaml")) {
+    // An existing run goes on with the scenario it started with, whatever the file holds now.
+    const std::string stored = read_file(run.scenario_path(), std::size_t{1} << 20);
+    if (stored != config.env.scenario_text) {
+      fmt::print(stderr, "ivrl-train: note: {} differs from the run's copy; resuming with {}\n", config.env.name,
+                 run.scenario_path());
+      config.env.scenario_text = stored;
+      spec = envs::make_env_factory(config.env)(0)->spec();
+    }
+  }
   const std::string config_yaml = to_yaml(schema);
+  if (resume) check_same_run(run, config_yaml);
+  const std::unique_ptr<agents::TrainingLoop> loop = agents::make_training_loop(config, spec, device);
+  const std::vector<std::string> columns_wanted = progress_columns(spec, loop->metric_names());
+  check_columns(columns_wanted, config);
   const fs::path latest = fs::path(run_path) / "checkpoints" / "latest";
   const fs::path best = fs::path(run_path) / "checkpoints" / "best";
-  const bool resume = fs::exists(fs::path(run_path) / "config.yaml");
+  const agents::CheckpointTexts texts{config_yaml, config.env.scenario_text};
   double best_score = -1e300;
   if (resume) {
-    check_same_run(run_path, read_file((fs::path(run_path) / "config.yaml").string()), config_yaml);
-    if (fs::exists(latest)) agents::load_checkpoint(latest.string(), *loop, config.algo, spec);
+    if (fs::exists(latest)) {
+      agents::load_checkpoint(latest.string(), *loop, config.algo, spec);
+      if (agents::checkpoint_texts(latest.string()).scenario_yaml != texts.scenario_yaml) {
+        throw CheckpointError(fmt::format("{}: was written for another scenario than the run's {}; use a new --run-dir",
+                                          latest.string(), run.scenario_path()));
+      }
+    }
     if (fs::exists(best)) best_score = agents::read_checkpoint_meta(best.string()).eval_score;
   }
   fmt::print(stderr, "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, {} agent steps -> {}{}\n",
@@ -182,19 +270,22 @@ int train(const TrainFlags& flags, bool preset_named) {
              config.device == "auto" ? " (auto)" : "", format_count(config.steps), run_path,
              resume ? fmt::format(" (resuming at step {})", format_count(loop->steps())) : "");
 
-  const RunDir run = RunDir::open(run_path);
   if (resume) {
     truncate_progress(run.progress_path(), loop->steps());
     remove_staging_leftovers(run.checkpoints_path());
   }
+  if (!texts.scenario_yaml.empty() && !run.has("scenario.yaml")) {
+    write_file_atomic(run.scenario_path(), texts.scenario_yaml);
+  }
   write_file_atomic(run.config_path(), config_yaml);
-  CsvWriter csv(run.progress_path(), progress_columns(spec, loop->metric_names()));
+  claimed.commit();
+  CsvWriter csv(run.progress_path(), columns_wanted);
   const std::vector<std::string> columns = csv.columns();
   TfEventWriter events(run.path());
   ProgressLine progress(stderr, ProgressOptions{config.steps, loop->steps(), is_terminal(stderr), 0.1, 10.0});
   std::optional<double> last_score;
   const auto write_latest = [&] {
-    agents::write_checkpoint(latest.string(), *loop, config_yaml, meta_of(config, spec, *loop));
+    agents::write_checkpoint(latest.string(), *loop, texts, meta_of(config, spec, *loop));
   };
 
   agents::LoopHooks hooks;
@@ -223,7 +314,7 @@ int train(const TrainFlags& flags, bool preset_named) {
         best_score = score;
         agents::CheckpointMeta meta = meta_of(config, spec, *loop);
         meta.eval_score = score;
-        agents::write_checkpoint(best.string(), *loop, config_yaml, meta);
+        agents::write_checkpoint(best.string(), *loop, texts, meta);
       }
     }
     return true;
@@ -235,7 +326,7 @@ int train(const TrainFlags& flags, bool preset_named) {
     result = loop->run(hooks);
   } catch (const agents::NonFiniteError& e) {
     const fs::path diagnostic = fs::path(run_path) / "checkpoints" / fmt::format("nonfinite-step{}", e.step());
-    agents::write_checkpoint(diagnostic.string(), *loop, config_yaml, meta_of(config, spec, *loop));
+    agents::write_checkpoint(diagnostic.string(), *loop, texts, meta_of(config, spec, *loop));
     throw Error(fmt::format("{} [diagnostic checkpoint: {}]", e.what(), diagnostic.string()), kExitFailure);
   }
   write_latest();

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/files.h"
+#include "core/text.h"
 #include "envs/env.h"
 #include "envs/game/assets.h"
 #include "envs/game/buttons.h"
@@ -16,7 +17,22 @@ namespace ivrl::envs::game {
 
 namespace {
 
-constexpr double kMaxCoordinate = 1e6;
+// Bounds on what a scenario file may ask for, so a hostile file cannot make the engine allocate or loop
+// without limit: coordinates within Doom's own ±32768 map units (the wall grid then has at most 1024×1024
+// cells of 128 units), and at most this many walls, monsters and items.
+constexpr double kMaxCoordinate = kMaxPointCoordinate;
+constexpr std::size_t kMaxWalls = 16384;
+constexpr std::size_t kMaxMonsters = 256;
+constexpr std::size_t kMaxItems = 256;
+constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+
+// Throws unless `p` lies within ±kMaxCoordinate.
+void check_coordinate(const YamlReader& reader, Vec2 p, const std::string& what) {
+  if (!(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate)) {
+    reader.fail(
+        fmt::format("{} ({}, {}) is outside the map range [-{}, {}]", what, p.x, p.y, kMaxCoordinate, kMaxCoordinate));
+  }
+}
 
 int name_index(YamlReader& reader, const YAML::Node& at, const std::string& key, const std::string& name,
                const std::vector<std::string>& names) {
@@ -62,6 +78,8 @@ void read_wall_item(YamlReader& item, std::vector<Wall>& walls) {
   }
   if (kinds != 1) item.fail("each wall entry needs exactly one of: polygon, loop, path, line");
   item.finish();
+  for (const Vec2 p : points) check_coordinate(item, p, "wall point");
+  if (walls.size() + points.size() > kMaxWalls) item.fail(fmt::format("more than {} walls in all", kMaxWalls));
   const std::size_t n = points.size();
   for (std::size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
     Wall wall = style;
@@ -189,6 +207,12 @@ void read_random_spawns(YamlReader& r, RandomSpawns& spawns) {
 UtilityDef read_utility(YamlReader& u) {
   UtilityDef def;
   def.name = u.required_text("name");
+  if (!is_safe_name(def.name, 32)) {
+    u.fail(
+        fmt::format("name '{}': use 1 to 32 letters, digits, '_', '.' or '-', starting with a letter or digit "
+                    "(it names a progress.csv column)",
+                    printable(def.name)));
+  }
   const std::string quantity = u.required_text("quantity");
   const std::vector<std::string> quantities = {"reward", "health", "ammo", "kills", "armor"};
   def.quantity = static_cast<UtilityQuantity>(name_index(u, YAML::Node(), "quantity", quantity, quantities));
@@ -240,6 +264,12 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   YamlReader reader(root, source, "");
   auto scenario = std::make_shared<Scenario>();
   scenario->name = reader.required_text("name");
+  if (!is_safe_name(scenario->name)) {
+    reader.fail(
+        fmt::format("name '{}': use 1 to 64 letters, digits, '_', '.' or '-', starting with a letter or "
+                    "digit (it names the run directory)",
+                    printable(scenario->name)));
+  }
   scenario->doc = reader.text("doc", "");
   scenario->skill = reader.integer("skill", 3, 1, 5);
   scenario->episode_start_time = reader.integer("episode_start_time", 0, 0, 1000000);
@@ -284,7 +314,11 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   read_rewards(reader, scenario->rewards);
 
   if (reader.has("monsters")) {
-    for (const YAML::Node& node : reader.sequence("monsters")) {
+    const std::vector<YAML::Node> monsters = reader.sequence("monsters");
+    if (monsters.size() > kMaxMonsters) {
+      reader.fail(fmt::format("monsters: {} listed; at most {} are allowed", monsters.size(), kMaxMonsters));
+    }
+    for (const YAML::Node& node : monsters) {
       YamlReader m(node, source, fmt::format("monsters[{}]", scenario->monsters.size()));
       scenario->monsters.push_back(read_monster(m));
       const MonsterSpawn& spawn = scenario->monsters.back();
@@ -293,7 +327,11 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
     }
   }
   if (reader.has("items")) {
-    for (const YAML::Node& node : reader.sequence("items")) {
+    const std::vector<YAML::Node> items = reader.sequence("items");
+    if (items.size() > kMaxItems) {
+      reader.fail(fmt::format("items: {} listed; at most {} are allowed", items.size(), kMaxItems));
+    }
+    for (const YAML::Node& node : items) {
       YamlReader item(node, source, fmt::format("items[{}]", scenario->items.size()));
       scenario->items.push_back(read_item(item));
       const ItemSpawn& spawn = scenario->items.back();
@@ -320,14 +358,16 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   return scenario;
 }
 
-std::shared_ptr<const Scenario> load_scenario_file(const std::string& path) {
-  std::string text;
+std::string read_scenario_file(const std::string& path) {
   try {
-    text = read_file(path);
+    return read_file(path, kMaxScenarioBytes);
   } catch (const IoError& e) {
-    throw EnvError(fmt::format("{}: cannot read the scenario file; check the path", path));
+    throw EnvError(fmt::format("cannot read the scenario file {}; check the path", e.what()));
   }
-  return parse_scenario(text, path);
+}
+
+std::shared_ptr<const Scenario> load_scenario_file(const std::string& path) {
+  return parse_scenario(read_scenario_file(path), path);
 }
 
 }  // namespace ivrl::envs::game

@@ -126,6 +126,8 @@ struct Scenario {
 /// Parses a scenario from YAML `text`; `source` (a file name) prefixes every error. Throws EnvError with
 /// the line and key at fault.
 std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const std::string& source);
+/// The text of the scenario file at `path` (a regular file of at most 1 MiB). Throws EnvError.
+std::string read_scenario_file(const std::string& path);
 /// Loads the scenario file at `path`.
 std::shared_ptr<const Scenario> load_scenario_file(const std::string& path);
 

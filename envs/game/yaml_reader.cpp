@@ -8,14 +8,15 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "core/yaml_document.h"
 
 namespace ivrl::envs::game {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw EnvError(fmt::format("{}:{}: YAML syntax error: {}", source, e.mark.line + 1, e.msg));
+    return parse_yaml_document(text, source);
+  } catch (const ConfigError& e) {
+    throw EnvError(e.what());
   }
 }
 
@@ -122,6 +123,10 @@ Vec2 YamlReader::parse_point(const YAML::Node& node, const std::string& key) con
       !parse_double(node[0].Scalar(), &x) || !parse_double(node[1].Scalar(), &y)) {
     fail(node, key, "expected a point [x, y] of two numbers");
   }
+  if (std::abs(x) > kMaxPointCoordinate || std::abs(y) > kMaxPointCoordinate) {
+    fail(node, key,
+         fmt::format("[{}, {}] is outside the map range [-{}, {}]", x, y, kMaxPointCoordinate, kMaxPointCoordinate));
+  }
   return {x, y};
 }
 
@@ -144,7 +149,7 @@ std::vector<YAML::Node> YamlReader::sequence(const std::string& key) {
 void YamlReader::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& pair : node_) {
-    const std::string key = pair.first.as<std::string>();
+    const std::string& key = pair.first.Scalar();  // parse_yaml admits only scalar keys
     if (read_.count(key) != 0) continue;
     const std::string hint = closest_match(key, asked_);
     fail(pair.first, key,

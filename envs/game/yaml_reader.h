@@ -12,6 +12,9 @@
 
 namespace ivrl::envs::game {
 
+/// The largest |x| or |y| of a point a data file may give (Doom's map range).
+inline constexpr double kMaxPointCoordinate = 32768;
+
 class YamlReader {
  public:
   /// Reads `node` (must be a mapping) found at dotted `path` of the file `source`.
@@ -54,7 +57,7 @@ class YamlReader {
   mutable std::vector<std::string> asked_;  ///< keys looked up, in order: what this mapping allows
 };
 
-/// Parses `text` as YAML, turning syntax errors into EnvError("source:line: ...").
+/// Parses `text` as strict YAML (parse_yaml_document), turning its errors into EnvError("source:line: ...").
 YAML::Node parse_yaml(const std::string& text, const std::string& source);
 
 }  // namespace ivrl::envs::game

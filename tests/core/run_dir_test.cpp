@@ -1,5 +1,8 @@
 #include "core/run_dir.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,30 +16,92 @@ namespace {
 using ivrl::testing::ScratchDir;
 using ivrl::testing::write_text;
 
-TEST(RunDir, CreatesNestedDirectoriesAndNamesContractFiles) {
+std::string claim_error(const std::string& path) {
+  try {
+    RunDir::claim(path);
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunDir, CreatesNestedDirectoriesMarksThemAndNamesContractFiles) {
   ScratchDir scratch;
   const std::string path = scratch.file("runs/dqn/seed0");
-  const RunDir run = RunDir::open(path);
+  const RunDir run = RunDir::claim(path);
   EXPECT_TRUE(std::filesystem::is_directory(path));
+  EXPECT_TRUE(std::filesystem::exists(path + "/.ivrl-run"));
   EXPECT_EQ(run.config_path(), path + "/config.yaml");
   EXPECT_EQ(run.progress_path(), path + "/progress.csv");
   EXPECT_EQ(run.checkpoints_path(), path + "/checkpoints");
+  EXPECT_EQ(run.scenario_path(), path + "/scenario.yaml");
   EXPECT_FALSE(run.has("config.yaml"));
+  EXPECT_TRUE(run.contents().empty());
   write_text(run.config_path(), "x: 1\n");
   EXPECT_TRUE(run.has("config.yaml"));
+  EXPECT_EQ(run.contents(), std::vector<std::string>{"config.yaml"});
 }
 
-TEST(RunDir, ReopeningAnExistingDirectoryWorks) {
+TEST(RunDir, ReclaimingAfterTheHolderEndedWorks) {
   ScratchDir scratch;
-  RunDir::open(scratch.file("run"));
-  EXPECT_NO_THROW(RunDir::open(scratch.file("run")));
+  { RunDir::claim(scratch.file("run")); }
+  EXPECT_NO_THROW(RunDir::claim(scratch.file("run")));
 }
 
-TEST(RunDir, AFileInTheWayIsAnIoError) {
+TEST(RunDir, AnEmptyExistingDirectoryIsAdopted) {
+  ScratchDir scratch;
+  std::filesystem::create_directories(scratch.file("empty"));
+  EXPECT_NO_THROW(RunDir::claim(scratch.file("empty")));
+}
+
+TEST(RunDir, AFileInTheWayOrAnEmptyPathIsAnIoError) {
   ScratchDir scratch;
   write_text(scratch.file("taken"), "");
-  EXPECT_THROW(RunDir::open(scratch.file("taken")), IoError);
-  EXPECT_THROW(RunDir::open(""), IoError);
+  EXPECT_NE(claim_error(scratch.file("taken")).find("exists and is not a directory"), std::string::npos);
+  EXPECT_THROW(RunDir::claim(""), IoError);
+}
+
+// `--run-dir /` once wrote into / : a directory that is not ivrl's is refused and left untouched.
+TEST(RunDir, SomeoneElsesDirectoryIsRefusedAndUntouched) {
+  ScratchDir scratch;
+  write_text(scratch.file("model.pt"), "not ours");
+  const std::string message = claim_error(scratch.path().string());
+  EXPECT_NE(message.find("is not empty and is not an ivrl run directory"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(scratch.file(".ivrl-run")));
+  EXPECT_EQ(ivrl::testing::slurp(scratch.file("model.pt")), "not ours");
+  EXPECT_NE(claim_error("/").find("is not an ivrl run directory"), std::string::npos);
+}
+
+TEST(RunDir, AMarkerThatIsASymlinkIsNotFollowed) {
+  ScratchDir scratch;
+  std::filesystem::create_directories(scratch.file("run"));
+  write_text(scratch.file("elsewhere"), "keep");
+  std::filesystem::create_symlink(scratch.file("elsewhere"), scratch.file("run/.ivrl-run"));
+  EXPECT_NE(claim_error(scratch.file("run")).find("cannot open the run directory's marker"), std::string::npos);
+  EXPECT_EQ(ivrl::testing::slurp(scratch.file("elsewhere")), "keep");
+}
+
+// Two processes on one run directory: the second is refused with the first's pid while the first holds it.
+TEST(RunDir, ASecondProcessIsRefusedWhileTheFirstHoldsTheLock) {
+  ScratchDir scratch;
+  const std::string path = scratch.file("run");
+  const RunDir held = RunDir::claim(path);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    try {
+      RunDir::claim(path);
+      ::_exit(0);
+    } catch (const IoError& e) {
+      const std::string message = e.what();
+      const bool named =
+          message.find("another ivrl-train (pid " + std::to_string(::getppid()) + ")") != std::string::npos;
+      ::_exit(named && e.exit_code() == 2 ? 3 : 4);
+    }
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
 }
 
 }  // namespace
