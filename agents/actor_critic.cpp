@@ -41,7 +41,7 @@ void AcConfig::describe(ConfigSchema& schema) {
   schema.add("cnn", &cnn, "pixel encoder").choices(networks::cnn_names());
   schema.add("trunk_fc", &trunk_fc, "a fully connected layer closing each trunk (0: none)").min(0).max(65536);
   schema.add("hidden", &hidden, "head hidden size (0: linear heads)").min(0).max(65536);
-  schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1);
+  schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1).max(65536).max_items(16);
   schema.add("reward", &reward, "baselines: fixed weights over the utilities, or the native reward")
       .choices({"fixed", "native"});
   schema.add("fixed_weight", &fixed_weight, "baselines: the weight on every utility").min(0);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/error.h"
 #include "core/memory.h"
@@ -29,11 +30,37 @@ std::uint64_t bytes_per_env(const TrainConfig& config, const envs::EnvSpec& spec
   return 3 * render + planes + 4 * obs_bytes + (256 << 10);
 }
 
+// Parameters of the network: the vector encoder's layers, or a CNN whose output grows with the frame, then
+// one hidden layer per head (`heads` of them, each of `hidden` units, outputs ignored).
+std::uint64_t parameters(const envs::EnvSpec& spec, const std::vector<std::int64_t>& mlp_hidden, std::int64_t hidden,
+                         std::int64_t trunk_fc, std::uint64_t heads) {
+  std::uint64_t count = 0;
+  std::uint64_t features = 0;
+  if (spec.obs_type == envs::ObsType::kPixels && spec.obs_shape.size() == 3) {
+    const auto h = static_cast<std::uint64_t>(spec.obs_shape[1]);
+    const auto w = static_cast<std::uint64_t>(spec.obs_shape[2]);
+    features = std::max<std::uint64_t>(64, 64 * (h / 8) * (w / 8) / 4);  // Nature CNN: 3136 at 84x84
+    count += 2000000;                                                    // its convolutions, with margin
+  } else {
+    features = obs_elements(spec);
+    for (const std::int64_t layer : mlp_hidden) {
+      count += features * static_cast<std::uint64_t>(layer);
+      features = static_cast<std::uint64_t>(layer);
+    }
+  }
+  if (trunk_fc > 0) {
+    count += features * static_cast<std::uint64_t>(trunk_fc);
+    features = static_cast<std::uint64_t>(trunk_fc);
+  }
+  return count + heads * features * static_cast<std::uint64_t>(std::max<std::int64_t>(hidden, 1));
+}
+
 }  // namespace
 
 std::string MemoryEstimate::describe(const std::string& buffer_name) const {
-  return fmt::format("envs {} + {} {} + updates {} = {}", format_bytes(envs), buffer_name, format_bytes(buffer),
-                     format_bytes(update), format_bytes(total()));
+  return fmt::format("libraries {} + envs {} + {} {} + updates {} + network {} = {}", format_bytes(process),
+                     format_bytes(envs), buffer_name, format_bytes(buffer), format_bytes(update), format_bytes(network),
+                     format_bytes(total()));
 }
 
 MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpec& spec) {
@@ -51,12 +78,16 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
         static_cast<std::uint64_t>(std::max<std::int64_t>(config.dqn.buffer_size, 4 * config.num_envs));
     estimate.buffer = capacity * (frame + 9 + 8 * k);
     estimate.update = static_cast<std::uint64_t>(config.dqn.batch_size) * 2 * float_sample;
+    // Parameters, gradients, Adam's two moments and the target network: 5 copies of 4 bytes.
+    estimate.network = 20 * parameters(spec, config.dqn.mlp_hidden, config.dqn.hidden, 0, 2);
   } else {
     const std::uint64_t samples = static_cast<std::uint64_t>(config.ac.n_steps) * n;
     estimate.buffer = samples * (elements * (pixels ? 1 : 4) + 4 * (3 * k + 8));
     const std::uint64_t minibatch =
         config.ac.method == "ppo" ? samples / static_cast<std::uint64_t>(std::max(config.ac.minibatches, 1)) : samples;
     estimate.update = std::max<std::uint64_t>(minibatch, 1) * float_sample;
+    const std::uint64_t trunks = config.ac.trunk == "separate" ? 3 : 1;
+    estimate.network = 16 * trunks * parameters(spec, config.ac.mlp_hidden, config.ac.hidden, config.ac.trunk_fc, 3);
   }
   return estimate;
 }
@@ -65,11 +96,27 @@ void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std:
   const MemoryEstimate estimate = estimate_run_memory(config, spec);
   if (estimate.total() <= available) return;
   const bool dqn = is_dqn_family(config.algo);
-  throw UsageError(fmt::format(
-      "this run would allocate about {} ({}), more than the {} of memory available; lower {}--num-envs (now {}){}",
-      format_bytes(estimate.total()), estimate.describe(dqn ? "replay buffer" : "rollout buffer"),
-      format_bytes(available), dqn ? fmt::format("dqn.buffer_size (now {}) or ", config.dqn.buffer_size) : "",
-      config.num_envs, dqn ? "" : fmt::format(" or ac.n_steps (now {})", config.ac.n_steps)));
+  const std::string section = dqn ? "dqn" : "ac";
+  // The advice names what to lower for the largest part.
+  std::string advice;
+  const std::uint64_t largest = std::max({estimate.envs, estimate.buffer, estimate.update, estimate.network});
+  if (largest == estimate.network) {
+    advice = fmt::format("the network ({}.mlp_hidden, {}.hidden{})", section, section, dqn ? "" : ", ac.trunk_fc");
+  } else if (largest == estimate.buffer) {
+    advice =
+        dqn ? fmt::format("dqn.buffer_size (now {}) or --num-envs (now {})", config.dqn.buffer_size, config.num_envs)
+            : fmt::format("--num-envs (now {}) or ac.n_steps (now {})", config.num_envs, config.ac.n_steps);
+  } else if (largest == estimate.update) {
+    advice = dqn ? fmt::format("dqn.batch_size (now {})", config.dqn.batch_size)
+                 : fmt::format("--num-envs (now {}) or ac.n_steps (now {}), or raise ac.minibatches (now {})",
+                               config.num_envs, config.ac.n_steps, config.ac.minibatches);
+  } else {
+    advice = fmt::format("--num-envs (now {}) or the render size env.game.width x height", config.num_envs);
+  }
+  throw UsageError(fmt::format("this run would allocate about {} ({}), more than the {} of memory available; lower {}",
+                               format_bytes(estimate.total()),
+                               estimate.describe(dqn ? "replay buffer" : "rollout buffer"), format_bytes(available),
+                               advice));
 }
 
 }  // namespace ivrl::agents

@@ -10,14 +10,18 @@
 
 namespace ivrl::agents {
 
-/// The main allocations of a run, in bytes (an estimate: within about a factor of 1.5 of what is allocated).
+/// The main allocations of a run, in bytes: an estimate of its peak resident memory (measured on Defend the
+/// Center, 3000 steps: DQN paper preset 1.01 GB estimated / 1.01 GB peak RSS, PPO tuned 358 / 351 MB, A2C
+/// tuned 275 / 240 MB, PPO paper 317 / 386 MB).
 struct MemoryEstimate {
-  std::uint64_t envs = 0;    ///< the training and evaluation envs: render buffers, frame stacks, batch slices
-  std::uint64_t buffer = 0;  ///< the replay buffer (DQN family) or the rollout buffer (actor-critics)
-  std::uint64_t update = 0;  ///< one update's batch as floats with its activations and gradients
+  std::uint64_t process = 200000000;  ///< LibTorch, OpenCV and the process itself (measured: about 200 MB)
+  std::uint64_t envs = 0;             ///< the training and evaluation envs: render buffers, frame stacks, batch slices
+  std::uint64_t buffer = 0;           ///< the replay buffer (DQN family) or the rollout buffer (actor-critics)
+  std::uint64_t update = 0;           ///< one update's batch as floats with its activations and gradients
+  std::uint64_t network = 0;          ///< parameters with their gradients, optimizer moments and target copy
 
-  std::uint64_t total() const { return envs + buffer + update; }
-  /// "envs 1.2 GB + replay buffer 7.1 GB + updates 30 MB = 8.3 GB".
+  std::uint64_t total() const { return process + envs + buffer + update + network; }
+  /// "libraries 200 MB + envs 1.2 GB + replay buffer 7.1 GB + updates 30 MB + network 20 MB = 8.5 GB".
   std::string describe(const std::string& buffer_name) const;
 };
 

@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace ivrl {
 
@@ -100,6 +101,26 @@ void write_file_atomic(const std::string& path, std::string_view content) {
 
 void write_file_synced(const std::string& path, std::string_view content) {
   write_synced(path, path, content);
+}
+
+void check_output_path(const std::string& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  const std::string shown = printable(path);
+  if (has_control_characters(path)) throw IoError(fmt::format("{} {}: contains a control character", flag, shown));
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    throw IoError(fmt::format("{} {}: is a directory; give a file name", flag, shown));
+  }
+  const fs::path folder = fs::absolute(path, error).parent_path();
+  if (!fs::is_directory(folder, error)) {
+    throw IoError(fmt::format("{} {}: directory {} does not exist", flag, shown, printable(folder.string())));
+  }
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw IoError(fmt::format("{} {}: directory {} is not writable", flag, shown, printable(folder.string())));
+  }
+  if (fs::exists(path, error) && ::access(path.c_str(), W_OK) != 0) {
+    throw IoError(fmt::format("{} {}: the file exists and is read-only", flag, shown));
+  }
 }
 
 void replace_directory(const std::string& staged, const std::string& path) {

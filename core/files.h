@@ -24,6 +24,11 @@ void write_file_atomic(const std::string& path, std::string_view content);
 /// Writes `content` to `path` (a new file) and flushes it to disk. Throws IoError naming the path.
 void write_file_synced(const std::string& path, std::string_view content);
 
+/// Throws IoError (exit 2) naming `flag` unless an output file can be written at `path`: no control
+/// characters, not a directory, its folder exists and is writable, an existing file is writable. Tools call
+/// it before doing any work, so a bad output path is reported at once rather than after a long run.
+void check_output_path(const std::string& path, const std::string& flag);
+
 /// Puts the finished directory `staged` at `path` atomically: swapped in one step with an existing `path`
 /// (renameat2 RENAME_EXCHANGE), whose old contents are then removed, or renamed into place when `path` does
 /// not exist. Readers see the old directory or the new one, never a mix or nothing. Throws IoError.

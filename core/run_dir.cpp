@@ -1,6 +1,7 @@
 #include "core/run_dir.h"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace ivrl {
 
@@ -47,8 +49,24 @@ void write_holder(int fd) {
 
 }  // namespace
 
-RunDir RunDir::claim(const std::string& path) {
+void RunDir::check_path(const std::string& path) {
   if (path.empty()) throw IoError("run directory: the path is empty; pass --run-dir DIR");
+  if (has_control_characters(path)) {
+    throw IoError(fmt::format("--run-dir {}: contains a control character; choose another name", printable(path)));
+  }
+  if (path.size() >= PATH_MAX) {
+    throw IoError(fmt::format("--run-dir: a path of {} bytes; at most {} are allowed", path.size(), PATH_MAX - 1));
+  }
+  for (const auto& part : fs::path(path)) {
+    if (part.string().size() > NAME_MAX) {
+      throw IoError(fmt::format("--run-dir {}...: a name of {} bytes; at most {} are allowed per directory name",
+                                path.substr(0, 40), part.string().size(), NAME_MAX));
+    }
+  }
+}
+
+RunDir RunDir::claim(const std::string& path) {
+  check_path(path);
   std::error_code error;
   const bool existed = fs::exists(path, error);
   if (existed && !fs::is_directory(path)) {

@@ -21,6 +21,9 @@ class RunDir {
   /// another process (whose pid the message names), or cannot be created (exit 1 for a full disk).
   /// Call it only once all inputs are validated, so bad input never leaves a half-made directory.
   static RunDir claim(const std::string& path);
+  /// Throws IoError (exit 2) unless `path` can name a directory here: not empty, no control characters,
+  /// each name at most NAME_MAX bytes and the whole under PATH_MAX.
+  static void check_path(const std::string& path);
 
   RunDir(RunDir&& other) noexcept;
   RunDir& operator=(RunDir&&) = delete;

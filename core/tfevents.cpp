@@ -230,8 +230,10 @@ void TfEventWriter::write_scalars(std::int64_t step, const std::vector<std::pair
 void TfEventWriter::write_event(const TfEvent& event) {
   const std::string record = tf_record(encode_tf_event(event));
   if (std::fwrite(record.data(), 1, record.size(), file_) != record.size() || std::fflush(file_) != 0) {
-    throw IoError(fmt::format("{}: cannot write: {}{}", path_, std::strerror(errno),
-                              errno == ENOSPC ? " (free some disk space and rerun)" : ""));
+    const int error = errno;
+    throw IoError(fmt::format("{}: cannot write: {}{}", path_, std::strerror(error),
+                              error == ENOSPC ? " (free some disk space and rerun)" : ""),
+                  exit_code_for_errno(error));
   }
 }
 

@@ -36,7 +36,7 @@ const BuiltinText* builtin_scenario(const std::string& name) {
 
 std::shared_ptr<const game::Scenario> find_scenario(const EnvConfig& config) {
   if (!config.scenario_text.empty()) {
-    return game::parse_scenario(config.scenario_text, config.name + " (the run's stored copy)");
+    return game::parse_scenario(config.scenario_text, config.name);
   }
   if (const BuiltinText* scenario = builtin_scenario(config.name)) {
     return game::parse_scenario(scenario->text, "envs/scenarios/" + config.name + ".yaml");

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <new>
 #include <string>
 
@@ -76,6 +77,10 @@ int run_tool(const char* name, Body&& body) {
   } catch (const Error& e) {
     fmt::print(stderr, "{}: error: {}\n", name, one_line(e.what()));
     return e.exit_code();
+  } catch (const std::filesystem::filesystem_error& e) {
+    const std::string path = e.path1().empty() ? std::string() : e.path1().string() + ": ";
+    fmt::print(stderr, "{}: error: {}{}; check the path\n", name, one_line(path), one_line(e.code().message()));
+    return exit_code_for_errno(e.code().value());
   } catch (const std::bad_alloc&) {
     fmt::print(stderr, "{}: error: out of memory; lower --num-envs, the replay buffer or the network size\n", name);
     return kExitFailure;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/files.h"
 #include "core/json_writer.h"
 #include "core/progress.h"
 #include "core/statistics.h"
@@ -77,6 +78,7 @@ void apply_flags(ConfigSchema& schema, const EnvBenchFlags& flags) {
 }
 
 int bench_env(const EnvBenchFlags& flags) {
+  if (!flags.json.empty()) check_output_path(flags.json, "--json");
   EnvBenchConfig config;
   ConfigSchema schema;
   config.describe(schema);
@@ -162,6 +164,7 @@ std::vector<double> time_runs(int repeats, Fn&& fn) {
 }
 
 int bench_train(const TrainBenchFlags& flags) {
+  if (!flags.json.empty()) check_output_path(flags.json, "--json");
   if (flags.glibc_defaults) {
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);
     mallopt(M_TRIM_THRESHOLD, 128 * 1024);

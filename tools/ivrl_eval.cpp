@@ -12,6 +12,7 @@
 #include "agents/evaluation.h"
 #include "agents/policy.h"
 #include "core/config.h"
+#include "core/files.h"
 #include "core/json_writer.h"
 #include "core/rng.h"
 #include "envs/agent_video.h"
@@ -52,6 +53,8 @@ std::string checkpoint_dir(const EvalConfig& config) {
 }
 
 int evaluate(const EvalConfig& config) {
+  if (!config.json.empty()) check_output_path(config.json, "--json");
+  if (!config.video.empty()) check_output_path(config.video, "--video");
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(1);
   const std::string dir = checkpoint_dir(config);

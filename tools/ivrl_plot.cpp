@@ -135,22 +135,6 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-/// Refuses an --out that cannot be written, before any work: a directory, a missing or read-only folder.
-void check_output(const std::string& out) {
-  if (has_control_characters(out)) throw UsageError(fmt::format("--out {}: contains a control character", out));
-  if (fs::is_directory(out)) throw UsageError(fmt::format("--out {}: is a directory; give a .png file name", out));
-  const fs::path out_dir = fs::absolute(out).parent_path();
-  if (!fs::is_directory(out_dir)) {
-    throw UsageError(fmt::format("--out {}: directory {} does not exist", out, out_dir.string()));
-  }
-  if (::access(out_dir.c_str(), W_OK) != 0) {
-    throw UsageError(fmt::format("--out {}: directory {} is not writable", out, out_dir.string()));
-  }
-  if (fs::exists(out) && ::access(out.c_str(), W_OK) != 0) {
-    throw UsageError(fmt::format("--out {}: the file exists and is read-only", out));
-  }
-}
-
 /// The gnuplot script drawing `metric` for `groups`; the data go inline as datablocks, the PNG to stdout.
 std::string plot_script(const std::map<std::string, Group>& groups, const std::string& metric, const std::string& title,
                         const std::vector<std::string>& needs) {
@@ -197,7 +181,7 @@ std::string plot_script(const std::map<std::string, Group>& groups, const std::s
 
 int plot(const std::vector<std::string>& runs, const std::string& out, const std::string& metric,
          const std::string& title) {
-  check_output(out);
+  check_output_path(out, "--out");
   std::map<std::string, Group> groups;
   for (const std::string& run : runs) {
     Curve curve = read_curve(run);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "core/files.h"
 #include "core/json_writer.h"
 #include "core/rng.h"
 #include "envs/episode_log.h"
@@ -135,6 +136,8 @@ int main(int argc, char** argv) {
     ivrl::tools::apply_flag(schema, "episodes", "--episodes", episodes);
     ivrl::tools::apply_flag(schema, "seed", "--seed", seed);
     for (const std::string& assignment : sets) ivrl::apply_override(schema, assignment);
+    if (!json.empty()) ivrl::check_output_path(json, "--json");
+    if (!video.empty()) ivrl::check_output_path(video, "--video");
     return rollout(config, env_flags, json, video);
   });
 }

@@ -141,7 +141,7 @@ void check_columns(const std::vector<std::string>& columns, const agents::TrainC
 class ClaimedRun {
  public:
   explicit ClaimedRun(const std::string& path)
-      : created_(!fs::exists(path)),
+      : created_((RunDir::check_path(path), !fs::exists(path))),
         marker_existed_(fs::exists(fs::symlink_status(fs::path(path) / RunDir::kMarker))),
         run_(RunDir::claim(path)) {}
   ~ClaimedRun() {
@@ -265,9 +265,12 @@ int train(const TrainFlags& flags, bool preset_named) {
     }
     if (fs::exists(best)) best_score = agents::read_checkpoint_meta(best.string()).eval_score;
   }
-  fmt::print(stderr, "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, {} agent steps -> {}{}\n",
+  fmt::print(stderr,
+             "ivrl-train: {} on {} ({} actions, {} utilities), device {}{}, about {} of memory, {} agent steps "
+             "-> {}{}\n",
              config.algo, spec.name, spec.num_actions, spec.num_utilities(), device.str(),
-             config.device == "auto" ? " (auto)" : "", format_count(config.steps), run_path,
+             config.device == "auto" ? " (auto)" : "", format_bytes(agents::estimate_run_memory(config, spec).total()),
+             format_count(config.steps), run_path,
              resume ? fmt::format(" (resuming at step {})", format_count(loop->steps())) : "");
 
   if (resume) {

@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include <set>
+#include <sstream>
 
 namespace ivrl::agents {
 namespace {
@@ -169,6 +170,36 @@ TEST(ReplayBuffer, SamplingTooEarlyIsAnError) {
   buffer.start_episode(0, vec_obs(1, 0));
   Rng rng(6);
   EXPECT_THROW(buffer.sample(4, 1, 0.9, rng), std::runtime_error);
+}
+
+// A checkpoint holds the slots written so far: a buffer of 1000 slots with 12 written saves 12 frames, and
+// a fresh buffer that loads them samples exactly what the original does.
+TEST(ReplayBuffer, SavesOnlyWrittenSlotsAndLoadsThemBack) {
+  ReplayBuffer buffer(vector_options(1000, 2));
+  play(buffer, 0, 1, 5, false);
+  play(buffer, 1, 2, 4, true);
+  torch::serialize::OutputArchive archive;
+  buffer.save(archive);
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  EXPECT_LT(bytes.str().size(), 20000U);  // the whole buffer would be 1000 slots x 4 tensors
+  torch::serialize::InputArchive in;
+  std::istringstream stream(bytes.str());
+  in.load_from(stream);
+  torch::Tensor frames;
+  ASSERT_TRUE(in.try_read("env0/frames", frames));
+  EXPECT_EQ(frames.size(0), 6);  // 5 steps + the final observation
+  ReplayBuffer restored(vector_options(1000, 2));
+  restored.load(in);
+  EXPECT_EQ(restored.size(), buffer.size());
+  Rng a(7);
+  Rng b(7);
+  const ReplayBatch x = buffer.sample(16, 2, 0.9, a);
+  const ReplayBatch y = restored.sample(16, 2, 0.9, b);
+  EXPECT_TRUE(torch::equal(x.obs, y.obs));
+  EXPECT_TRUE(torch::equal(x.next_obs, y.next_obs));
+  EXPECT_TRUE(torch::equal(x.returns, y.returns));
+  EXPECT_TRUE(torch::equal(x.discount, y.discount));
 }
 
 }  // namespace

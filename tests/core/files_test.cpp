@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <filesystem>
 
 #include "core/error.h"
@@ -37,6 +38,38 @@ TEST(Files, AtomicWriteIntoMissingDirectoryIsAnIoErrorNamingThePath) {
 
 TEST(Files, ReadingAMissingFileIsAnIoError) {
   EXPECT_THROW(read_file("/nonexistent-dir/x"), IoError);
+}
+
+TEST(Files, AFullDiskIsAnEnvironmentFailureNotBadInput) {
+  // The tool-level test (IvrlTrainSafety.AFullDiskExitsOneAndKeepsLatest) fills a real small tmpfs.
+  EXPECT_EQ(exit_code_for_errno(ENOSPC), kExitFailure);
+  EXPECT_EQ(exit_code_for_errno(EDQUOT), kExitFailure);
+  EXPECT_EQ(exit_code_for_errno(EIO), kExitFailure);
+  EXPECT_EQ(exit_code_for_errno(ENOENT), kExitBadInput);
+  EXPECT_EQ(exit_code_for_errno(EACCES), kExitBadInput);
+}
+
+TEST(Files, ReadsRefuseWhatIsNotARegularFileOrTooBig) {
+  ScratchDir dir;
+  write_file_atomic(dir.file("big"), std::string(100, 'x'));
+  EXPECT_EQ(read_file(dir.file("big"), 100).size(), 100U);
+  try {
+    read_file(dir.file("big"), 99);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.file("big") + ": is 100 bytes, more than the 99 allowed for this file");
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+  EXPECT_THROW(read_file("/dev/zero"), IoError);
+  EXPECT_THROW(read_file(dir.path().string()), IoError);
+}
+
+TEST(Files, OutputPathsAreCheckedBeforeWork) {
+  ScratchDir dir;
+  EXPECT_NO_THROW(check_output_path(dir.file("out.json"), "--json"));
+  EXPECT_THROW(check_output_path(dir.path().string(), "--json"), IoError);
+  EXPECT_THROW(check_output_path(dir.file("missing/out.json"), "--json"), IoError);
+  EXPECT_THROW(check_output_path(dir.file("a\nb"), "--json"), IoError);
 }
 
 TEST(Files, BinaryContentSurvives) {

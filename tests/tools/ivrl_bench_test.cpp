@@ -88,7 +88,7 @@ TEST_F(IvrlBench, UnknownFlagAndMissingSubcommandAreBadInput) {
 
 TEST_F(IvrlBench, UnwritableJsonIsBadInputAndNamesThePath) {
   expect_bad_input("env --env cartpole --steps 100 --repeats 1 --json /nonexistent-dir/b.json",
-                   "/nonexistent-dir/b.json: cannot write");
+                   "--json /nonexistent-dir/b.json: directory /nonexistent-dir does not exist");
 }
 
 TEST_F(IvrlBench, HelpExitsZero) {

@@ -59,6 +59,10 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   expect_bad_input("--run " + dir_.file("empty"), "holds no checkpoints/best or checkpoints/latest");
   const std::string run = train("--algo dqn --env cartpole --steps 300 --set eval_interval=0 --set eval_episodes=0");
   expect_bad_input("--run " + run + " --epsilon 2", "--epsilon 2");
+  // A bad output path is reported before any episode is played.
+  expect_bad_input("--run " + run + " --episodes 1000000 --json /nonexistent/x.json",
+                   "--json /nonexistent/x.json: directory /nonexistent does not exist");
+  expect_bad_input("--run " + run + " --json " + dir_.path().string(), "is a directory");
   const std::string meta_path = run + "/checkpoints/latest/meta.yaml";
   const std::string meta = read_file(meta_path);
   std::string other = meta;

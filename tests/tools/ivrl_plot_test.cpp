@@ -87,7 +87,8 @@ TEST_F(IvrlPlot, RunsWithNoFiniteScoreAndDamagedCsvAreOneLine) {
 TEST_F(IvrlPlot, TitlesCannotInjectGnuplotCommands) {
   const std::string r = fake_run("a", "ppo", 1.0);
   const std::string owned = dir_.file("owned");
-  const std::string title = "$'x\"\nsystem \"touch " + owned + "\"\nset title \"y'";
+  // sh's printf turns \n into newlines: the title holds real line breaks.
+  const std::string title = "\"$(printf 'x\"\\nsystem \"touch " + owned + "\"\\nset title \"y')\"";
   const CommandResult result = run(r + " --title " + title + " --out " + dir_.file("t.png"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   expect_png(dir_.file("t.png"));

@@ -83,6 +83,21 @@ TEST(Scenario, StructuralErrorsAreRejected) {
   EXPECT_NE(error_of(with("ceiling_height: 128", "ceiling_height: 20")).find("at least 56 above"), std::string::npos);
 }
 
+// A hostile file cannot make the engine allocate or loop without bound, nor name a path with its name.
+TEST(Scenario, SizesCoordinatesAndNamesAreBounded) {
+  EXPECT_NE(error_of(with("name: test_room", "name: ../../escaped")).find("name '../../escaped': use 1 to 64"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("name: test_room", "name: /abs")).find("name '/abs'"), std::string::npos);
+  EXPECT_NE(error_of(with("position: [200, 0]", "position: [1e7, 0]")).find("is outside the map range"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("{name: kills,", "{name: \"a,b\",")).find("utilities[3]: name 'a,b'"), std::string::npos);
+  std::string monsters = "[";
+  for (int i = 0; i < 257; ++i) monsters += std::string(i > 0 ? ", " : "") + "{class: Demon, position: [200, 0]}";
+  EXPECT_NE(error_of(testing::room_yaml(monsters + "]")).find("monsters: 257 listed; at most 256 are allowed"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("name: test_room", "name: test_room\nname: again")).find("appears twice"), std::string::npos);
+}
+
 TEST(Scenario, TheGuidesExampleLoads) {
   const std::string guide = ivrl::testing::slurp(std::string(IVRL_SOURCE_DIR) + "/docs/scenarios.md");
   const std::size_t begin = guide.find("```yaml\n");

@@ -1,0 +1,48 @@
+#include "core/csv_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace ivrl {
+namespace {
+
+std::string parse_error(const std::string& text) {
+  try {
+    parse_csv_numbers(text, "p.csv");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CsvReader, ReadsNumbersNanAndInfWithRowOffsets) {
+  const std::string text = "env_steps,score\n1000,2.5\n2000,nan\n3000,-inf\n";
+  const CsvTable table = parse_csv_numbers(text, "p.csv");
+  ASSERT_EQ(table.columns, (std::vector<std::string>{"env_steps", "score"}));
+  ASSERT_EQ(table.rows.size(), 3U);
+  EXPECT_EQ(table.rows[0], (std::vector<double>{1000, 2.5}));
+  EXPECT_TRUE(std::isnan(table.rows[1][1]));
+  EXPECT_EQ(table.rows[2][1], -HUGE_VAL);
+  EXPECT_EQ(table.header_end, 16U);
+  EXPECT_EQ(table.row_ends, (std::vector<std::size_t>{25, 34, 44}));
+  EXPECT_EQ(table.column("score"), 1);
+  EXPECT_EQ(table.column("loss"), -1);
+  EXPECT_EQ(parse_csv_numbers("a,b\n1,2", "p.csv").rows.size(), 1U);  // no final newline
+}
+
+TEST(CsvReader, MalformedFilesNameTheLineAndField) {
+  EXPECT_EQ(parse_error(""), "p.csv: is empty; it has no header line");
+  EXPECT_EQ(parse_error("a,,b\n"), "p.csv:1: the header has an empty or unprintable column name; is it a CSV file?");
+  EXPECT_EQ(parse_error("a,a\n"), "p.csv:1: column 'a' appears twice in the header");
+  EXPECT_EQ(parse_error("a,b\n1\n"), "p.csv:2: 1 fields where the header has 2");
+  EXPECT_EQ(parse_error("a,b\n1,x\n"), "p.csv:2: b = 'x' is not a number");
+  EXPECT_EQ(parse_error("a,b\n1,1e999\n"), "p.csv:2: b = '1e999' is not a number");
+  EXPECT_EQ(parse_error("a,b\n1,\x1b\n"), "p.csv:2: b = '\\x1b' is not a number");
+}
+
+}  // namespace
+}  // namespace ivrl

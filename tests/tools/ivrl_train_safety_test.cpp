@@ -1,0 +1,293 @@
+// ivrl-train and ivrl-eval against hostile or careless use (issue 11): run directories that are not ivrl's,
+// two processes on one run, a damaged run, scenario names that escape, a scenario edited after training,
+// hand-edited or transplanted checkpoints, utilities that collide with metrics, and unbounded inputs. Each
+// is one line and exit 2, and nothing outside the run directory is created or changed.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "core/crc32c.h"
+#include "core/files.h"
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class IvrlTrainSafety : public ToolTest {
+ protected:
+  IvrlTrainSafety() : ToolTest(IVRL_TRAIN_PATH) {}
+
+  // Defend the Center's scenario file with `from` replaced by `to`, written to `name` in the scratch dir.
+  std::string scenario(const std::string& name, const std::string& from = "", const std::string& to = "") {
+    std::string text = read_file(std::string(IVRL_SOURCE_DIR) + "/envs/scenarios/defend_the_center.yaml");
+    if (!from.empty()) {
+      const std::size_t at = text.find(from);
+      if (at == std::string::npos) throw std::runtime_error("the scenario has no '" + from + "'");
+      text.replace(at, from.size(), to);
+    }
+    const std::string path = dir_.file(name);
+    write_text(path, text);
+    return path;
+  }
+  // A short A2C run on `env` into `run` (one update of 16 envs x 5 steps, then another).
+  CommandResult train_a2c(const std::string& env, const std::string& run, int steps = 160) {
+    return this->run("--algo a2c --env " + env + " --steps " + std::to_string(steps) +
+                     " --set eval_episodes=0 --set eval_interval=0 --run-dir " + run);
+  }
+  CommandResult eval(const std::string& args) { return run_command(std::string(IVRL_EVAL_PATH) + " " + args, dir_); }
+};
+
+// Item 3: the scenario's name becomes a directory name, so it may not climb out of runs/.
+TEST_F(IvrlTrainSafety, ScenarioNamesCannotChooseWhereTheRunIsWritten) {
+  const std::string cwd = dir_.file("cwd");
+  fs::create_directories(cwd);
+  for (const std::string name : {"\"../../../escaped\"", "\"/tmp/ivrl-absolute-escape\"", "\"a/b\"", "\"..\""}) {
+    const std::string file = scenario("bad.yaml", "name: defend_the_center", "name: " + name);
+    const CommandResult result =
+        run_command("cd " + cwd + " && " + binary_ + " --algo a2c --env " + file + " --steps 160", dir_);
+    testing::expect_bad_input(result, name, "name '");
+  }
+  EXPECT_TRUE(fs::is_empty(cwd));
+  EXPECT_FALSE(fs::exists(dir_.file("escaped")));
+  EXPECT_FALSE(fs::exists("/tmp/ivrl-absolute-escape"));
+}
+
+// Item 6: a directory that is not ivrl's (not empty, no marker) is refused and left as it was.
+TEST_F(IvrlTrainSafety, ADirectoryThatIsNotARunIsRefusedAndUntouched) {
+  const std::string other = dir_.file("photos");
+  fs::create_directories(other);
+  write_text(other + "/model.pt", "my own model");
+  write_text(other + "/eval.json", "{}");
+  expect_bad_input("--algo dqn --env cartpole --steps 100 --run-dir " + other, "is not an ivrl run directory");
+  EXPECT_EQ(slurp(other + "/model.pt"), "my own model");
+  EXPECT_FALSE(fs::exists(other + "/.ivrl-run"));
+  EXPECT_FALSE(fs::exists(other + "/config.yaml"));
+  expect_bad_input("--algo dqn --env cartpole --steps 100 --run-dir /", "/: is not empty and is not an ivrl run");
+  EXPECT_FALSE(fs::exists("/config.yaml"));
+  // An empty directory is a new run.
+  fs::create_directories(dir_.file("empty"));
+  EXPECT_EQ(train_a2c("cartpole", dir_.file("empty")).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir_.file("empty/.ivrl-run")));
+}
+
+// Item 4: while one ivrl-train trains in a run directory, a second one on it is refused, naming the first.
+TEST_F(IvrlTrainSafety, ASecondProcessOnTheSameRunIsRefused) {
+  const std::string run = dir_.file("run");
+  const pid_t first = ::fork();
+  if (first == 0) {
+    ::execl(IVRL_TRAIN_PATH, IVRL_TRAIN_PATH, "--algo", "ppo", "--env", "cartpole", "--steps", "100000000", "--run-dir",
+            run.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the first holds the lock (its config.yaml is written right after).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(run + "/config.yaml") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(fs::exists(run + "/config.yaml"));
+  const std::string config_before = slurp(run + "/config.yaml");
+  expect_bad_input("--algo ppo --env cartpole --steps 100000000 --run-dir " + run,
+                   "another ivrl-train (pid " + std::to_string(first) + ") is training in this run directory");
+  EXPECT_EQ(slurp(run + "/config.yaml"), config_before);
+  ::kill(first, SIGINT);
+  int status = 0;
+  ::waitpid(first, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  // Once the first has ended, the run resumes.
+  const CommandResult resumed = this->run("--algo ppo --env cartpole --steps 100000000 --stop-at 1 --run-dir " + run);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resuming at step"), std::string::npos) << resumed.err;
+}
+
+// Item 5: a run whose config.yaml is gone is damaged; it is refused instead of restarting over its files.
+TEST_F(IvrlTrainSafety, ARunWithoutItsConfigIsRefusedNotRestarted) {
+  const std::string run = dir_.file("run");
+  ASSERT_EQ(train_a2c("cartpole", run).exit_code, 0);
+  fs::remove(run + "/config.yaml");
+  const std::string progress = slurp(run + "/progress.csv");
+  const std::string meta = slurp(run + "/checkpoints/latest/meta.yaml");
+  expect_bad_input("--algo a2c --env cartpole --steps 160 --set eval_episodes=0 --set eval_interval=0 --run-dir " + run,
+                   "but no config.yaml, so the run is damaged");
+  EXPECT_EQ(slurp(run + "/progress.csv"), progress);
+  EXPECT_EQ(slurp(run + "/checkpoints/latest/meta.yaml"), meta);
+}
+
+// Item 7: the scenario's text is part of the run; editing or moving the file afterwards changes nothing.
+TEST_F(IvrlTrainSafety, TheRunKeepsTheScenarioItWasTrainedOn) {
+  const std::string file = scenario("mine.yaml");
+  const std::string run = dir_.file("run");
+  ASSERT_EQ(train_a2c(file, run).exit_code, 0);
+  EXPECT_EQ(slurp(run + "/scenario.yaml"), slurp(file));
+  EXPECT_EQ(slurp(run + "/checkpoints/latest/scenario.yaml"), slurp(file));
+  // Five buttons instead of three: 32 actions where the agent has 8.
+  scenario("mine.yaml", "buttons: [TURN_LEFT, TURN_RIGHT, ATTACK]",
+           "buttons: [TURN_LEFT, TURN_RIGHT, ATTACK, MOVE_LEFT, MOVE_RIGHT]");
+  const std::string elsewhere = dir_.file("elsewhere");
+  fs::create_directories(elsewhere);
+  const CommandResult evaluated =
+      run_command("cd " + elsewhere + " && " + IVRL_EVAL_PATH + " --run " + run + " --episodes 1", dir_);
+  EXPECT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  fs::remove(file);  // moved away: eval and resume do not need it
+  const CommandResult moved = eval("--run " + run + " --episodes 1");
+  EXPECT_EQ(moved.exit_code, 0) << moved.err;
+  scenario("mine.yaml", "health: 1,", "health: 2,");
+  const CommandResult resumed = train_a2c(file, run, 240);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("differs from the run's copy; resuming with"), std::string::npos) << resumed.err;
+  EXPECT_EQ(slurp(run + "/checkpoints/latest/scenario.yaml"), slurp(run + "/scenario.yaml"));
+}
+
+// Item 8: config.yaml and scenario.yaml are covered by the checkpoint's checksums, and a state of another
+// shape (here: 32 actions into an 8-action network, its meta made to match) is refused, not evaluated.
+TEST_F(IvrlTrainSafety, EditedOrTransplantedCheckpointsAreRefused) {
+  const std::string run = dir_.file("run");
+  ASSERT_EQ(train_a2c("defend_the_center", run).exit_code, 0);
+  const std::string latest = run + "/checkpoints/latest";
+  const std::string config = slurp(latest + "/config.yaml");
+  std::string edited = config;
+  edited.replace(edited.find("frame_skip: 4"), 13, "frame_skip: 2");
+  write_text(latest + "/config.yaml", edited);
+  testing::expect_bad_input(eval("--run " + run), "", "config.yaml: checksum mismatch");
+  write_text(latest + "/config.yaml", config);
+  ASSERT_EQ(eval("--run " + run + " --episodes 1").exit_code, 0);
+
+  const std::string wide_run = dir_.file("wide");
+  const std::string wide = scenario("wide.yaml", "buttons: [TURN_LEFT, TURN_RIGHT, ATTACK]",
+                                    "buttons: [TURN_LEFT, TURN_RIGHT, ATTACK, MOVE_LEFT, MOVE_RIGHT]");
+  ASSERT_EQ(train_a2c(wide, wide_run).exit_code, 0);
+  const std::string state = slurp(wide_run + "/checkpoints/latest/state.pt");
+  write_text(latest + "/state.pt", state);
+  std::string meta = slurp(latest + "/meta.yaml");
+  const auto set_line = [&](const std::string& key, const std::string& value) {
+    const std::size_t at = meta.find(key + ": ");
+    meta.replace(at, meta.find("  #", at) - at, key + ": " + value);
+  };
+  set_line("state_bytes", std::to_string(state.size()));
+  set_line("state_crc32c", std::to_string(crc32c(state)));
+  write_text(latest + "/meta.yaml", meta);
+  testing::expect_bad_input(eval("--run " + run), "", "in the checkpoint where this run has [");
+
+  fs::remove(latest + "/state.pt");
+  fs::create_directories(latest + "/state.pt");
+  testing::expect_bad_input(eval("--run " + run), "", "state.pt: is not a regular file");
+}
+
+// Item 11: a utility named like a metric would make two columns of one name.
+TEST_F(IvrlTrainSafety, UtilitiesThatCollideWithMetricsOrAreNotNamesAreRefused) {
+  const std::string loss = scenario("loss.yaml", "{name: kills,", "{name: loss,");
+  expect_bad_input("--algo a2c --env " + loss + " --steps 160 --run-dir " + dir_.file("r1"),
+                   "its utility 'loss' makes the progress.csv column 'needs_loss'");
+  for (const std::string name : {"\"a,b\"", "'a\"b'", "\"a\\nb\""}) {
+    const std::string bad = scenario("bad.yaml", "{name: kills,", "{name: " + name + ",");
+    expect_bad_input("--algo a2c --env " + bad + " --steps 160 --run-dir " + dir_.file("r2"), "utilities[3]: name '");
+  }
+  EXPECT_FALSE(fs::exists(dir_.file("r1")));
+  EXPECT_FALSE(fs::exists(dir_.file("r2")));
+}
+
+// Item 9: sizes are bounded before anything is allocated or written.
+TEST_F(IvrlTrainSafety, SizesAreBoundedBeforeAnythingIsWritten) {
+  const std::string run = dir_.file("never");
+  expect_bad_input("--algo ppo --env defend_the_center --num-envs 4096 --run-dir " + run,
+                   "this run would allocate about");
+  expect_bad_input("--algo dqn --env defend_the_center --set dqn.buffer_size=100000000 --run-dir " + run,
+                   "lower dqn.buffer_size (now 100000000)");
+  expect_bad_input("--algo ppo --env cartpole --set ac.mlp_hidden=[65536,65536,65536] --run-dir " + run,
+                   "lower the network");
+  expect_bad_input("--algo ppo --env cartpole --config /dev/zero --run-dir " + run, "/dev/zero: is not a regular file");
+  expect_bad_input("--algo ppo --env cartpole --config " + dir_.path().string() + " --run-dir " + run,
+                   "is not a regular file (a directory)");
+  const std::string huge = scenario("huge.yaml", "polygon: {center: [0, 0], radius: 800, sides: 16}",
+                                    "loop: [[-1000000, -1000000], [1000000, -1000000], [1000000, 1000000], "
+                                    "[-1000000, 1000000]]");
+  expect_bad_input("--algo a2c --env " + huge + " --steps 160 --run-dir " + run, "is outside the map range");
+  expect_bad_input("--algo ppo --env cartpole --run-dir " + std::string(300, 'x'), "a name of 300 bytes");
+  EXPECT_FALSE(fs::exists(run));
+}
+
+// Item 10: empty values, directories as configs, duplicate keys, second documents and settings the run would
+// ignore are refused instead of silently meaning something else.
+TEST_F(IvrlTrainSafety, EmptyDuplicateAndIgnoredSettingsAreRefused) {
+  const std::string run = dir_.file("never");
+  for (const char* flag : {"--steps", "--seed", "--config", "--device", "--preset", "--num-envs", "--set"}) {
+    expect_bad_input("--algo ppo --env cartpole --run-dir " + run + " " + flag + " ''",
+                     std::string(flag) + ": the value is empty");
+  }
+  expect_bad_input("--algo '' --env cartpole --run-dir " + run, "--algo: the value is empty");
+  expect_bad_input("--algo ppo --env '' --run-dir " + run, "--env: the value is empty");
+  expect_bad_input("--algo ppo --env cartpole --run-dir ''", "--run-dir: the value is empty");
+  write_text(dir_.file("dup.yaml"), "steps: 10\nsteps: 20\n");
+  expect_bad_input("--algo ppo --env cartpole --config " + dir_.file("dup.yaml") + " --run-dir " + run,
+                   "key 'steps' appears twice");
+  write_text(dir_.file("two.yaml"), "steps: 10\n---\nsteps: 20\n");
+  expect_bad_input("--algo ppo --env cartpole --config " + dir_.file("two.yaml") + " --run-dir " + run,
+                   "a second YAML document");
+  expect_bad_input("--algo ppo --env cartpole --set dqn.lr=0.1 --run-dir " + run, "dqn.lr is a DQN-family setting");
+  expect_bad_input("--algo dqn --env cartpole --set ac.lr=0.1 --run-dir " + run, "ac.lr is an actor-critic setting");
+  expect_bad_input("--algo ppo --env cartpole --set env.game.frame_skip=2 --run-dir " + run, "the env is cartpole");
+  expect_bad_input("--algo ppo --env cartpole --set \"$(printf 'ac.optimizer=ad\\033[2Jam')\" --run-dir " + run,
+                   "'ad\\x1b[2Jam': contains a control character");
+  EXPECT_FALSE(fs::exists(run));
+}
+
+// A full disk is the machine's failure, not bad input: exit 1, with the previous checkpoints/latest intact.
+// The disk is a 1 MiB tmpfs in a private mount namespace (root only; skipped elsewhere), filled up to its last
+// 64 kB after a first session wrote latest.
+TEST_F(IvrlTrainSafety, AFullDiskExitsOneAndKeepsLatest) {
+  if (::geteuid() != 0 || run_command("unshare -m true", dir_).exit_code != 0) {
+    GTEST_SKIP() << "needs root and mount namespaces to mount a small tmpfs";
+  }
+  const std::string disk = dir_.file("disk");
+  fs::create_directories(disk);
+  const std::string train = std::string(IVRL_TRAIN_PATH) +
+                            " --algo dqn --env cartpole --set eval_episodes=0 --set eval_interval=0 "
+                            "--set dqn.learning_starts=100000 --set checkpoint_interval=500 --run-dir " +
+                            disk + "/run --steps ";
+  const CommandResult result = run_command(
+      "unshare -m sh -c 'mount -t tmpfs -o size=1m tmpfs " + disk + " && " + train + "500 2>/dev/null && cp -r " +
+          disk + "/run " + dir_.file("before") + " && (yes > " + disk + "/filler 2>/dev/null; truncate -s -64K " +
+          disk + "/filler) && " + train + "5000; status=$?; cp -r " + disk + "/run " + dir_.file("after") +
+          "; exit $status'",
+      dir_);
+  ASSERT_TRUE(fs::exists(dir_.file("before/checkpoints/latest/meta.yaml"))) << result.err;
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("No space left on device"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("error:"), std::string::npos) << result.err;
+  EXPECT_EQ(slurp(dir_.file("after/checkpoints/latest/meta.yaml")),
+            slurp(dir_.file("before/checkpoints/latest/meta.yaml")));
+  EXPECT_EQ(slurp(dir_.file("after/checkpoints/latest/state.pt")),
+            slurp(dir_.file("before/checkpoints/latest/state.pt")));
+}
+
+// Item 12: a DQN checkpoint holds the replay slots written so far, not the whole preallocated buffer.
+TEST_F(IvrlTrainSafety, DqnCheckpointsHoldOnlyTheFilledReplay) {
+  const std::string run = dir_.file("run");
+  const CommandResult result = this->run(
+      "--algo dqn --env defend_the_center --steps 2000 --set eval_episodes=0 --set eval_interval=0 "
+      "--set dqn.buffer_size=100000 --set dqn.learning_starts=1000 --run-dir " +
+      run);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  // 2001 frames of 4x84x84 / 4 = 7056 bytes each (plus the network) where the whole buffer holds 100000.
+  const auto bytes = fs::file_size(run + "/checkpoints/latest/state.pt");
+  EXPECT_LT(bytes, 60'000'000U);
+  EXPECT_GT(bytes, 2000U * 7056U);
+}
+
+}  // namespace
+}  // namespace ivrl::testing
