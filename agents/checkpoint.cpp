@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/crc32c.h"
 #include "core/error.h"
@@ -178,9 +179,8 @@ CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, tor
   std::istringstream state(read_verified_state(dir, meta));
   try {
     archive.load_from(state, device);
-  } catch (const c10::Error& e) {
-    const std::string what = e.what();
-    throw CheckpointError(fmt::format("{}/state.pt: cannot be read ({})", dir, what.substr(0, what.find('\n'))));
+  } catch (const std::exception& e) {  // torch's archive reader throws c10::Error, jit::ErrorReport, ...
+    throw CheckpointError(fmt::format("{}/state.pt: cannot be read ({})", dir, first_line(e)));
   }
   return meta;
 }
@@ -215,12 +215,11 @@ CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const
   check_matches(dir, meta, algo, spec);
   try {
     loop.load(archive);
-  } catch (const std::out_of_range& e) {
-    throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, e.what()));
-  } catch (const c10::Error& e) {
-    const std::string what = e.what();
-    throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir,
-                                      what.substr(0, what.find('\n'))));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(
+        fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, first_line(e)));
   }
   return meta;
 }

@@ -6,6 +6,7 @@
 #include "agents/actor_critic.h"
 #include "agents/checkpoint.h"
 #include "agents/dqn.h"
+#include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
 #include "envs/registry.h"
@@ -70,9 +71,10 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
     loaded.policy = is_dqn_family(loaded.config.algo)
                         ? load_into<DqnPolicy>(loaded.spec, loaded.config, device, agent)
                         : load_into<ActorCriticPolicy>(loaded.spec, loaded.config, device, agent);
-  } catch (const c10::Error& e) {
-    const std::string what = e.what();
-    throw CheckpointError(fmt::format("{}/state.pt: cannot be loaded ({})", dir, what.substr(0, what.find('\n'))));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(fmt::format("{}/state.pt: cannot be loaded ({})", dir, first_line(e)));
   }
   return loaded;
 }

@@ -76,6 +76,13 @@ void check_moment(const torch::Tensor& moment, const torch::Tensor& parameter, s
 
 }  // namespace
 
+std::string first_line(const std::exception& e) {
+  const std::string what = e.what();
+  const std::size_t start = what.find_first_not_of("\n ");
+  if (start == std::string::npos) return "no message";
+  return what.substr(start, what.find('\n', start) - start);
+}
+
 void load_module_checked(torch::nn::Module& module, torch::serialize::InputArchive& archive) {
   load_checked(module, archive, "");
 }
@@ -113,10 +120,10 @@ void load_module(torch::nn::Module& module, const std::string& path, torch::Devi
     torch::serialize::InputArchive archive;
     archive.load_from(path, device);
     load_module_checked(module, archive);
-  } catch (const c10::Error& e) {
-    const std::string what = e.what();
-    throw CheckpointError(
-        fmt::format("{}: cannot load the model ({}); check the file", path, what.substr(0, what.find('\n'))));
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {  // torch's archive reader throws c10::Error, jit::ErrorReport, ...
+    throw CheckpointError(fmt::format("{}: cannot load the model ({}); check the file", path, first_line(e)));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <torch/serialize/output-archive.h>
 
 #include <cstdint>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ void load_module_checked(torch::nn::Module& module, torch::serialize::InputArchi
 /// Throws CheckpointError unless every state tensor of `optimizer` (Adam's or RMSprop's moments) has its
 /// parameter's shape: a hostile or foreign checkpoint would otherwise fail inside the next update.
 void check_optimizer_state(const torch::optim::Optimizer& optimizer);
+
+/// The first non-empty line of a LibTorch exception's message (they carry a backtrace or a source excerpt).
+std::string first_line(const std::exception& e);
 
 /// Writes `module`'s parameters and buffers to `path` (model.pt).
 void save_module(torch::nn::Module& module, const std::string& path);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what ivrl needs from Debian 12 packages (only what is missing; quiet when nothing is), then
 # configures and builds one preset (default: release).
-#   scripts/setup.sh [release|debug|asan]
+#   scripts/setup.sh [release|debug|asan|fuzz]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
@@ -12,6 +12,7 @@ packages=(
   libopencv-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  clang libclang-rt-14-dev
 )
 
 missing=()

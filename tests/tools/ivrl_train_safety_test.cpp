@@ -49,6 +49,18 @@ class IvrlTrainSafety : public ToolTest {
     return this->run("--algo a2c --env " + env + " --steps " + std::to_string(steps) +
                      " --set eval_episodes=0 --set eval_interval=0 --run-dir " + run);
   }
+  // Puts `state` into checkpoint `dir` as an attacker would: meta.yaml's size and checksum made to match.
+  static void forge_state(const std::string& dir, const std::string& state) {
+    write_text(dir + "/state.pt", state);
+    std::string meta = slurp(dir + "/meta.yaml");
+    const auto set_line = [&](const std::string& key, const std::string& value) {
+      const std::size_t at = meta.find(key + ": ");
+      meta.replace(at, meta.find("  #", at) - at, key + ": " + value);
+    };
+    set_line("state_bytes", std::to_string(state.size()));
+    set_line("state_crc32c", std::to_string(crc32c(state)));
+    write_text(dir + "/meta.yaml", meta);
+  }
   CommandResult eval(const std::string& args) { return run_command(std::string(IVRL_EVAL_PATH) + " " + args, dir_); }
 };
 
@@ -172,20 +184,27 @@ TEST_F(IvrlTrainSafety, EditedOrTransplantedCheckpointsAreRefused) {
                                     "buttons: [TURN_LEFT, TURN_RIGHT, ATTACK, MOVE_LEFT, MOVE_RIGHT]");
   ASSERT_EQ(train_a2c(wide, wide_run).exit_code, 0);
   const std::string state = slurp(wide_run + "/checkpoints/latest/state.pt");
-  write_text(latest + "/state.pt", state);
-  std::string meta = slurp(latest + "/meta.yaml");
-  const auto set_line = [&](const std::string& key, const std::string& value) {
-    const std::size_t at = meta.find(key + ": ");
-    meta.replace(at, meta.find("  #", at) - at, key + ": " + value);
-  };
-  set_line("state_bytes", std::to_string(state.size()));
-  set_line("state_crc32c", std::to_string(crc32c(state)));
-  write_text(latest + "/meta.yaml", meta);
+  forge_state(latest, state);
   testing::expect_bad_input(eval("--run " + run), "", "in the checkpoint where this run has [");
 
   fs::remove(latest + "/state.pt");
   fs::create_directories(latest + "/state.pt");
   testing::expect_bad_input(eval("--run " + run), "", "state.pt: is not a regular file");
+}
+
+// Found by fuzz_checkpoint: a state.pt whose archive names an unknown TorchScript type made torch throw a
+// jit::ErrorReport (not a c10::Error), which escaped as an internal error. Its meta.yaml is made to match.
+TEST_F(IvrlTrainSafety, ACheckpointTorchCannotParseIsOneLine) {
+  const std::string run = dir_.file("run");
+  ASSERT_EQ(train_a2c("cartpole", run).exit_code, 0);
+  const std::string latest = run + "/checkpoints/latest";
+  const std::string found =
+      read_file(std::string(IVRL_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_checkpoint/regression_jit_error_report.pt");
+  const std::string state = found.substr(1);  // the harness's first byte picks the loop
+  forge_state(latest, state);
+  testing::expect_bad_input(eval("--run " + run), "", "state.pt: cannot be read (");
+  expect_bad_input("--algo a2c --env cartpole --steps 320 --set eval_episodes=0 --set eval_interval=0 --run-dir " + run,
+                   "state.pt: cannot be read (");
 }
 
 // Item 11: a utility named like a metric would make two columns of one name.
@@ -259,12 +278,12 @@ TEST_F(IvrlTrainSafety, AFullDiskExitsOneAndKeepsLatest) {
                             " --algo dqn --env cartpole --set eval_episodes=0 --set eval_interval=0 "
                             "--set dqn.learning_starts=100000 --set checkpoint_interval=500 --run-dir " +
                             disk + "/run --steps ";
-  const CommandResult result = run_command(
-      "unshare -m sh -c 'mount -t tmpfs -o size=1m tmpfs " + disk + " && " + train + "500 2>/dev/null && cp -r " +
-          disk + "/run " + dir_.file("before") + " && (yes > " + disk + "/filler 2>/dev/null; truncate -s -64K " +
-          disk + "/filler) && " + train + "5000; status=$?; cp -r " + disk + "/run " + dir_.file("after") +
-          "; exit $status'",
-      dir_);
+  const CommandResult result =
+      run_command("unshare -m sh -c 'mount -t tmpfs -o size=1m tmpfs " + disk + " && " + train +
+                      "500 2>/dev/null && cp -r " + disk + "/run " + dir_.file("before") + " && (yes > " + disk +
+                      "/filler 2>/dev/null; truncate -s -64K " + disk + "/filler) && " + train +
+                      "5000; status=$?; cp -r " + disk + "/run " + dir_.file("after") + "; exit $status'",
+                  dir_);
   ASSERT_TRUE(fs::exists(dir_.file("before/checkpoints/latest/meta.yaml"))) << result.err;
   EXPECT_EQ(result.exit_code, 1) << result.err;
   EXPECT_NE(result.err.find("No space left on device"), std::string::npos) << result.err;
