@@ -88,16 +88,19 @@ void DqnLoop::step_envs(double epsilon) {
 
 void DqnLoop::learn() {
   const DqnConfig& dqn = config_.dqn;
-  if (steps_ >= next_train_) {
-    next_train_ = steps_ + dqn.train_freq;
+  // One round of gradient_steps updates per train_freq agent steps, however many envs a vector step adds
+  // (steps_ grows by N): 8 envs with train_freq 4 give two rounds per vector step.
+  while (steps_ >= next_train_) {
+    next_train_ += dqn.train_freq;
     for (int g = 0; g < dqn.gradient_steps; ++g) {
       last_ = agent_.update(buffer_.sample(dqn.batch_size, dqn.n_step, dqn.gamma, sample_rng_));
+      ++updates_;
       check_finite(last_.loss, "TD loss", steps_);
       if (dqn.target_update == "soft") agent_.update_target(dqn.tau);
     }
   }
   if (dqn.target_update == "hard" && steps_ >= next_target_) {
-    next_target_ = steps_ + dqn.target_update_interval;
+    while (next_target_ <= steps_) next_target_ += dqn.target_update_interval;
     agent_.update_target(1.0);
   }
 }
@@ -137,6 +140,7 @@ void DqnLoop::save(torch::serialize::OutputArchive& archive) {
   put_int(archive, "next_log", next_log_);
   put_int(archive, "next_target", next_target_);
   put_int(archive, "next_train", next_train_);
+  put_int(archive, "updates", updates_);
   put_doubles(archive, "innate_return", innate_return_);
   save_env_states(archive, env_.episode_states());
   save_log_state(archive, log_.state());
@@ -158,6 +162,7 @@ void DqnLoop::load(torch::serialize::InputArchive& archive) {
   next_log_ = get_int(archive, "next_log");
   next_target_ = get_int(archive, "next_target");
   next_train_ = get_int(archive, "next_train");
+  updates_ = get_int(archive, "updates");
   innate_return_ = get_doubles(archive, "innate_return");
   if (innate_return_.size() != static_cast<std::size_t>(env_.num_envs())) {
     throw CheckpointError("checkpoint holds another number of envs than this run's num_envs");

@@ -34,6 +34,8 @@ class DqnLoop : public TrainingLoop {
   envs::EpisodeLog evaluate(int episodes, std::uint64_t seed) override;
   const std::vector<std::string>& metric_names() const override;
   std::int64_t steps() const override { return steps_; }
+  /// Gradient updates done so far.
+  std::int64_t updates() const { return updates_; }
   torch::nn::Module& network() override;
 
  private:
@@ -57,6 +59,7 @@ class DqnLoop : public TrainingLoop {
   std::int64_t next_log_;
   std::int64_t next_target_;
   std::int64_t next_train_;
+  std::int64_t updates_ = 0;
 };
 
 /// Trains `agent` per `config` from scratch, calling `log` every log_interval steps.

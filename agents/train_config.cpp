@@ -38,14 +38,27 @@ void TrainConfig::describe(ConfigSchema& schema) {
 }
 
 void TrainConfig::apply_algorithm() {
-  if (algo == "double-dqn") dqn.double_q = true;
-  if (algo == "dueling-dqn") dqn.dueling = true;
-  if (algo == "iv-dqn") dqn.innate = true;
-  if (algo == "a2c" || algo == "iv-a2c") ac.method = "a2c";
-  if (algo == "ppo" || algo == "iv-ppo") ac.method = "ppo";
-  if (algo == "iv-a2c" || algo == "iv-ppo") ac.innate = true;
-  if (algo == "a2c" || algo == "ppo") ac.innate = false;
+  // Every switch follows from algo alone, whatever a preset or file said.
+  dqn.double_q = algo == "double-dqn";
+  dqn.dueling = algo == "dueling-dqn";
+  dqn.innate = algo == "iv-dqn";
+  if (!is_dqn_family(algo)) {
+    ac.method = algo == "ppo" || algo == "iv-ppo" ? "ppo" : "a2c";
+    ac.innate = algo == "iv-a2c" || algo == "iv-ppo";
+  }
 }
+
+namespace {
+// The switches apply_algorithm sets from algo, and the algorithm each one asks for.
+struct ImpliedSwitch {
+  const char* key;
+  const char* algo_when_true;
+};
+constexpr ImpliedSwitch kImpliedSwitches[] = {
+    {"dqn.double_q", "double-dqn"}, {"dqn.dueling", "dueling-dqn"},    {"dqn.innate", "iv-dqn"},
+    {"ac.method", "a2c or ppo"},    {"ac.innate", "iv-a2c or iv-ppo"},
+};
+}  // namespace
 
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema) {
   const bool dqn = is_dqn_family(config.algo);
@@ -53,6 +66,14 @@ void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema)
   for (const AssignedField& field : assigned_fields(schema)) {
     const auto starts = [&](const char* prefix) { return field.key.rfind(prefix, 0) == 0; };
     std::string why;
+    for (const ImpliedSwitch& implied : kImpliedSwitches) {
+      if (field.key == implied.key) {
+        throw ConfigError(
+            fmt::format("{}: {} is set by --algo (it would silently train another algorithm); remove "
+                        "it and choose --algo {} instead",
+                        field.source, field.key, implied.algo_when_true));
+      }
+    }
     if (starts("dqn.") && !dqn) {
       why = fmt::format("a DQN-family setting, and --algo {} is an actor-critic (its settings are under ac.)",
                         config.algo);

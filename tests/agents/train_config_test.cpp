@@ -1,0 +1,75 @@
+// The training config: the algorithm's switches follow from algo alone, and settings the run would ignore
+// or that would change the algorithm behind the user's back are refused.
+
+#include "agents/train_config.h"
+
+#include <gtest/gtest.h>
+
+#include "core/config.h"
+#include "core/error.h"
+
+namespace ivrl::agents {
+namespace {
+
+// Loads `yaml` as the user's file for `algo` and returns check_settings_apply's message ("" if none).
+std::string settings_error(const std::string& algo, const std::string& yaml) {
+  TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
+  config.algo = algo;
+  load_yaml_string(yaml, "user.yaml", schema);
+  config.apply_algorithm();
+  try {
+    check_settings_apply(config, schema);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Issue 12, bug 4: a file carrying double_q, dueling or innate no longer trains another algorithm.
+TEST(TrainConfig, ApplyAlgorithmSetsEverySwitchFromAlgoAlone) {
+  TrainConfig config;
+  config.dqn.double_q = config.dqn.dueling = config.dqn.innate = true;
+  config.algo = "dqn";
+  config.apply_algorithm();
+  EXPECT_FALSE(config.dqn.double_q);
+  EXPECT_FALSE(config.dqn.dueling);
+  EXPECT_FALSE(config.dqn.innate);
+  config.algo = "dueling-dqn";
+  config.apply_algorithm();
+  EXPECT_TRUE(config.dqn.dueling);
+  EXPECT_FALSE(config.dqn.double_q);
+  config.ac.innate = true;
+  config.algo = "ppo";
+  config.apply_algorithm();
+  EXPECT_EQ(config.ac.method, "ppo");
+  EXPECT_FALSE(config.ac.innate);
+  config.algo = "iv-a2c";
+  config.apply_algorithm();
+  EXPECT_EQ(config.ac.method, "a2c");
+  EXPECT_TRUE(config.ac.innate);
+}
+
+TEST(TrainConfig, SwitchesTheAlgoImpliesAreRefusedWhenTheUserSetsThem) {
+  EXPECT_EQ(settings_error("dqn", "dqn:\n  innate: true\n"),
+            "user.yaml:2: dqn.innate is set by --algo (it would silently train another algorithm); remove it and "
+            "choose --algo iv-dqn instead");
+  EXPECT_NE(settings_error("dqn", "dqn:\n  double_q: false\n").find("choose --algo double-dqn"), std::string::npos);
+  EXPECT_NE(settings_error("a2c", "ac:\n  method: ppo\n").find("ac.method is set by --algo"), std::string::npos);
+  EXPECT_EQ(settings_error("dqn", "dqn:\n  lr: 0.001\n"), "");
+}
+
+TEST(TrainConfig, SettingsTheRunWouldIgnoreAreRefused) {
+  EXPECT_NE(settings_error("ppo", "dqn:\n  lr: 0.1\n").find("user.yaml:2: dqn.lr is a DQN-family setting"),
+            std::string::npos);
+  EXPECT_NE(settings_error("iv-dqn", "ac:\n  lr: 0.1\n").find("ac.lr is an actor-critic setting"), std::string::npos);
+  EXPECT_NE(settings_error("dqn", "env:\n  game:\n    frame_skip: 2\n").find("the env is cartpole"), std::string::npos);
+  EXPECT_NE(settings_error("dqn", "env:\n  name: defend_the_center\n  cartpole:\n    max_steps: 10\n")
+                .find("a CartPole setting, and the env is defend_the_center"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("ppo", "env:\n  name: defend_the_center\n  game:\n    frame_skip: 2\n"), "");
+}
+
+}  // namespace
+}  // namespace ivrl::agents
