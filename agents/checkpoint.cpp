@@ -160,9 +160,10 @@ CheckpointTexts read_verified_texts(const std::string& dir, const CheckpointMeta
 }
 
 // Reads checkpoint `dir`'s meta into `meta`, verifies its texts and returns state.pt's verified bytes.
-std::string read_verified_state(const std::string& dir, CheckpointMeta& meta) {
+std::string read_verified_state(const std::string& dir, CheckpointMeta& meta, CheckpointTexts* texts) {
   meta = read_checkpoint_meta(dir);
-  read_verified_texts(dir, meta);
+  CheckpointTexts verified = read_verified_texts(dir, meta);
+  if (texts != nullptr) *texts = std::move(verified);
   return read_verified(dir, "state.pt", meta.state_bytes, meta.state_crc32c);
 }
 
@@ -170,23 +171,20 @@ std::string read_verified_state(const std::string& dir, CheckpointMeta& meta) {
 
 CheckpointMeta verify_checkpoint(const std::string& dir) {
   CheckpointMeta meta;
-  read_verified_state(dir, meta);
+  read_verified_state(dir, meta, nullptr);
   return meta;
 }
 
-CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive) {
+CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive,
+                               CheckpointTexts* texts) {
   CheckpointMeta meta;
-  std::istringstream state(read_verified_state(dir, meta));
+  std::istringstream state(read_verified_state(dir, meta, texts));
   try {
     archive.load_from(state, device);
   } catch (const std::exception& e) {  // torch's archive reader throws c10::Error, jit::ErrorReport, ...
     throw CheckpointError(fmt::format("{}/state.pt: cannot be read ({})", dir, first_line(e)));
   }
   return meta;
-}
-
-CheckpointTexts checkpoint_texts(const std::string& dir) {
-  return read_verified_texts(dir, read_checkpoint_meta(dir));
 }
 
 void check_matches(const std::string& dir, const CheckpointMeta& meta, const std::string& algo,
@@ -209,9 +207,9 @@ void check_matches(const std::string& dir, const CheckpointMeta& meta, const std
 }
 
 CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
-                               const envs::EnvSpec& spec) {
+                               const envs::EnvSpec& spec, CheckpointTexts* texts) {
   torch::serialize::InputArchive archive;
-  const CheckpointMeta meta = open_checkpoint(dir, torch::kCPU, archive);
+  const CheckpointMeta meta = open_checkpoint(dir, torch::kCPU, archive, texts);
   check_matches(dir, meta, algo, spec);
   try {
     loop.load(archive);

@@ -61,11 +61,9 @@ CheckpointMeta read_checkpoint_meta(const std::string& dir);
 
 /// Verifies `dir` (as verify_checkpoint, reading state.pt once) and opens its state in `archive`, tensors on
 /// `device`. Throws CheckpointError.
-CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive);
-
-/// The config.yaml and scenario.yaml stored in checkpoint `dir`, verified against its meta.yaml. Throws
-/// CheckpointError.
-CheckpointTexts checkpoint_texts(const std::string& dir);
+/// `texts`, when given, receives the verified config.yaml and scenario.yaml.
+CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive,
+                               CheckpointTexts* texts = nullptr);
 
 /// Throws CheckpointError unless checkpoint `dir` (with `meta`) was written for `algo` on an env with
 /// `spec`'s interface.
@@ -75,6 +73,6 @@ void check_matches(const std::string& dir, const CheckpointMeta& meta, const std
 /// Verifies `dir` and loads its state into `loop`; it must match `algo` and `spec` (check_matches).
 /// Throws CheckpointError.
 CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
-                               const envs::EnvSpec& spec);
+                               const envs::EnvSpec& spec, CheckpointTexts* texts = nullptr);
 
 }  // namespace ivrl::agents

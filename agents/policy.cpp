@@ -55,11 +55,11 @@ std::unique_ptr<Policy> load_into(const envs::EnvSpec& spec, const TrainConfig& 
 
 LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
   torch::serialize::InputArchive archive;
-  const CheckpointMeta meta = open_checkpoint(dir, device, archive);
+  CheckpointTexts texts;
+  const CheckpointMeta meta = open_checkpoint(dir, device, archive, &texts);
   LoadedPolicy loaded;
   ConfigSchema schema;
   loaded.config.describe(schema);
-  const CheckpointTexts texts = checkpoint_texts(dir);
   load_yaml_string(texts.config_yaml, dir + "/config.yaml", schema);
   loaded.config.apply_algorithm();
   loaded.config.env.scenario_text = texts.scenario_yaml;  // the scenario the agent was trained on

@@ -12,16 +12,10 @@ namespace ivrl::agents {
 
 namespace {
 
-std::uint64_t obs_elements(const envs::EnvSpec& spec) {
-  std::uint64_t n = 1;
-  for (const std::int64_t d : spec.obs_shape) n *= static_cast<std::uint64_t>(std::max<std::int64_t>(d, 1));
-  return n;
-}
-
 // One env's own buffers: the render (and its depth and label planes), the frame pipeline and its stack, the
 // batch slice and the final observation.
 std::uint64_t bytes_per_env(const TrainConfig& config, const envs::EnvSpec& spec) {
-  const std::uint64_t obs_bytes = obs_elements(spec) * (spec.obs_type == envs::ObsType::kPixels ? 1 : 4);
+  const std::uint64_t obs_bytes = spec.obs_bytes();
   if (!envs::is_scenario(config.env)) return 4 * obs_bytes + 4096;
   const auto& game = config.env.game;
   const std::uint64_t pixels = static_cast<std::uint64_t>(game.width) * static_cast<std::uint64_t>(game.height);
@@ -42,7 +36,7 @@ std::uint64_t parameters(const envs::EnvSpec& spec, const std::vector<std::int64
     features = std::max<std::uint64_t>(64, 64 * (h / 8) * (w / 8) / 4);  // Nature CNN: 3136 at 84x84
     count += 2000000;                                                    // its convolutions, with margin
   } else {
-    features = obs_elements(spec);
+    features = spec.obs_elements();
     for (const std::int64_t layer : mlp_hidden) {
       count += features * static_cast<std::uint64_t>(layer);
       features = static_cast<std::uint64_t>(layer);
@@ -67,7 +61,7 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
   MemoryEstimate estimate;
   const auto n = static_cast<std::uint64_t>(config.num_envs);
   estimate.envs = (n + 1) * bytes_per_env(config, spec);  // + the evaluation env
-  const std::uint64_t elements = obs_elements(spec);
+  const std::uint64_t elements = spec.obs_elements();
   const bool pixels = spec.obs_type == envs::ObsType::kPixels;
   const auto k = static_cast<std::uint64_t>(spec.num_utilities());
   const std::uint64_t float_sample = elements * 4 * 3;  // the input as floats, its activations and gradients

@@ -27,6 +27,7 @@
 #include "core/signals.h"
 #include "core/tfevents.h"
 #include "core/version.h"
+#include "envs/game/scenario.h"
 #include "networks/device.h"
 #include "tools/cli.h"
 #include "tools/presets.h"
@@ -238,7 +239,7 @@ int train(const TrainFlags& flags, bool preset_named) {
   }
   if (resume && run.has("scenario.yaml")) {
     // An existing run goes on with the scenario it started with, whatever the file holds now.
-    const std::string stored = read_file(run.scenario_path(), std::size_t{1} << 20);
+    const std::string stored = envs::game::read_scenario_file(run.scenario_path());
     if (stored != config.env.scenario_text) {
       fmt::print(stderr, "ivrl-train: note: {} differs from the run's copy; resuming with {}\n", config.env.name,
                  run.scenario_path());
@@ -257,8 +258,9 @@ int train(const TrainFlags& flags, bool preset_named) {
   double best_score = -1e300;
   if (resume) {
     if (fs::exists(latest)) {
-      agents::load_checkpoint(latest.string(), *loop, config.algo, spec);
-      if (agents::checkpoint_texts(latest.string()).scenario_yaml != texts.scenario_yaml) {
+      agents::CheckpointTexts stored;
+      agents::load_checkpoint(latest.string(), *loop, config.algo, spec, &stored);
+      if (stored.scenario_yaml != texts.scenario_yaml) {
         throw CheckpointError(fmt::format("{}: was written for another scenario than the run's {}; use a new --run-dir",
                                           latest.string(), run.scenario_path()));
       }
