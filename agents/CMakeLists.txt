@@ -11,6 +11,7 @@ add_library(ivrl_agents STATIC
   evaluation.cpp
   actor_critic.cpp
   actor_critic_training.cpp
+  archive.cpp
   state_archive.cpp
   training_loop.cpp
   checkpoint.cpp

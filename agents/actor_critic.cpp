@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include "agents/state_archive.h"
 #include "core/config.h"
@@ -27,6 +28,10 @@ void AcConfig::describe(ConfigSchema& schema) {
   schema.add("rmsprop_alpha", &rmsprop_alpha, "RMSprop smoothing constant").greater_than(0).max(1);
   schema.add("anneal_lr", &anneal_lr, "learning rates fall linearly to 0 over the run");
   schema.add("ent_coef", &ent_coef, "entropy bonus coefficient").min(0);
+  schema
+      .add("entropy_reduction", &entropy_reduction,
+           "entropy bonus over an update batch: mean, or sum (the reference A2C's: n_steps x the mean)")
+      .choices({"mean", "sum"});
   schema.add("vf_coef", &vf_coef, "critic loss coefficient").min(0);
   schema.add("needs_coef", &needs_coef, "needs loss coefficient").min(0);
   schema.add("max_grad_norm", &max_grad_norm, "gradient-norm clip (0: none)").min(0);
@@ -55,10 +60,16 @@ struct ActorCriticAgent::Batch {
   torch::Tensor values;      ///< [B, V] at acting time
   torch::Tensor advantages;  ///< [B, V]
   torch::Tensor returns;     ///< [B, V]
+  torch::Tensor weights;     ///< [B, K] the needs weights acted with (IV variants; undefined for the baselines)
 
   Batch select(const torch::Tensor& index) const {
-    return Batch{obs.index_select(0, index),    actions.index_select(0, index),    log_probs.index_select(0, index),
-                 values.index_select(0, index), advantages.index_select(0, index), returns.index_select(0, index)};
+    return Batch{obs.index_select(0, index),
+                 actions.index_select(0, index),
+                 log_probs.index_select(0, index),
+                 values.index_select(0, index),
+                 advantages.index_select(0, index),
+                 returns.index_select(0, index),
+                 weights.defined() ? weights.index_select(0, index) : torch::Tensor()};
   }
 };
 
@@ -68,7 +79,8 @@ ActorCriticAgent::ActorCriticAgent(const envs::EnvSpec& spec, const AcConfig& co
       device_(device),
       num_actions_(spec.num_actions),
       num_utilities_(spec.num_utilities()),
-      rng_(derive_seed(seed, "actor-critic")) {
+      rng_(derive_seed(seed, "actor-critic")),
+      entropy_sum_(config.entropy_reduction == "sum") {
   torch::manual_seed(derive_seed(seed, "actor-critic-init"));
   networks::ActorCriticOptions options;
   options.encoder = networks::encoder_options(spec, config.mlp_hidden, config.cnn);
@@ -192,9 +204,9 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
   const torch::Tensor log_p = log_p_all.gather(1, batch.actions.unsqueeze(1)).squeeze(1);
   const torch::Tensor entropy = -(log_p_all.exp() * log_p_all).sum(1).mean();
 
-  // The scalar advantage: w·A with the current needs held constant, or the baseline's single advantage.
-  torch::Tensor advantage =
-      config_.innate ? (out.weights.detach() * batch.advantages).sum(1) : batch.advantages.squeeze(1);
+  // The scalar advantage: w·A with the weights the agent acted with (PPO's epochs move the needs head, and
+  // the surrogate must score the actions by the reward they were taken for), or the baseline's one advantage.
+  torch::Tensor advantage = config_.innate ? (batch.weights * batch.advantages).sum(1) : batch.advantages.squeeze(1);
   if (clipped && config_.normalize_advantage && advantage.size(0) > 1) {
     advantage = (advantage - advantage.mean()) / (advantage.std() + 1e-8);
   }
@@ -219,7 +231,9 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
   }
   const torch::Tensor value_loss = value_error.sum(1).mean();
 
-  torch::Tensor loss = policy_loss - config_.ent_coef * entropy + config_.vf_coef * value_loss;
+  // The bonus on the batch's mean entropy, or on its sum (the reference A2C's form, B times stronger).
+  const double entropy_scale = entropy_sum_ ? static_cast<double>(batch.obs.size(0)) : 1.0;
+  torch::Tensor loss = policy_loss - config_.ent_coef * entropy_scale * entropy + config_.vf_coef * value_loss;
   torch::Tensor needs_loss;
   if (config_.innate) {
     // The needs gradient: −π(a|s)·A_k per utility, through w only.
@@ -273,8 +287,16 @@ AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress
   set_learning_rates(scale);
   const std::int64_t size = static_cast<std::int64_t>(rollout.options().steps) * rollout.options().num_envs;
   const auto flat = [&](const torch::Tensor& t) { return t.flatten(0, 1).to(device_); };
-  const Batch batch{flat(rollout.obs()),    flat(rollout.actions()),    flat(rollout.log_probs()),
-                    flat(rollout.values()), flat(rollout.advantages()), flat(rollout.returns())};
+  if (config_.innate && rollout.options().num_weights != num_utilities_) {
+    throw std::invalid_argument("ActorCriticAgent: an IV rollout must store the K needs weights acted with");
+  }
+  const Batch batch{flat(rollout.obs()),
+                    flat(rollout.actions()),
+                    flat(rollout.log_probs()),
+                    flat(rollout.values()),
+                    flat(rollout.advantages()),
+                    flat(rollout.returns()),
+                    config_.innate ? flat(rollout.weights()) : torch::Tensor()};
 
   AcMetrics metrics;
   if (config_.method == "a2c") {
@@ -306,27 +328,18 @@ void ActorCriticAgent::save(const std::string& path) {
 }
 
 void ActorCriticAgent::load(const std::string& path) {
-  load_module(network(), path, device_);
+  load_module(network(), path);
 }
 
-void ActorCriticAgent::save_state(torch::serialize::OutputArchive& archive) {
-  torch::serialize::OutputArchive net;
-  torch::serialize::OutputArchive optimizer;
-  network().save(net);
-  optimizer_->save(optimizer);
-  archive.write("network", net);
-  archive.write("optimizer", optimizer);
+void ActorCriticAgent::save_state(Archive& archive) {
+  write_module(archive.add_child("network"), network());
+  write_optimizer(archive.add_child("optimizer"), *optimizer_);
   put_rng(archive, "rng", rng_);
 }
 
-void ActorCriticAgent::load_state(torch::serialize::InputArchive& archive) {
-  torch::serialize::InputArchive net;
-  torch::serialize::InputArchive optimizer;
-  archive.read("network", net);
-  archive.read("optimizer", optimizer);
-  load_module_checked(network(), net);
-  optimizer_->load(optimizer);
-  check_optimizer_state(*optimizer_);
+void ActorCriticAgent::load_state(const Archive& archive) {
+  read_module(archive.child("network"), network());
+  read_optimizer(archive.child("optimizer"), *optimizer_);
   get_rng(archive, "rng", rng_);
 }
 

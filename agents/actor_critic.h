@@ -15,8 +15,6 @@
 
 #include <torch/nn/module.h>
 #include <torch/optim/optimizer.h>
-#include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -31,6 +29,8 @@
 #include "networks/actor_critic.h"
 
 namespace ivrl::agents {
+
+class Archive;
 
 /// What act() chose for N observations.
 struct AcAction {
@@ -78,9 +78,9 @@ class ActorCriticAgent {
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
   void load(const std::string& path);
   /// Writes the whole agent state: network(s), optimizer state and the agent's RNG.
-  void save_state(torch::serialize::OutputArchive& archive);
+  void save_state(Archive& archive);
   /// Restores what save_state() wrote. Throws CheckpointError (or c10::Error) on a mismatch.
-  void load_state(torch::serialize::InputArchive& archive);
+  void load_state(const Archive& archive);
 
  private:
   struct Batch;
@@ -97,6 +97,7 @@ class ActorCriticAgent {
   networks::IvActorCritic innate_{nullptr};
   std::unique_ptr<torch::optim::Optimizer> optimizer_;
   std::vector<double> base_lrs_;  ///< per parameter group
+  bool entropy_sum_ = false;      ///< config.entropy_reduction == "sum", parsed once
   torch::Tensor fixed_weights_;   ///< [K] on the CPU
 };
 

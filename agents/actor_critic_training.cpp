@@ -27,13 +27,15 @@ double weighted(const float* weights, const float* utilities, int k) {
   return total;
 }
 
-RolloutBufferOptions rollout_options(const TrainConfig& config, const envs::EnvSpec& spec, int n, int values) {
+RolloutBufferOptions rollout_options(const TrainConfig& config, const envs::EnvSpec& spec, int n, int values,
+                                     int weights) {
   RolloutBufferOptions options;
   options.steps = config.ac.n_steps;
   options.num_envs = n;
   options.obs_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
   options.pixels = spec.obs_type == envs::ObsType::kPixels;
   options.num_utilities = values;
+  options.num_weights = weights;
   return options;
 }
 
@@ -45,7 +47,8 @@ ActorCriticLoop::ActorCriticLoop(const TrainConfig& config, ActorCriticAgent& ag
       env_(envs::make_env_factory(config.env),
            envs::VectorEnvOptions{config.num_envs, config.env_threads, derive_seed(config.seed, "envs"),
                                   /*record_actions=*/true}),
-      rollout_(rollout_options(config, env_.spec(), env_.num_envs(), agent.value_outputs())),
+      rollout_(rollout_options(config, env_.spec(), env_.num_envs(), agent.value_outputs(),
+                               config.ac.innate ? env_.spec().num_utilities() : 0)),
       batch_(env_.batch_bytes()),
       innate_return_(static_cast<std::size_t>(env_.num_envs()), 0.0),
       log_(env_.spec().num_utilities(), env_.spec().frame_skip),
@@ -79,7 +82,8 @@ void ActorCriticLoop::collect_step(int t) {
     action = agent_.act(obs_);
     auto chosen = actions_.accessor<std::int64_t, 1>();
     for (int i = 0; i < n; ++i) chosen[i] = action.actions[static_cast<std::size_t>(i)];
-    rollout_.record_action(t, obs_, actions_, action.log_probs, action.values);
+    rollout_.record_action(t, obs_, actions_, action.log_probs, action.values,
+                           config_.ac.innate ? action.weights : torch::Tensor());
   });
   env_.step(action.actions, batch_);
 
@@ -159,10 +163,8 @@ TrainResult ActorCriticLoop::run(const LoopHooks& hooks) {
   return TrainResult{steps_, episodes_, steady_seconds() - start};
 }
 
-void ActorCriticLoop::save(torch::serialize::OutputArchive& archive) {
-  torch::serialize::OutputArchive agent;
-  agent_.save_state(agent);
-  archive.write("agent", agent);
+void ActorCriticLoop::save(Archive& archive) {
+  agent_.save_state(archive.add_child("agent"));
   put_int(archive, "steps", steps_);
   put_int(archive, "episodes", episodes_);
   put_int(archive, "next_log", next_log_);
@@ -171,10 +173,8 @@ void ActorCriticLoop::save(torch::serialize::OutputArchive& archive) {
   save_log_state(archive, log_.state());
 }
 
-void ActorCriticLoop::load(torch::serialize::InputArchive& archive) {
-  torch::serialize::InputArchive agent;
-  archive.read("agent", agent);
-  agent_.load_state(agent);
+void ActorCriticLoop::load(const Archive& archive) {
+  agent_.load_state(archive.child("agent"));
   steps_ = get_int(archive, "steps");
   episodes_ = get_int(archive, "episodes");
   next_log_ = get_int(archive, "next_log");

@@ -45,11 +45,9 @@ void CheckpointMeta::set_spec(const envs::EnvSpec& spec) {
 }
 
 void write_checkpoint(const std::string& dir, TrainingLoop& loop, const CheckpointTexts& texts, CheckpointMeta meta) {
-  torch::serialize::OutputArchive archive;
+  Archive archive;
   loop.save(archive);
-  std::ostringstream bytes;
-  archive.save_to(bytes);
-  const std::string state = bytes.str();
+  const std::string state = archive.to_bytes();
   meta.state_bytes = static_cast<std::int64_t>(state.size());
   meta.state_crc32c = crc32c(state);
   meta.config_bytes = static_cast<std::int64_t>(texts.config_yaml.size());
@@ -175,14 +173,13 @@ CheckpointMeta verify_checkpoint(const std::string& dir) {
   return meta;
 }
 
-CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive,
-                               CheckpointTexts* texts) {
+CheckpointMeta open_checkpoint(const std::string& dir, Archive& archive, CheckpointTexts* texts) {
   CheckpointMeta meta;
-  std::istringstream state(read_verified_state(dir, meta, texts));
+  const std::string state = read_verified_state(dir, meta, texts);
   try {
-    archive.load_from(state, device);
-  } catch (const std::exception& e) {  // torch's archive reader throws c10::Error, jit::ErrorReport, ...
-    throw CheckpointError(fmt::format("{}/state.pt: cannot be read ({})", dir, first_line(e)));
+    archive = Archive::from_bytes(state);
+  } catch (const Error& e) {
+    throw CheckpointError(fmt::format("{}/state.pt: {} (use another checkpoint)", dir, e.what()));
   }
   return meta;
 }
@@ -208,13 +205,13 @@ void check_matches(const std::string& dir, const CheckpointMeta& meta, const std
 
 CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
                                const envs::EnvSpec& spec, CheckpointTexts* texts) {
-  torch::serialize::InputArchive archive;
-  const CheckpointMeta meta = open_checkpoint(dir, torch::kCPU, archive, texts);
+  Archive archive;
+  const CheckpointMeta meta = open_checkpoint(dir, archive, texts);
   check_matches(dir, meta, algo, spec);
   try {
     loop.load(archive);
-  } catch (const Error&) {
-    throw;
+  } catch (const Error& e) {
+    throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, e.what()));
   } catch (const std::exception& e) {
     throw CheckpointError(
         fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, first_line(e)));

@@ -5,13 +5,11 @@
 // staging directory, flushed, then swapped into place in one atomic step, so a crash or a full disk never leaves a
 // broken checkpoint. Reading verifies all of it.
 
-#include <torch/serialize/input-archive.h>
-#include <torch/types.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "agents/archive.h"
 #include "agents/training_loop.h"
 #include "envs/env_spec.h"
 
@@ -59,11 +57,10 @@ CheckpointMeta verify_checkpoint(const std::string& dir);
 /// Reads `dir`'s meta.yaml alone (state.pt unchecked). Throws CheckpointError.
 CheckpointMeta read_checkpoint_meta(const std::string& dir);
 
-/// Verifies `dir` (as verify_checkpoint, reading state.pt once) and opens its state in `archive`, tensors on
-/// `device`. Throws CheckpointError.
-/// `texts`, when given, receives the verified config.yaml and scenario.yaml.
-CheckpointMeta open_checkpoint(const std::string& dir, torch::Device device, torch::serialize::InputArchive& archive,
-                               CheckpointTexts* texts = nullptr);
+/// Verifies `dir` (as verify_checkpoint, reading state.pt once) and parses its state into `archive` (tensors
+/// on the CPU). `texts`, when given, receives the verified config.yaml and scenario.yaml. Throws
+/// CheckpointError.
+CheckpointMeta open_checkpoint(const std::string& dir, Archive& archive, CheckpointTexts* texts = nullptr);
 
 /// Throws CheckpointError unless checkpoint `dir` (with `meta`) was written for `algo` on an env with
 /// `spec`'s interface.

@@ -124,7 +124,8 @@ float DqnAgent::reward(float native, const float* utilities, const float* weight
   return static_cast<float>(total);
 }
 
-DqnMetrics DqnAgent::update(const ReplayBatch& batch) {
+DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
+  const ReplayBatch batch = sampled.to(device_);  // the buffer lives on the host
   torch::Tensor target;
   {
     torch::NoGradGuard no_grad;
@@ -184,34 +185,21 @@ void DqnAgent::save(const std::string& path) {
 }
 
 void DqnAgent::load(const std::string& path) {
-  load_module(network(), path, device_);
+  load_module(network(), path);
   update_target(1.0);
 }
 
-void DqnAgent::save_state(torch::serialize::OutputArchive& archive) {
-  torch::serialize::OutputArchive net;
-  torch::serialize::OutputArchive target;
-  torch::serialize::OutputArchive optimizer;
-  network().save(net);
-  (config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_).save(target);
-  optimizer_->save(optimizer);
-  archive.write("network", net);
-  archive.write("target", target);
-  archive.write("optimizer", optimizer);
+void DqnAgent::save_state(Archive& archive) {
+  write_module(archive.add_child("network"), network());
+  write_module(archive.add_child("target"), config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_);
+  write_optimizer(archive.add_child("optimizer"), *optimizer_);
   put_rng(archive, "rng", rng_);
 }
 
-void DqnAgent::load_state(torch::serialize::InputArchive& archive) {
-  torch::serialize::InputArchive net;
-  torch::serialize::InputArchive target;
-  torch::serialize::InputArchive optimizer;
-  archive.read("network", net);
-  archive.read("target", target);
-  archive.read("optimizer", optimizer);
-  load_module_checked(network(), net);
-  load_module_checked(config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_, target);
-  optimizer_->load(optimizer);
-  check_optimizer_state(*optimizer_);
+void DqnAgent::load_state(const Archive& archive) {
+  read_module(archive.child("network"), network());
+  read_module(archive.child("target"), config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_);
+  read_optimizer(archive.child("optimizer"), *optimizer_);
   get_rng(archive, "rng", rng_);
 }
 

@@ -8,8 +8,6 @@
 
 #include <torch/nn/module.h>
 #include <torch/optim/adam.h>
-#include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -24,6 +22,8 @@
 #include "networks/q_network.h"
 
 namespace ivrl::agents {
+
+class Archive;
 
 /// What act() chose for N observations.
 struct DqnAction {
@@ -62,9 +62,9 @@ class DqnAgent {
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
   void load(const std::string& path);
   /// Writes the whole agent state: network(s), optimizer state and the agent's RNG.
-  void save_state(torch::serialize::OutputArchive& archive);
+  void save_state(Archive& archive);
   /// Restores what save_state() wrote. Throws CheckpointError (or c10::Error) on a mismatch.
-  void load_state(torch::serialize::InputArchive& archive);
+  void load_state(const Archive& archive);
 
  private:
   torch::Tensor online_q(const torch::Tensor& obs);

@@ -124,16 +124,10 @@ TrainResult DqnLoop::run(const LoopHooks& hooks) {
   return TrainResult{steps_, episodes_, steady_seconds() - start};
 }
 
-void DqnLoop::save(torch::serialize::OutputArchive& archive) {
-  torch::serialize::OutputArchive agent;
-  agent_.save_state(agent);
-  archive.write("agent", agent);
+void DqnLoop::save(Archive& archive) {
+  agent_.save_state(archive.add_child("agent"));
   put_int(archive, "has_replay", config_.checkpoint_replay ? 1 : 0);
-  if (config_.checkpoint_replay) {
-    torch::serialize::OutputArchive buffer;
-    buffer_.save(buffer);
-    archive.write("replay", buffer);
-  }
+  if (config_.checkpoint_replay) buffer_.save(archive.add_child("replay"));
   put_rng(archive, "sample_rng", sample_rng_);
   put_int(archive, "steps", steps_);
   put_int(archive, "episodes", episodes_);
@@ -146,16 +140,10 @@ void DqnLoop::save(torch::serialize::OutputArchive& archive) {
   save_log_state(archive, log_.state());
 }
 
-void DqnLoop::load(torch::serialize::InputArchive& archive) {
-  torch::serialize::InputArchive agent;
-  archive.read("agent", agent);
-  agent_.load_state(agent);
+void DqnLoop::load(const Archive& archive) {
+  agent_.load_state(archive.child("agent"));
   const bool has_replay = get_int(archive, "has_replay") != 0;
-  if (has_replay) {
-    torch::serialize::InputArchive buffer;
-    archive.read("replay", buffer);
-    buffer_.load(buffer);
-  }
+  if (has_replay) buffer_.load(archive.child("replay"));
   get_rng(archive, "sample_rng", sample_rng_);
   steps_ = get_int(archive, "steps");
   episodes_ = get_int(archive, "episodes");

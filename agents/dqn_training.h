@@ -28,8 +28,8 @@ class DqnLoop : public TrainingLoop {
   ~DqnLoop() override;
 
   TrainResult run(const LoopHooks& hooks) override;
-  void save(torch::serialize::OutputArchive& archive) override;
-  void load(torch::serialize::InputArchive& archive) override;
+  void save(Archive& archive) override;
+  void load(const Archive& archive) override;
   void save_model(const std::string& path) override;
   envs::EpisodeLog evaluate(int episodes, std::uint64_t seed) override;
   const std::vector<std::string>& metric_names() const override;

@@ -45,7 +45,7 @@ class ActorCriticPolicy : public Policy {
 
 template <class P>
 std::unique_ptr<Policy> load_into(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device,
-                                  torch::serialize::InputArchive& agent_archive) {
+                                  const Archive& agent_archive) {
   auto policy = std::make_unique<P>(spec, config, device);
   policy->agent().load_state(agent_archive);
   return policy;
@@ -54,9 +54,9 @@ std::unique_ptr<Policy> load_into(const envs::EnvSpec& spec, const TrainConfig& 
 }  // namespace
 
 LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
-  torch::serialize::InputArchive archive;
+  Archive archive;
   CheckpointTexts texts;
-  const CheckpointMeta meta = open_checkpoint(dir, device, archive, &texts);
+  const CheckpointMeta meta = open_checkpoint(dir, archive, &texts);
   LoadedPolicy loaded;
   ConfigSchema schema;
   loaded.config.describe(schema);
@@ -66,8 +66,7 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
   loaded.spec = envs::make_env_factory(loaded.config.env)(0)->spec();
   check_matches(dir, meta, loaded.config.algo, loaded.spec);
   try {
-    torch::serialize::InputArchive agent;
-    archive.read("agent", agent);
+    const Archive& agent = archive.child("agent");
     loaded.policy = is_dqn_family(loaded.config.algo)
                         ? load_into<DqnPolicy>(loaded.spec, loaded.config, device, agent)
                         : load_into<ActorCriticPolicy>(loaded.spec, loaded.config, device, agent);

@@ -187,11 +187,17 @@ torch::Tensor host_tensor(const std::vector<std::int64_t>& values) {
 
 }  // namespace
 
+ReplayBatch ReplayBatch::to(torch::Device device) const {
+  const auto move = [&](const torch::Tensor& t) { return t.defined() ? t.to(device) : t; };
+  return ReplayBatch{move(obs),     move(actions),  move(returns), move(utility_returns),
+                     move(weights), move(next_obs), move(discount)};
+}
+
 std::int64_t ReplayBuffer::filled(int env) const {
   return std::min(written_[static_cast<std::size_t>(env)], ring_);
 }
 
-void ReplayBuffer::save(torch::serialize::OutputArchive& archive) const {
+void ReplayBuffer::save(Archive& archive) const {
   // Only the written slots: each env's ring fills from its slot 0, so they are its first filled(env) slots.
   put_tensor(archive, "head", host_tensor(head_));
   put_tensor(archive, "written", host_tensor(written_));
@@ -210,7 +216,7 @@ void ReplayBuffer::save(torch::serialize::OutputArchive& archive) const {
   }
 }
 
-void ReplayBuffer::load(torch::serialize::InputArchive& archive) {
+void ReplayBuffer::load(const Archive& archive) {
   torch::Tensor head = host_tensor(head_);
   get_tensor(archive, "head", head);
   torch::Tensor written = host_tensor(written_);

@@ -6,8 +6,6 @@
 // is stored once (1 M transitions of 4×84×84 cost ≤ 7.1 GB). An episode end spends one extra slot on the
 // final observation, which truncation bootstraps from. n-step returns are summed at sample time.
 
-#include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -16,6 +14,8 @@
 #include "core/rng.h"
 
 namespace ivrl::agents {
+
+class Archive;
 
 struct ReplayBufferOptions {
   std::int64_t capacity = 100000;         ///< slots over all envs
@@ -36,6 +36,9 @@ struct ReplayBatch {
   torch::Tensor weights;          ///< [B, K] float: the needs weights used at t
   torch::Tensor next_obs;         ///< [B, ...] observation n steps later (or the episode's final one)
   torch::Tensor discount;         ///< [B] float: γ^m where m ≤ n steps were summed; 0 after termination
+
+  /// The batch on `device` (no copy for tensors already there).
+  ReplayBatch to(torch::Device device) const;
 };
 
 class ReplayBuffer {
@@ -61,9 +64,9 @@ class ReplayBuffer {
 
   /// Writes the slots written so far (not the whole preallocated rings) and the rings' positions (a
   /// checkpoint's optional part).
-  void save(torch::serialize::OutputArchive& archive) const;
+  void save(Archive& archive) const;
   /// Restores what save() wrote into a buffer of the same options. Throws CheckpointError on a mismatch.
-  void load(torch::serialize::InputArchive& archive);
+  void load(const Archive& archive);
 
  private:
   enum Flags : std::uint8_t { kTransition = 1, kTerminated = 2, kTruncated = 4, kEpisodeStart = 8 };

@@ -7,7 +7,7 @@
 namespace ivrl::agents {
 
 RolloutBuffer::RolloutBuffer(RolloutBufferOptions options) : options_(std::move(options)) {
-  if (options_.steps < 1 || options_.num_envs < 1 || options_.num_utilities < 1) {
+  if (options_.steps < 1 || options_.num_envs < 1 || options_.num_utilities < 1 || options_.num_weights < 0) {
     throw std::invalid_argument("RolloutBuffer: steps, envs and utilities must be positive");
   }
   const std::int64_t t = options_.steps;
@@ -25,16 +25,22 @@ RolloutBuffer::RolloutBuffer(RolloutBufferOptions options) : options_(std::move(
   final_values_ = torch::zeros({t, n, k});
   advantages_ = torch::zeros({t, n, k});
   returns_ = torch::zeros({t, n, k});
+  if (options_.num_weights > 0) weights_ = torch::zeros({t, n, options_.num_weights});
 }
 
 void RolloutBuffer::record_action(int t, const torch::Tensor& obs, const torch::Tensor& actions,
-                                  const torch::Tensor& log_probs, const torch::Tensor& values) {
+                                  const torch::Tensor& log_probs, const torch::Tensor& values,
+                                  const torch::Tensor& weights) {
   if (t < 0 || t >= options_.steps) throw std::out_of_range("RolloutBuffer: step out of range");
+  if (weights.defined() != (options_.num_weights > 0)) {
+    throw std::invalid_argument("RolloutBuffer: weights are stored exactly when num_weights > 0");
+  }
   torch::NoGradGuard no_grad;
   obs_[t].copy_(obs);
   actions_[t].copy_(actions);
   log_probs_[t].copy_(log_probs);
   values_[t].copy_(values);
+  if (weights.defined()) weights_[t].copy_(weights);
 }
 
 void RolloutBuffer::record_outcome(int t, const torch::Tensor& rewards, const torch::Tensor& terminated,
@@ -49,8 +55,9 @@ void RolloutBuffer::record_outcome(int t, const torch::Tensor& rewards, const to
 
 void RolloutBuffer::add(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
                         const torch::Tensor& values, const torch::Tensor& rewards, const torch::Tensor& terminated,
-                        const torch::Tensor& truncated, const torch::Tensor& final_values) {
-  record_action(t, obs, actions, log_probs, values);
+                        const torch::Tensor& truncated, const torch::Tensor& final_values,
+                        const torch::Tensor& weights) {
+  record_action(t, obs, actions, log_probs, values, weights);
   record_outcome(t, rewards, terminated, truncated, final_values);
 }
 

@@ -16,16 +16,18 @@ struct RolloutBufferOptions {
   int num_envs = 1;                     ///< N
   std::vector<std::int64_t> obs_shape;  ///< one observation
   bool pixels = false;                  ///< uint8 (true) or float observations
-  int num_utilities = 1;                ///< K
+  int num_utilities = 1;                ///< K: value outputs per step
+  int num_weights = 0;                  ///< needs weights stored per step (the IV variants: K), 0 for none
 };
 
 class RolloutBuffer {
  public:
   explicit RolloutBuffer(RolloutBufferOptions options);
 
-  /// Stores step t's decision: obs [N, obs...], actions [N], log_probs [N], values [N, K] (V(s_t)).
+  /// Stores step t's decision: obs [N, obs...], actions [N], log_probs [N], values [N, K] (V(s_t)) and, where
+  /// the options store them, the needs weights acted with [N, num_weights].
   void record_action(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
-                     const torch::Tensor& values);
+                     const torch::Tensor& values, const torch::Tensor& weights = {});
   /// Stores step t's outcome: rewards [N, K], terminated/truncated [N] (0/1), final_values [N, K]: V of the
   /// final observation where truncated.
   void record_outcome(int t, const torch::Tensor& rewards, const torch::Tensor& terminated,
@@ -33,7 +35,7 @@ class RolloutBuffer {
   /// record_action and record_outcome at once.
   void add(int t, const torch::Tensor& obs, const torch::Tensor& actions, const torch::Tensor& log_probs,
            const torch::Tensor& values, const torch::Tensor& rewards, const torch::Tensor& terminated,
-           const torch::Tensor& truncated, const torch::Tensor& final_values);
+           const torch::Tensor& truncated, const torch::Tensor& final_values, const torch::Tensor& weights = {});
   /// Fills advantages() and returns() from `last_values` [N, K] = V(s_T).
   void compute(const torch::Tensor& last_values, double gamma, double lambda);
 
@@ -42,6 +44,7 @@ class RolloutBuffer {
   const torch::Tensor& log_probs() const { return log_probs_; }    // [T, N]
   const torch::Tensor& values() const { return values_; }          // [T, N, K]
   const torch::Tensor& rewards() const { return rewards_; }        // [T, N, K]
+  const torch::Tensor& weights() const { return weights_; }        // [T, N, num_weights] (undefined if 0)
   const torch::Tensor& advantages() const { return advantages_; }  // [T, N, K]
   const torch::Tensor& returns() const { return returns_; }        // [T, N, K]: advantages + values
   const RolloutBufferOptions& options() const { return options_; }
@@ -49,7 +52,7 @@ class RolloutBuffer {
  private:
   RolloutBufferOptions options_;
   torch::Tensor obs_, actions_, log_probs_, values_, rewards_, terminated_, truncated_, final_values_;
-  torch::Tensor advantages_, returns_;
+  torch::Tensor advantages_, returns_, weights_;
 };
 
 }  // namespace ivrl::agents

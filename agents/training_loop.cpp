@@ -41,8 +41,8 @@ class Owning : public TrainingLoop {
       : agent_(spec, agent_config, device, config.seed), loop_(config, agent_) {}
 
   TrainResult run(const LoopHooks& hooks) override { return loop_.run(hooks); }
-  void save(torch::serialize::OutputArchive& archive) override { loop_.save(archive); }
-  void load(torch::serialize::InputArchive& archive) override { loop_.load(archive); }
+  void save(Archive& archive) override { loop_.save(archive); }
+  void load(const Archive& archive) override { loop_.load(archive); }
   void save_model(const std::string& path) override { loop_.save_model(path); }
   envs::EpisodeLog evaluate(int episodes, std::uint64_t seed) override { return loop_.evaluate(episodes, seed); }
   const std::vector<std::string>& metric_names() const override { return loop_.metric_names(); }

@@ -3,8 +3,6 @@
 // what checkpoints, exact resume and graceful stops are built on. Both algorithm families implement it.
 
 #include <torch/nn/module.h>
-#include <torch/serialize/input-archive.h>
-#include <torch/serialize/output-archive.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -23,6 +21,8 @@ struct EnvSpec;
 }
 
 namespace ivrl::agents {
+
+class Archive;
 
 /// What a running loop calls back.
 struct LoopHooks {
@@ -48,9 +48,9 @@ class TrainingLoop {
   /// Trains from the current state until config.steps (or a hook stops it). Throws NonFiniteError.
   virtual TrainResult run(const LoopHooks& hooks) = 0;
   /// Writes the loop's whole state: agent, optimizer, RNGs, counters, env episodes, replay buffer.
-  virtual void save(torch::serialize::OutputArchive& archive) = 0;
+  virtual void save(Archive& archive) = 0;
   /// Restores what save() wrote into a loop built from the same config. Throws CheckpointError.
-  virtual void load(torch::serialize::InputArchive& archive) = 0;
+  virtual void load(const Archive& archive) = 0;
   /// Writes the network's parameters alone (model.pt).
   virtual void save_model(const std::string& path) = 0;
   /// Plays `episodes` greedy episodes on a separate env seeded from `seed`.

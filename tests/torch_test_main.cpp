@@ -1,5 +1,5 @@
 // gtest main for torch test binaries: tests whose name ends in _CUDA run only where a CUDA device is
-// usable; elsewhere they are filtered out and the count is printed.
+// usable; elsewhere they are filtered out, which is said when tests run (not when the build lists them).
 
 #include <gtest/gtest.h>
 #include <torch/cuda.h>
@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   if (!torch::cuda::is_available()) {
     std::string& filter = ::testing::GTEST_FLAG(filter);
     filter += filter.find('-') == std::string::npos ? "-*_CUDA:*_CUDA/*" : ":*_CUDA:*_CUDA/*";
-    std::fprintf(stderr, "ivrl: no CUDA device; tests named *_CUDA are skipped\n");
+    if (!::testing::GTEST_FLAG(list_tests))
+      std::fprintf(stderr, "ivrl: no CUDA device; tests named *_CUDA are skipped\n");
   }
   return RUN_ALL_TESTS();
 }

@@ -32,6 +32,7 @@ RolloutBuffer rollout(const std::vector<float>& reward, int action) {
   options.num_envs = 2;
   options.obs_shape = {4};
   options.num_utilities = static_cast<int>(reward.size());
+  options.num_weights = reward.size() > 1 ? options.num_utilities : 0;  // the IV agents store uniform weights
   RolloutBuffer buffer(options);
   torch::manual_seed(7);
   const torch::Tensor obs = torch::randn({4, 2, 4});
@@ -40,7 +41,8 @@ RolloutBuffer rollout(const std::vector<float>& reward, int action) {
     // The acting log-probs: the initial policy is uniform over 2 actions to within 1% (see ActorCritic's tests).
     const torch::Tensor log_probs = torch::full({2}, std::log(0.5F));
     buffer.add(t, obs[t], torch::full({2}, action, torch::kInt64), log_probs, torch::zeros({2, k}),
-               torch::tensor(reward).expand({2, k}), torch::zeros({2}), torch::zeros({2}), torch::zeros({2, k}));
+               torch::tensor(reward).expand({2, k}), torch::zeros({2}), torch::zeros({2}), torch::zeros({2, k}),
+               k > 1 ? torch::full({2, k}, 1.F / static_cast<float>(k)) : torch::Tensor());
   }
   buffer.compute(torch::zeros({2, k}), 0.9, 1.0);
   return buffer;
@@ -166,6 +168,56 @@ TEST(ActorCriticAgent, OneNeedsUpdateMovesWeightTowardTheFavouredUtility) {
         }
       }
     }
+  }
+}
+
+// Issue 12 bug 5: IV-PPO's surrogate scores each action with w·A for the weights w the agent acted with, not
+// the needs head's current output. Here it acted with w = [1, 0, 0] while the needs head gives about a third
+// each, on rewards [1, −3, 0]: with the acting weights the advantage is +A₀ (loss −mean A₀ = −2.26225), with the
+// current ones it would be about (1 − 3)/3·A₀ (loss ≈ +1.5), the opposite sign.
+TEST(ActorCriticAgent, IvPpoScoresActionsWithTheWeightsItActedWith) {
+  const envs::CartPole cartpole;
+  AcConfig c = config("ppo", true);
+  c.epochs = 1;
+  c.minibatches = 1;
+  c.normalize_advantage = false;
+  ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 13);
+  RolloutBufferOptions options;
+  options.steps = 4;
+  options.num_envs = 2;
+  options.obs_shape = {4};
+  options.num_utilities = 3;
+  options.num_weights = 3;
+  RolloutBuffer buffer(options);
+  torch::manual_seed(7);
+  const torch::Tensor obs = torch::randn({4, 2, 4});
+  const torch::Tensor acted_with = torch::tensor({1.F, 0.F, 0.F}).expand({2, 3});
+  for (int t = 0; t < 4; ++t) {
+    const AcAction a = agent.act(obs[t]);            // its own log-probs: every ratio is 1 in the first step
+    EXPECT_LT(a.weights.max().item<float>(), 0.5F);  // the needs head is far from [1, 0, 0]
+    buffer.add(t, obs[t], torch::tensor(a.actions, torch::kInt64), a.log_probs, torch::zeros({2, 3}),
+               torch::tensor({1.F, -3.F, 0.F}).expand({2, 3}), torch::zeros({2}), torch::zeros({2}),
+               torch::zeros({2, 3}), acted_with);
+  }
+  buffer.compute(torch::zeros({2, 3}), 0.9, 1.0);
+  // A₀ per step, back from the end: 1, 1.9, 2.71, 3.439 (γ = 0.9, zero values); their mean is 2.26225.
+  EXPECT_NEAR(agent.update(buffer, 0.0).policy_loss, -2.26225, 1e-4);
+}
+
+// Issue 12 bug 2: `entropy_reduction: sum` puts the bonus on the batch's summed entropy (the reference A2C's
+// −0.001·Σ_t H), B = T·N = 8 times the mean form. Zero rewards and advantages and no critic term leave
+// the loss exactly −ent_coef·H (mean) or −ent_coef·8·H (sum), H the batch's mean entropy.
+TEST(ActorCriticAgent, TheEntropyBonusIsOnTheMeanOrTheSum) {
+  const envs::CartPole cartpole;
+  for (const std::string reduction : {"mean", "sum"}) {
+    AcConfig c = config("a2c", false);
+    c.ent_coef = 0.5;
+    c.entropy_reduction = reduction;
+    c.vf_coef = 0;  // the critic's own predictions are not 0
+    ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
+    const AcMetrics m = agent.update(rollout({0.F}, 0), 0.0);
+    EXPECT_NEAR(m.entropy, std::log(2.0), 0.01) << reduction;  // near-uniform over 2 actions
+    EXPECT_NEAR(m.loss, -0.5 * (reduction == "sum" ? 8.0 : 1.0) * m.entropy, 1e-6) << reduction;
   }
 }
 

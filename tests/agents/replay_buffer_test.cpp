@@ -4,7 +4,9 @@
 #include <torch/torch.h>
 
 #include <set>
-#include <sstream>
+#include <string>
+
+#include "agents/archive.h"
 
 namespace ivrl::agents {
 namespace {
@@ -178,17 +180,12 @@ TEST(ReplayBuffer, SavesOnlyWrittenSlotsAndLoadsThemBack) {
   ReplayBuffer buffer(vector_options(1000, 2));
   play(buffer, 0, 1, 5, false);
   play(buffer, 1, 2, 4, true);
-  torch::serialize::OutputArchive archive;
+  Archive archive;
   buffer.save(archive);
-  std::ostringstream bytes;
-  archive.save_to(bytes);
-  EXPECT_LT(bytes.str().size(), 20000U);  // the whole buffer would be 1000 slots x 4 tensors
-  torch::serialize::InputArchive in;
-  std::istringstream stream(bytes.str());
-  in.load_from(stream);
-  torch::Tensor frames;
-  ASSERT_TRUE(in.try_read("env0/frames", frames));
-  EXPECT_EQ(frames.size(0), 6);  // 5 steps + the final observation
+  const std::string bytes = archive.to_bytes();
+  EXPECT_LT(bytes.size(), 20000U);  // the whole buffer would be 1000 slots x 4 tensors
+  const Archive in = Archive::from_bytes(bytes);
+  EXPECT_EQ(in.tensor("env0/frames").size(0), 6);  // 5 steps + the final observation
   ReplayBuffer restored(vector_options(1000, 2));
   restored.load(in);
   EXPECT_EQ(restored.size(), buffer.size());

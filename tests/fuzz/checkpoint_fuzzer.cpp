@@ -1,8 +1,8 @@
 // Fuzzes the checkpoint reader (agents/checkpoint.cpp, state_archive.cpp, the loops' and agents' load, the
 // replay buffer's load, VectorEnv::restore) the way an attacker would: the input is a state.pt, and the
 // harness writes a checkpoint directory around it whose meta.yaml carries its correct size and CRC-32C, so
-// the bytes reach torch's archive reader and our loaders. Any input either loads or is an ivrl::Error.
-// The first byte picks the loop: even, DQN on CartPole; odd, A2C on CartPole (both with small networks).
+// the bytes reach ivrl's archive parser (agents/archive.cpp) and our loaders. Any input either loads or is an
+// ivrl::Error. The first byte picks the loop: even, DQN on CartPole; odd, A2C on CartPole (both with small networks).
 
 #include <stdlib.h>
 #include <unistd.h>

@@ -192,19 +192,26 @@ TEST_F(IvrlTrainSafety, EditedOrTransplantedCheckpointsAreRefused) {
   testing::expect_bad_input(eval("--run " + run), "", "state.pt: is not a regular file");
 }
 
-// Found by fuzz_checkpoint: a state.pt whose archive names an unknown TorchScript type made torch throw a
-// jit::ErrorReport (not a c10::Error), which escaped as an internal error. Its meta.yaml is made to match.
-TEST_F(IvrlTrainSafety, ACheckpointTorchCannotParseIsOneLine) {
+// Found by fuzz_checkpoint when state.pt was LibTorch's archive format (a TorchScript module): one file made
+// torch throw a jit::ErrorReport that escaped as an internal error, two crashed its importer with SIGSEGV. The
+// state is now ivrl's own format (agents/archive.h), and each of them, made to match meta.yaml, is a one-line
+// error with exit code 2 from both ivrl-eval and a resuming ivrl-train.
+TEST_F(IvrlTrainSafety, StateFilesInAnotherFormatAreOneLineErrors) {
   const std::string run = dir_.file("run");
   ASSERT_EQ(train_a2c("cartpole", run).exit_code, 0);
   const std::string latest = run + "/checkpoints/latest";
-  const std::string found =
-      read_file(std::string(IVRL_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_checkpoint/regression_jit_error_report.pt");
-  const std::string state = found.substr(1);  // the harness's first byte picks the loop
-  forge_state(latest, state);
-  testing::expect_bad_input(eval("--run " + run), "", "state.pt: cannot be read (");
-  expect_bad_input("--algo a2c --env cartpole --steps 320 --set eval_episodes=0 --set eval_interval=0 --run-dir " + run,
-                   "state.pt: cannot be read (");
+  const std::string fuzz = std::string(IVRL_SOURCE_DIR) + "/tests/fuzz/";
+  for (const std::string file :
+       {"known_torch_crashes/jit_error_report.pt", "known_torch_crashes/jit_parse_class_constant_segv.pt",
+        "known_torch_crashes/second_segv.pt"}) {
+    SCOPED_TRACE(file);
+    const std::string state = read_file(fuzz + file).substr(1);  // the harness's first byte picks the loop
+    forge_state(latest, state);
+    testing::expect_bad_input(eval("--run " + run), "", "state.pt: not an ivrl state file (no IVRLSTAT header");
+    expect_bad_input(
+        "--algo a2c --env cartpole --steps 320 --set eval_episodes=0 --set eval_interval=0 --run-dir " + run,
+        "state.pt: not an ivrl state file (no IVRLSTAT header");
+  }
 }
 
 // Item 11: a utility named like a metric would make two columns of one name.

@@ -1,6 +1,7 @@
 # iv-a2c on defend_the_center with the paper's reference settings (shared/reference/ivrl.md): 640x480 RGB render,
 # crop (bottom 1/12, 3/32 of the width each side), 84x84 gray stacked 4, frame skip 2, one env;
-# Adam, actor lr 1e-4, critic lr 5e-4, needs lr 1e-4, gamma 0.99, 100-step returns, entropy 0.001, value 0.5,
+# Adam, actor lr 1e-4, critic lr 5e-4, needs lr 1e-4, gamma 0.99, 100-step returns, entropy 0.001 summed over
+# the rollout (the reference's form: 100x a mean), value 0.5,
 # no gradient clipping, the policy term on pi (the paper's and the reference's form), three Nature CNN trunks.
 steps: 5000000
 num_envs: 1
@@ -17,6 +18,7 @@ ac:
   critic_lr: 0.0005
   needs_lr: 0.0001
   ent_coef: 0.001
+  entropy_reduction: sum
   vf_coef: 0.5
   max_grad_norm: 0
   actor_objective: prob
