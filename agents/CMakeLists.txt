@@ -16,6 +16,8 @@ add_library(ivrl_agents STATIC
   training_loop.cpp
   checkpoint.cpp
   policy.cpp
+  progress_columns.cpp
+  trainer.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)
 ivrl_use_torch_pch(ivrl_agents)

@@ -12,6 +12,7 @@ add_library(ivrl_core STATIC
   memory.cpp
   progress.cpp
   rng.cpp
+  run_claim.cpp
   run_dir.cpp
   signals.cpp
   subprocess.cpp

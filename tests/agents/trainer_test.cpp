@@ -1,0 +1,104 @@
+#include "agents/trainer.h"
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/config.h"
+#include "core/csv_reader.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "envs/cartpole.h"
+#include "networks/device.h"
+#include "tests/test_support.h"
+
+namespace ivrl::agents {
+namespace {
+
+namespace fs = std::filesystem;
+using ivrl::testing::ScratchDir;
+
+// A 200-step A2C session on CartPole logging every 40 steps, into `path`.
+TrainSession session(const std::string& path, double lr = 0.001) {
+  networks::configure_torch(1);
+  TrainSession s;
+  TrainConfig& c = s.config;
+  ConfigSchema schema;
+  c.describe(schema);
+  c.algo = "a2c";
+  c.env.name = "cartpole";
+  c.num_envs = 2;
+  c.steps = 200;
+  c.log_interval = 40;
+  c.checkpoint_interval = 80;
+  c.eval_interval = 0;
+  c.eval_episodes = 2;
+  c.ac.n_steps = 10;
+  c.ac.mlp_hidden = {8};
+  c.ac.hidden = 0;
+  c.ac.lr = lr;
+  c.apply_algorithm();
+  s.config_yaml = to_yaml(schema);
+  s.spec = envs::CartPole().spec();
+  s.run_path = path;
+  return s;
+}
+
+std::vector<double> logged_steps(const std::string& run) {
+  const CsvTable table = parse_csv_numbers(read_file(run + "/progress.csv"), "progress.csv");
+  std::vector<double> steps;
+  for (const auto& row : table.rows) steps.push_back(row[0]);
+  return steps;
+}
+
+TEST(Trainer, ASessionWritesTheWholeRunDirectory) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  Trainer trainer(session(run));
+  EXPECT_EQ(trainer.run(), TrainOutcome::kFinished);
+  for (const char* file : {".ivrl-run", "config.yaml", "progress.csv", "model.pt", "eval.json",
+                           "checkpoints/latest/state.pt", "checkpoints/latest/meta.yaml"}) {
+    EXPECT_TRUE(fs::exists(run + "/" + file)) << file;
+  }
+  EXPECT_EQ(logged_steps(run), (std::vector<double>{40, 80, 120, 160, 200}));
+}
+
+TEST(Trainer, AStoppedSessionResumesWhereItStoppedWithoutRepeatingRows) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  TrainSession first = session(run);
+  first.stop_at = 100;
+  EXPECT_EQ(Trainer(std::move(first)).run(), TrainOutcome::kStopped);
+  EXPECT_FALSE(fs::exists(run + "/model.pt"));
+  EXPECT_EQ(Trainer(session(run)).run(), TrainOutcome::kFinished);
+  // The stopped session logged its last step too; the resumed one goes on from there.
+  EXPECT_EQ(logged_steps(run), (std::vector<double>{40, 80, 100, 120, 160, 200}));
+  EXPECT_TRUE(fs::exists(run + "/model.pt"));
+}
+
+TEST(Trainer, AnotherConfigIsRefusedNamingTheSettingAndTheRunIsKept) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  EXPECT_EQ(Trainer(session(run)).run(), TrainOutcome::kFinished);
+  try {
+    Trainer again(session(run, 0.002));
+    ADD_FAILURE() << "resumed with another lr";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("lr: 0.002'"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(run + "/model.pt"));
+}
+
+TEST(Trainer, AFailedFirstSessionLeavesNoDirectory) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("never");
+  TrainSession s = session(run);
+  s.config.env.name = "no_such_env";  // found once the directory is claimed
+  EXPECT_THROW(Trainer(std::move(s)), Error);
+  EXPECT_FALSE(fs::exists(run));
+}
+
+}  // namespace
+}  // namespace ivrl::agents
