@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "agents/innate_reward.h"
 #include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
@@ -184,13 +185,8 @@ void ActorCriticAgent::reward(float native, const float* utilities, float* out) 
     std::copy(utilities, utilities + num_utilities_, out);
     return;
   }
-  if (config_.reward == "native") {
-    out[0] = native;
-    return;
-  }
-  double total = 0;
-  for (int k = 0; k < num_utilities_; ++k) total += config_.fixed_weight * utilities[k];
-  out[0] = static_cast<float>(total);
+  out[0] = static_cast<float>(step_reward(reward_rule(config_.reward, false), native, fixed_weights_.data_ptr<float>(),
+                                          utilities, num_utilities_));
 }
 
 void ActorCriticAgent::set_learning_rates(double scale) {

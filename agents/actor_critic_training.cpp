@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "agents/evaluation.h"
+#include "agents/innate_reward.h"
 #include "agents/obs_view.h"
 #include "agents/state_archive.h"
 #include "core/progress.h"
@@ -19,13 +20,6 @@ const std::vector<std::string>& actor_critic_metric_names() {
 }
 
 namespace {
-
-// Σ_k w_k·u_k: the innate (or fixed-weight) reward of one step.
-double weighted(const float* weights, const float* utilities, int k) {
-  double total = 0;
-  for (int j = 0; j < k; ++j) total += static_cast<double>(weights[j]) * utilities[j];
-  return total;
-}
 
 RolloutBufferOptions rollout_options(const TrainConfig& config, const envs::EnvSpec& spec, int n, int values,
                                      int weights) {
@@ -76,7 +70,7 @@ void ActorCriticLoop::in_agent(Body&& body) {
 void ActorCriticLoop::collect_step(int t) {
   const int n = env_.num_envs();
   const int k = env_.spec().num_utilities();
-  const bool native = !config_.ac.innate && config_.ac.reward == "native";
+  const RewardRule rule = reward_rule(config_.ac.reward, config_.ac.innate);
   AcAction action;
   in_agent([&] {
     action = agent_.act(obs_);
@@ -97,7 +91,7 @@ void ActorCriticLoop::collect_step(int t) {
     const auto index = static_cast<std::size_t>(i);
     const float* u = env_.utilities().data() + index * static_cast<std::size_t>(k);
     agent_.reward(env_.rewards()[index], u, &reward_rows[i][0]);
-    innate_return_[index] += native ? env_.rewards()[index] : weighted(&weights[i][0], u, k);
+    innate_return_[index] += step_reward(rule, env_.rewards()[index], &weights[i][0], u, k);
     log_.add_weights(&weights[i][0]);
     term[i] = env_.terminated()[index] != 0 ? 1.F : 0.F;
     trunc[i] = env_.truncated()[index] != 0 ? 1.F : 0.F;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "agents/innate_reward.h"
 #include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
@@ -48,7 +49,9 @@ DqnAgent::DqnAgent(const envs::EnvSpec& spec, const DqnConfig& config, torch::De
       device_(device),
       num_actions_(spec.num_actions),
       num_utilities_(spec.num_utilities()),
-      rng_(derive_seed(seed, "dqn")) {
+      rng_(derive_seed(seed, "dqn")),
+      reward_rule_(reward_rule(config.reward, config.innate)),
+      huber_(config.loss != "mse") {
   torch::manual_seed(derive_seed(seed, "dqn-init"));
   const networks::EncoderOptions encoder = networks::encoder_options(spec, config.mlp_hidden);
   std::vector<torch::Tensor> parameters;
@@ -118,10 +121,7 @@ DqnAction DqnAgent::act(const torch::Tensor& obs, double epsilon) {
 }
 
 float DqnAgent::reward(float native, const float* utilities, const float* weights) const {
-  if (!config_.innate && config_.reward == "native") return native;
-  double total = 0;
-  for (int k = 0; k < num_utilities_; ++k) total += static_cast<double>(weights[k]) * utilities[k];
-  return static_cast<float>(total);
+  return static_cast<float>(step_reward(reward_rule_, native, weights, utilities, num_utilities_));
 }
 
 DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
@@ -140,7 +140,7 @@ DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
     target = batch.returns + batch.discount * next_value;
   }
   const torch::Tensor q = online_q(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1);
-  const torch::Tensor loss = config_.loss == "mse" ? torch::mse_loss(q, target) : torch::smooth_l1_loss(q, target);
+  const torch::Tensor loss = huber_ ? torch::smooth_l1_loss(q, target) : torch::mse_loss(q, target);
   optimizer_->zero_grad();
   loss.backward();
   if (config_.max_grad_norm > 0) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "agents/dqn_config.h"
+#include "agents/innate_reward.h"
 #include "agents/replay_buffer.h"
 #include "core/rng.h"
 #include "envs/env_spec.h"
@@ -75,6 +76,8 @@ class DqnAgent {
   int num_actions_;
   int num_utilities_;
   Rng rng_;
+  RewardRule reward_rule_;  ///< from config.reward, parsed once
+  bool huber_;              ///< config.loss == "huber", parsed once
   networks::QNetwork q_{nullptr};
   networks::QNetwork q_target_{nullptr};
   networks::IvQNetwork iv_{nullptr};

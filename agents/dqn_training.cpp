@@ -28,7 +28,6 @@ ReplayBufferOptions replay_options(const TrainConfig& config, const envs::EnvSpe
   options.frame_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
   options.frame_shape[0] /= stack;
   options.stack = stack;
-  options.num_utilities = spec.num_utilities();
   return options;
 }
 
@@ -47,7 +46,8 @@ DqnLoop::DqnLoop(const TrainConfig& config, DqnAgent& agent)
       log_(env_.spec().num_utilities(), env_.spec().frame_skip),
       next_log_(config.log_interval),
       next_target_(config.dqn.target_update_interval),
-      next_train_(config.dqn.learning_starts) {
+      next_train_(config.dqn.learning_starts),
+      soft_target_(config.dqn.target_update == "soft") {
   // Observations live in one host buffer that torch views without copying.
   obs_ = batch_view(batch_, env_.spec(), env_.num_envs());
 }
@@ -74,8 +74,7 @@ void DqnLoop::step_envs(double epsilon) {
     log_.add_weights(&weights[i][0]);
     const bool done = env_.done(i);
     const torch::Tensor next = done ? observation_view(env_.final_observation(i).data(), env_.spec()) : obs_[i];
-    buffer_.add(i, action.actions[index], reward, torch::from_blob(const_cast<float*>(u), {k}), action.weights[i],
-                env_.terminated()[index] != 0, env_.truncated()[index] != 0, next);
+    buffer_.add(i, action.actions[index], reward, env_.terminated()[index] != 0, env_.truncated()[index] != 0, next);
     if (done) {
       buffer_.start_episode(i, obs_[i]);
       log_.end_episode(env_.episode(i).score, innate_return_[index], env_.episode(i).length_tics);
@@ -96,10 +95,10 @@ void DqnLoop::learn() {
       last_ = agent_.update(buffer_.sample(dqn.batch_size, dqn.n_step, dqn.gamma, sample_rng_));
       ++updates_;
       check_finite(last_.loss, "TD loss", steps_);
-      if (dqn.target_update == "soft") agent_.update_target(dqn.tau);
+      if (soft_target_) agent_.update_target(dqn.tau);
     }
   }
-  if (dqn.target_update == "hard" && steps_ >= next_target_) {
+  if (!soft_target_ && steps_ >= next_target_) {
     while (next_target_ <= steps_) next_target_ += dqn.target_update_interval;
     agent_.update_target(1.0);
   }

@@ -59,6 +59,7 @@ class DqnLoop : public TrainingLoop {
   std::int64_t next_log_;
   std::int64_t next_target_;
   std::int64_t next_train_;
+  bool soft_target_;  ///< config.dqn.target_update == "soft", parsed once
   std::int64_t updates_ = 0;
 };
 

@@ -1,19 +1,19 @@
 #include "agents/innate_reward.h"
 
-#include <torch/torch.h>
-
 namespace ivrl::agents {
 
-torch::Tensor innate_reward(const torch::Tensor& weights, const torch::Tensor& utilities) {
-  TORCH_CHECK(weights.dim() == 2 && weights.sizes() == utilities.sizes(),
-              "innate_reward: weights and utilities must both be [B, K], got ", weights.sizes(), " and ",
-              utilities.sizes());
-  return (weights * utilities).sum(1);
+RewardRule reward_rule(const std::string& reward, bool innate) {
+  return !innate && reward == "native" ? RewardRule::kNative : RewardRule::kWeighted;
 }
 
-torch::Tensor fixed_weights(int num_utilities, double value, torch::Device device) {
-  TORCH_CHECK(num_utilities > 0, "fixed_weights: need at least one utility");
-  return torch::full({num_utilities}, value, torch::TensorOptions().dtype(torch::kFloat32).device(device));
+double innate_reward(const float* weights, const float* utilities, int k) {
+  double total = 0;
+  for (int j = 0; j < k; ++j) total += static_cast<double>(weights[j]) * utilities[j];
+  return total;
+}
+
+double step_reward(RewardRule rule, float native, const float* weights, const float* utilities, int k) {
+  return rule == RewardRule::kNative ? native : innate_reward(weights, utilities, k);
 }
 
 }  // namespace ivrl::agents

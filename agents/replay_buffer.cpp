@@ -28,8 +28,6 @@ ReplayBuffer::ReplayBuffer(ReplayBufferOptions options) : options_(std::move(opt
       shape, torch::TensorOptions().dtype(options_.pixels ? torch::kUInt8 : torch::kFloat32).device(options_.device));
   actions_ = torch::zeros({slots}, torch::kInt32);
   rewards_ = torch::zeros({slots}, torch::kFloat32);
-  utilities_ = torch::zeros({slots, options_.num_utilities}, torch::kFloat32);
-  weights_ = torch::zeros({slots, options_.num_utilities}, torch::kFloat32);
   flags_.assign(static_cast<std::size_t>(slots), 0);
   head_.assign(static_cast<std::size_t>(options_.num_envs), -1);
   written_.assign(static_cast<std::size_t>(options_.num_envs), 0);
@@ -37,7 +35,7 @@ ReplayBuffer::ReplayBuffer(ReplayBufferOptions options) : options_(std::move(opt
 
 std::int64_t ReplayBuffer::bytes_per_slot() const {
   const std::int64_t frame = frame_elements_ * (options_.pixels ? 1 : 4);
-  return frame + 4 /*action*/ + 4 /*reward*/ + 8 * options_.num_utilities /*utilities, weights*/ + 1 /*flags*/;
+  return frame + 4 /*action*/ + 4 /*reward*/ + 1 /*flags*/;
 }
 
 void ReplayBuffer::write_frame(int env, std::int64_t t, const torch::Tensor& obs) {
@@ -56,16 +54,13 @@ void ReplayBuffer::start_episode(int env, const torch::Tensor& obs) {
   flags_[static_cast<std::size_t>(slot(env, t))] = kEpisodeStart;
 }
 
-void ReplayBuffer::add(int env, std::int64_t action, float reward, const torch::Tensor& utilities,
-                       const torch::Tensor& weights, bool terminated, bool truncated,
+void ReplayBuffer::add(int env, std::int64_t action, float reward, bool terminated, bool truncated,
                        const torch::Tensor& next_or_final_obs) {
   const std::int64_t t = head_[static_cast<std::size_t>(env)];
   if (t < 0) throw std::logic_error("ReplayBuffer::add before start_episode for env " + std::to_string(env));
   const std::int64_t s = slot(env, t);
   actions_[s] = static_cast<std::int32_t>(action);
   rewards_[s] = reward;
-  utilities_[s].copy_(utilities);
-  weights_[s].copy_(weights);
   auto& flags = flags_[static_cast<std::size_t>(s)];
   flags |= kTransition;
   if (terminated) flags |= kTerminated;
@@ -116,21 +111,17 @@ std::int64_t ReplayBuffer::size() const {
 ReplayBatch ReplayBuffer::sample(std::int64_t batch, int n_step, double gamma, Rng& rng) const {
   if (batch < 1 || n_step < 1) throw std::invalid_argument("ReplayBuffer::sample: batch and n_step must be positive");
   const auto stack = static_cast<std::int64_t>(options_.stack);
-  const std::int64_t k = options_.num_utilities;
   torch::Tensor obs_index = torch::empty({batch * stack}, torch::kInt64);
   torch::Tensor next_index = torch::empty({batch * stack}, torch::kInt64);
   torch::Tensor first_index = torch::empty({batch}, torch::kInt64);
   torch::Tensor returns = torch::zeros({batch}, torch::kFloat32);
-  torch::Tensor utility_returns = torch::zeros({batch, k}, torch::kFloat32);
   torch::Tensor discount = torch::empty({batch}, torch::kFloat32);
   auto obs_i = obs_index.accessor<std::int64_t, 1>();
   auto next_i = next_index.accessor<std::int64_t, 1>();
   auto first_i = first_index.accessor<std::int64_t, 1>();
   auto ret = returns.accessor<float, 1>();
-  auto uret = utility_returns.accessor<float, 2>();
   auto disc = discount.accessor<float, 1>();
   const auto rewards = rewards_.accessor<float, 1>();
-  const auto utilities = utilities_.accessor<float, 2>();
 
   std::int64_t filled = 0;
   for (std::int64_t attempt = 0; filled < batch; ++attempt) {
@@ -149,7 +140,6 @@ ReplayBatch ReplayBuffer::sample(std::int64_t batch, int n_step, double gamma, R
     for (int i = 0; i < n_step; ++i) {
       const std::int64_t s = slot(env, t + i);
       ret[filled] += static_cast<float>(factor * rewards[s]);
-      for (std::int64_t j = 0; j < k; ++j) uret[filled][j] += static_cast<float>(factor * utilities[s][j]);
       factor *= gamma;
       ++steps;
       const std::uint8_t f = flags_[static_cast<std::size_t>(s)];
@@ -173,8 +163,6 @@ ReplayBatch ReplayBuffer::sample(std::int64_t batch, int n_step, double gamma, R
   out.next_obs = gather(next_index);
   out.actions = actions_.index_select(0, first_index).to(torch::kInt64).to(options_.device);
   out.returns = returns.to(options_.device);
-  out.utility_returns = utility_returns.to(options_.device);
-  out.weights = weights_.index_select(0, first_index).to(options_.device);
   out.discount = discount.to(options_.device);
   return out;
 }
@@ -189,8 +177,7 @@ torch::Tensor host_tensor(const std::vector<std::int64_t>& values) {
 
 ReplayBatch ReplayBatch::to(torch::Device device) const {
   const auto move = [&](const torch::Tensor& t) { return t.defined() ? t.to(device) : t; };
-  return ReplayBatch{move(obs),     move(actions),  move(returns), move(utility_returns),
-                     move(weights), move(next_obs), move(discount)};
+  return ReplayBatch{move(obs), move(actions), move(returns), move(next_obs), move(discount)};
 }
 
 std::int64_t ReplayBuffer::filled(int env) const {
@@ -210,8 +197,6 @@ void ReplayBuffer::save(Archive& archive) const {
     put_tensor(archive, prefix + "frames", frames_.narrow(0, begin, n).cpu().clone());
     put_tensor(archive, prefix + "actions", actions_.narrow(0, begin, n).clone());
     put_tensor(archive, prefix + "rewards", rewards_.narrow(0, begin, n).clone());
-    put_tensor(archive, prefix + "utilities", utilities_.narrow(0, begin, n).clone());
-    put_tensor(archive, prefix + "weights", weights_.narrow(0, begin, n).clone());
     put_tensor(archive, prefix + "flags", flags.narrow(0, begin, n).clone());
   }
 }
@@ -241,14 +226,10 @@ void ReplayBuffer::load(const Archive& archive) {
     torch::Tensor frames = frames_.narrow(0, begin, n);
     torch::Tensor actions = actions_.narrow(0, begin, n);
     torch::Tensor rewards = rewards_.narrow(0, begin, n);
-    torch::Tensor utilities = utilities_.narrow(0, begin, n);
-    torch::Tensor weights = weights_.narrow(0, begin, n);
     torch::Tensor flags = torch::empty({n}, torch::kUInt8);
     get_tensor(archive, prefix + "frames", frames);
     get_tensor(archive, prefix + "actions", actions);
     get_tensor(archive, prefix + "rewards", rewards);
-    get_tensor(archive, prefix + "utilities", utilities);
-    get_tensor(archive, prefix + "weights", weights);
     get_tensor(archive, prefix + "flags", flags);
     std::memcpy(flags_.data() + begin, flags.data_ptr<std::uint8_t>(), static_cast<std::size_t>(n));
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Experience replay for the DQN family. Each of N envs writes into its own ring of capacity / N slots in
 // time order; a slot holds the newest frame of the observation at that time plus the transition taken from
-// it (action, native or innate reward, utility vector, the needs weights used, terminated, truncated).
+// it (action, the scalar reward learned from: native, fixed-weight or innate, terminated, truncated).
 // Stacked observations and next observations are rebuilt from consecutive slots at sample time, so a frame
 // is stored once (1 M transitions of 4×84×84 cost ≤ 7.1 GB). An episode end spends one extra slot on the
 // final observation, which truncation bootstraps from. n-step returns are summed at sample time.
@@ -23,19 +23,16 @@ struct ReplayBufferOptions {
   std::vector<std::int64_t> frame_shape;  ///< one frame: [C, H, W] for pixels, [D] for vectors
   int stack = 1;                          ///< frames per observation, oldest first along dim 0
   bool pixels = false;                    ///< uint8 frames (true) or float vectors (false)
-  int num_utilities = 1;                  ///< K
   torch::Device device = torch::kCPU;     ///< where the storage lives and batches are returned
 };
 
 /// A sampled batch; tensors on the buffer's device.
 struct ReplayBatch {
-  torch::Tensor obs;              ///< [B, stack·C, H, W] uint8 or [B, D] float
-  torch::Tensor actions;          ///< [B] int64
-  torch::Tensor returns;          ///< [B] float: Σ_{i<n} γ^i r_{t+i}
-  torch::Tensor utility_returns;  ///< [B, K] float: Σ_{i<n} γ^i u_{t+i}
-  torch::Tensor weights;          ///< [B, K] float: the needs weights used at t
-  torch::Tensor next_obs;         ///< [B, ...] observation n steps later (or the episode's final one)
-  torch::Tensor discount;         ///< [B] float: γ^m where m ≤ n steps were summed; 0 after termination
+  torch::Tensor obs;       ///< [B, stack·C, H, W] uint8 or [B, D] float
+  torch::Tensor actions;   ///< [B] int64
+  torch::Tensor returns;   ///< [B] float: Σ_{i<n} γ^i r_{t+i}
+  torch::Tensor next_obs;  ///< [B, ...] observation n steps later (or the episode's final one)
+  torch::Tensor discount;  ///< [B] float: γ^m where m ≤ n steps were summed; 0 after termination
 
   /// The batch on `device` (no copy for tensors already there).
   ReplayBatch to(torch::Device device) const;
@@ -50,8 +47,8 @@ class ReplayBuffer {
   /// Records the transition taken from env `env`'s last recorded observation and the observation it led
   /// to: `next_obs` when the episode goes on, else `final_obs` (the episode's last observation), after
   /// which call start_episode with the next episode's first observation.
-  void add(int env, std::int64_t action, float reward, const torch::Tensor& utilities, const torch::Tensor& weights,
-           bool terminated, bool truncated, const torch::Tensor& next_or_final_obs);
+  void add(int env, std::int64_t action, float reward, bool terminated, bool truncated,
+           const torch::Tensor& next_or_final_obs);
 
   /// Uniformly samples `batch` transitions with `n_step`-step returns discounted by `gamma`.
   ReplayBatch sample(std::int64_t batch, int n_step, double gamma, Rng& rng) const;
@@ -85,8 +82,6 @@ class ReplayBuffer {
   torch::Tensor frames_;               ///< [N·ring, frame...]
   torch::Tensor actions_;              ///< [N·ring] int32
   torch::Tensor rewards_;              ///< [N·ring] float
-  torch::Tensor utilities_;            ///< [N·ring, K] float
-  torch::Tensor weights_;              ///< [N·ring, K] float
   std::vector<std::uint8_t> flags_;    ///< [N·ring] Flags, kept on the host for sampling decisions
   std::vector<std::int64_t> head_;     ///< per env: time index of the last written frame (−1: none)
   std::vector<std::int64_t> written_;  ///< per env: frames written so far

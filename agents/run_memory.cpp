@@ -70,13 +70,13 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
     const std::uint64_t frame = elements / std::max<std::uint64_t>(stack, 1) * (pixels ? 1 : 4);
     const auto capacity =
         static_cast<std::uint64_t>(std::max<std::int64_t>(config.dqn.buffer_size, 4 * config.num_envs));
-    estimate.buffer = capacity * (frame + 9 + 8 * k);
+    estimate.buffer = capacity * (frame + 9);
     estimate.update = static_cast<std::uint64_t>(config.dqn.batch_size) * 2 * float_sample;
     // Parameters, gradients, Adam's two moments and the target network: 5 copies of 4 bytes.
     estimate.network = 20 * parameters(spec, config.dqn.mlp_hidden, config.dqn.hidden, 0, 2);
   } else {
     const std::uint64_t samples = static_cast<std::uint64_t>(config.ac.n_steps) * n;
-    estimate.buffer = samples * (elements * (pixels ? 1 : 4) + 4 * (3 * k + 8));
+    estimate.buffer = samples * (elements * (pixels ? 1 : 4) + 4 * (4 * k + 8));
     const std::uint64_t minibatch =
         config.ac.method == "ppo" ? samples / static_cast<std::uint64_t>(std::max(config.ac.minibatches, 1)) : samples;
     estimate.update = std::max<std::uint64_t>(minibatch, 1) * float_sample;

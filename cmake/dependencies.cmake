@@ -8,7 +8,6 @@ find_package(Torch REQUIRED)
 if(IVRL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
-find_package(benchmark QUIET)
 
 # Debian's yaml-cpp exports a plain `yaml-cpp` target; name it once here.
 if(TARGET yaml-cpp::yaml-cpp)

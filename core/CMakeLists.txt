@@ -1,4 +1,4 @@
-# ivrl_core: errors, config, RNG, logging, progress, CSV, files, run directories, thread pool. No torch.
+# ivrl_core: errors, config, RNG, progress, CSV, files, run directories, thread pool. No torch.
 add_library(ivrl_core STATIC
   allocator.cpp
   config.cpp
@@ -8,7 +8,6 @@ add_library(ivrl_core STATIC
   error.cpp
   files.cpp
   json_writer.cpp
-  logging.cpp
   memory.cpp
   progress.cpp
   rng.cpp

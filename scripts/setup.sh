@@ -10,7 +10,7 @@ packages=(
   g++ cmake ninja-build pkg-config git
   libtorch-dev libopenblas0-pthread
   libopencv-dev libfmt-dev libyaml-cpp-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev
   gnuplot-nox
   clang libclang-rt-14-dev
 )

@@ -21,7 +21,7 @@ ivrl_add_test(envs_vector_env_test SOURCES envs/vector_env_test.cpp LIBS ivrl_en
 ivrl_add_test(envs_vector_env_alloc_test SOURCES envs/vector_env_alloc_test.cpp LIBS ivrl_envs)
 
 ivrl_add_test(networks_device_test TORCH SOURCES networks/device_test.cpp LIBS ivrl_networks)
-ivrl_add_test(agents_innate_reward_test TORCH SOURCES agents/innate_reward_test.cpp
+ivrl_add_test(agents_innate_reward_test SOURCES agents/innate_reward_test.cpp
               LIBS ivrl_agents)
 
 ivrl_add_test(tools_ivrl_bench_test SOURCES tools/ivrl_bench_test.cpp)

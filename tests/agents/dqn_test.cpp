@@ -76,8 +76,6 @@ ReplayBatch batch_of(int n) {
   batch.next_obs = torch::randn({n, 4});
   batch.actions = torch::randint(0, 2, {n}, torch::kInt64);
   batch.returns = torch::ones({n});
-  batch.utility_returns = torch::ones({n, 3});
-  batch.weights = torch::full({n, 3}, 1.0 / 3);
   batch.discount = torch::full({n}, 0.9);
   return batch;
 }

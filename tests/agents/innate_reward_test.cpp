@@ -1,39 +1,34 @@
 #include "agents/innate_reward.h"
 
 #include <gtest/gtest.h>
-#include <torch/torch.h>
 
 namespace ivrl::agents {
 namespace {
 
-TEST(InnateReward, IsTheWeightedSumPerSample) {
-  const torch::Tensor w = torch::tensor({0.1F, 0.2F, 0.3F, 0.4F, 1.F, 0.F, 0.F, 0.F}).view({2, 4});
-  const torch::Tensor u = torch::tensor({1.F, -2.F, 3.F, 0.5F, 7.F, 100.F, -5.F, 2.F}).view({2, 4});
-  const torch::Tensor r = innate_reward(w, u);
-  ASSERT_EQ(r.sizes(), torch::IntArrayRef({2}));
-  EXPECT_FLOAT_EQ(r[0].item<float>(), 0.1F - 0.4F + 0.9F + 0.2F);
-  EXPECT_FLOAT_EQ(r[1].item<float>(), 7.F);
+TEST(InnateReward, IsTheWeightedSum) {
+  const float w[4] = {0.1F, 0.2F, 0.3F, 0.4F};
+  const float u[4] = {1.F, -2.F, 3.F, 0.5F};
+  EXPECT_DOUBLE_EQ(innate_reward(w, u, 4), 0.1 * 1 + 0.2 * -2 + 0.3 * 3 + 0.4 * 0.5);
+  EXPECT_DOUBLE_EQ(innate_reward(w, u, 0), 0.0);
+  const float one_hot[3] = {0.F, 1.F, 0.F};
+  const float big[3] = {1e30F, 7.F, -1e30F};
+  EXPECT_DOUBLE_EQ(innate_reward(one_hot, big, 3), 7.0);  // a zero weight removes a utility entirely
 }
 
 TEST(InnateReward, FixedBaselineWeightsAverageTheUtilities) {
-  const torch::Tensor w = fixed_weights(4, 0.25).expand({3, 4});
-  const torch::Tensor u = torch::arange(12, torch::kFloat32).view({3, 4});
-  const torch::Tensor r = innate_reward(w, u);
-  EXPECT_FLOAT_EQ(r[0].item<float>(), 1.5F);
-  EXPECT_FLOAT_EQ(r[2].item<float>(), 0.25F * (8 + 9 + 10 + 11));
+  const float w[4] = {0.25F, 0.25F, 0.25F, 0.25F};
+  const float u[4] = {8.F, 9.F, 10.F, 11.F};
+  EXPECT_DOUBLE_EQ(innate_reward(w, u, 4), 9.5);
 }
 
-TEST(InnateReward, ShapeMismatchIsRejected) {
-  EXPECT_THROW(innate_reward(torch::ones({2, 3}), torch::ones({2, 4})), c10::Error);
-  EXPECT_THROW(fixed_weights(0, 0.25), c10::Error);
-}
-
-TEST(InnateReward, GradientFlowsToTheWeightsOnly) {
-  const torch::Tensor w = torch::full({1, 2}, 0.5F, torch::requires_grad());
-  const torch::Tensor u = torch::tensor({{2.F, -1.F}});
-  innate_reward(w, u).sum().backward();
-  EXPECT_FLOAT_EQ(w.grad()[0][0].item<float>(), 2.F);
-  EXPECT_FLOAT_EQ(w.grad()[0][1].item<float>(), -1.F);
+TEST(InnateReward, TheRuleComesFromTheConfigOnceAndIvAgentsAlwaysWeigh) {
+  EXPECT_EQ(reward_rule("fixed", false), RewardRule::kWeighted);
+  EXPECT_EQ(reward_rule("native", false), RewardRule::kNative);
+  EXPECT_EQ(reward_rule("native", true), RewardRule::kWeighted);
+  const float w[2] = {0.5F, 0.5F};
+  const float u[2] = {2.F, 4.F};
+  EXPECT_DOUBLE_EQ(step_reward(RewardRule::kWeighted, -1.F, w, u, 2), 3.0);
+  EXPECT_DOUBLE_EQ(step_reward(RewardRule::kNative, -1.F, w, u, 2), -1.0);
 }
 
 }  // namespace

@@ -22,18 +22,16 @@ ReplayBufferOptions vector_options(std::int64_t capacity, int envs = 1) {
   options.capacity = capacity;
   options.num_envs = envs;
   options.frame_shape = {2};
-  options.num_utilities = 2;
   return options;
 }
 
-// Plays one episode of `length` steps into `buffer`: action t, reward t, utilities [t, 2t], weights [.25, .75].
+// Plays one episode of `length` steps into `buffer`: action t, reward t.
 void play(ReplayBuffer& buffer, int env, int episode, int length, bool truncate) {
   buffer.start_episode(env, vec_obs(episode, 0));
   for (int t = 0; t < length; ++t) {
     const bool last = t + 1 == length;
     const torch::Tensor next = last ? vec_obs(episode, 90) : vec_obs(episode, t + 1);  // 90 marks the final obs
-    buffer.add(env, t, static_cast<float>(t), torch::tensor({static_cast<float>(t), 2.F * t}),
-               torch::tensor({0.25F, 0.75F}), last && !truncate, last && truncate, next);
+    buffer.add(env, t, static_cast<float>(t), last && !truncate, last && truncate, next);
   }
 }
 
@@ -50,8 +48,6 @@ TEST(ReplayBuffer, OneStepSamplesPairEachObservationWithItsSuccessor) {
     EXPECT_EQ(batch.obs[b][1].item<float>(), -(100.F + t));
     EXPECT_EQ(batch.actions[b].item<std::int64_t>(), t);
     EXPECT_FLOAT_EQ(batch.returns[b].item<float>(), static_cast<float>(t));
-    EXPECT_FLOAT_EQ(batch.utility_returns[b][1].item<float>(), 2.F * t);
-    EXPECT_FLOAT_EQ(batch.weights[b][1].item<float>(), 0.75F);
     const bool last = t == 4;
     EXPECT_EQ(batch.next_obs[b][0].item<float>(), 100.F + (last ? 90 : t + 1));
     EXPECT_FLOAT_EQ(batch.discount[b].item<float>(), last ? 0.F : 0.9F);  // termination: no bootstrap
@@ -111,7 +107,7 @@ TEST(ReplayBuffer, EnvsWriteSeparateRings) {
   buffer.start_episode(1, vec_obs(2, 0));
   for (int t = 0; t < 4; ++t) {
     for (int env = 0; env < 2; ++env) {
-      buffer.add(env, t, 0.F, torch::zeros({2}), torch::zeros({2}), false, false, vec_obs(env + 1, t + 1));
+      buffer.add(env, t, 0.F, false, false, vec_obs(env + 1, t + 1));
     }
   }
   Rng rng(4);
@@ -138,7 +134,7 @@ TEST(ReplayBuffer, PixelStacksAreRebuiltFromSingleFramesAndClampedAtEpisodeStart
   for (int episode = 1; episode <= 2; ++episode) {
     buffer.start_episode(0, stacked(episode, 0));
     for (int t = 0; t < 4; ++t) {
-      buffer.add(0, t, 0.F, torch::zeros({1}), torch::zeros({1}), t == 3, false, stacked(episode, t + 1));
+      buffer.add(0, t, 0.F, t == 3, false, stacked(episode, t + 1));
     }
   }
   Rng rng(5);
@@ -161,10 +157,9 @@ TEST(ReplayBuffer, AMillionAtariTransitionsFitInSevenPointOneGigabytes) {
   options.frame_shape = {1, 84, 84};
   options.stack = 4;
   options.pixels = true;
-  options.num_utilities = 4;
   const ReplayBuffer buffer(options);
   EXPECT_LE(buffer.bytes_per_slot() * 1000000, 7100000000LL);
-  EXPECT_EQ(buffer.bytes_per_slot(), 84 * 84 + 4 + 4 + 32 + 1);
+  EXPECT_EQ(buffer.bytes_per_slot(), 84 * 84 + 4 + 4 + 1);  // frame, action, reward, flags
 }
 
 TEST(ReplayBuffer, SamplingTooEarlyIsAnError) {

@@ -26,8 +26,8 @@ TEST(RunMemory, TheReplayBufferIsCountedPerSlot) {
   envs::EnvSpec spec = pixels(4);
   spec.utilities.resize(4);
   const MemoryEstimate estimate = estimate_run_memory(config, spec);
-  // One 84x84 frame per slot plus action, reward, flags and K = 4 utilities and weights: 7097 bytes.
-  EXPECT_EQ(estimate.buffer, 1000000ULL * 7097ULL);
+  // One 84x84 frame per slot plus action, reward and flags: 7065 bytes (the utilities are not stored).
+  EXPECT_EQ(estimate.buffer, 1000000ULL * 7065ULL);
   EXPECT_GT(estimate.total(), estimate.buffer);
   EXPECT_NE(estimate.describe("replay buffer").find("replay buffer 7.1 GB"), std::string::npos);
 }
