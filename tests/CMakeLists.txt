@@ -48,6 +48,8 @@ ivrl_add_test(agents_archive_test TORCH SOURCES agents/archive_test.cpp LIBS ivr
 ivrl_add_test(agents_state_archive_test TORCH SOURCES agents/state_archive_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_training_device_test TORCH SOURCES agents/training_device_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_trainer_test TORCH SOURCES agents/trainer_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_dqn_update_test TORCH SOURCES agents/dqn_update_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_actor_critic_update_test TORCH SOURCES agents/actor_critic_update_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_progress_columns_test SOURCES agents/progress_columns_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_dqn_learning_test TORCH SOURCES agents/dqn_learning_test.cpp LIBS ivrl_agents ivrl_presets)
 ivrl_add_test(tools_ivrl_train_test SOURCES tools/ivrl_train_test.cpp)

@@ -88,6 +88,27 @@ TEST(ReplayBuffer, NStepReturnsStopAtEpisodeEnds) {
   }
 }
 
+// An n-step window that ends in truncation: episode of 4 steps (rewards 0..3) cut by a time limit, n = 3,
+// γ = 0.5. A window reaching the cut stops there but still bootstraps, from the final observation (190).
+TEST(ReplayBuffer, AnNStepWindowEndingInTruncationBootstrapsFromTheFinalObservation) {
+  ReplayBuffer buffer(vector_options(64));
+  play(buffer, 0, 1, 4, true);
+  Rng rng(3);
+  const ReplayBatch batch = buffer.sample(300, 3, 0.5, rng);
+  std::set<int> seen;
+  for (int b = 0; b < 300; ++b) {
+    const int t = static_cast<int>(batch.obs[b][0].item<float>()) - 100;
+    seen.insert(t);
+    const float expected_return[4] = {0 + 0.5F * 1 + 0.25F * 2, 1 + 0.5F * 2 + 0.25F * 3, 2 + 0.5F * 3, 3};
+    const float expected_discount[4] = {0.125F, 0.125F, 0.25F, 0.5F};
+    const float expected_next[4] = {103, 190, 190, 190};
+    EXPECT_FLOAT_EQ(batch.returns[b].item<float>(), expected_return[t]) << t;
+    EXPECT_FLOAT_EQ(batch.discount[b].item<float>(), expected_discount[t]) << t;
+    EXPECT_EQ(batch.next_obs[b][0].item<float>(), expected_next[t]) << t;
+  }
+  EXPECT_EQ(seen, (std::set<int>{0, 1, 2, 3}));
+}
+
 TEST(ReplayBuffer, WrapAroundKeepsOnlyTheNewestWindow) {
   ReplayBuffer buffer(vector_options(8));
   play(buffer, 0, 1, 30, false);  // 31 frames into 8 slots
