@@ -73,7 +73,7 @@ class ActorCriticAgent {
 
   const AcConfig& config() const { return config_; }
   torch::nn::Module& network();
-  /// Saves the network's parameters to `path` (torch::save).
+  /// Saves the network's parameters to `path` (model.pt, an Archive: agents/state_archive.h).
   void save(const std::string& path);
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
   void load(const std::string& path);

@@ -58,7 +58,7 @@ class DqnAgent {
 
   const DqnConfig& config() const { return config_; }
   torch::nn::Module& network();
-  /// Saves the online network's parameters to `path` (torch::save).
+  /// Saves the online network's parameters to `path` (model.pt, an Archive: agents/state_archive.h).
   void save(const std::string& path);
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
   void load(const std::string& path);
