@@ -12,6 +12,7 @@ ivrl_embed_texts(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp HEADER
 
 add_library(ivrl_envs STATIC
   cartpole.cpp
+  lure.cpp
   env_spec.cpp
   episode_log.cpp
   frame_pipeline.cpp

@@ -17,7 +17,7 @@ void EnvConfig::describe(ConfigSchema& schema) {
 }
 
 std::vector<std::string> builtin_env_names() {
-  std::vector<std::string> names = {"cartpole"};
+  std::vector<std::string> names = {"cartpole", "lure"};
   for (const BuiltinText& scenario : game::builtin_scenarios()) names.push_back(scenario.name);
   return names;
 }
@@ -47,7 +47,7 @@ std::shared_ptr<const game::Scenario> find_scenario(const EnvConfig& config) {
 }  // namespace
 
 bool is_scenario(const EnvConfig& config) {
-  return config.name != "cartpole";
+  return config.name != "cartpole" && config.name != "lure";
 }
 
 std::string scenario_text_of(const EnvConfig& config) {
@@ -63,6 +63,7 @@ EnvFactory make_env_factory(const EnvConfig& config) {
     const CartPoleConfig cartpole = config.cartpole;
     return [cartpole](int) { return std::make_unique<CartPole>(cartpole); };
   }
+  if (config.name == "lure") return [](int) { return std::make_unique<Lure>(); };
   if (auto scenario = find_scenario(config)) {
     auto assets = game::make_assets();
     const game::GameEnvConfig settings = config.game;

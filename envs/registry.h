@@ -8,6 +8,7 @@
 #include "envs/cartpole.h"
 #include "envs/frame_pipeline.h"
 #include "envs/game/game_env.h"
+#include "envs/lure.h"
 #include "envs/vector_env.h"
 
 namespace ivrl {
@@ -33,7 +34,7 @@ struct EnvConfig {
 /// The built-in names `EnvConfig::name` accepts (a scenario file path is accepted too).
 std::vector<std::string> builtin_env_names();
 
-/// True when `config` names a first-person scenario (built-in or a file), false for cartpole.
+/// True when `config` names a first-person scenario (built-in or a file), false for cartpole and lure.
 bool is_scenario(const EnvConfig& config);
 
 /// The YAML text of the scenario `config` names: its captured scenario_text, the built-in's text, or the

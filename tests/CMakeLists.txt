@@ -14,6 +14,7 @@ ivrl_add_test(core_thread_pool_test SOURCES core/thread_pool_test.cpp LIBS ivrl_
 ivrl_add_test(core_yaml_document_test SOURCES core/yaml_document_test.cpp LIBS ivrl_core)
 
 ivrl_add_test(envs_cartpole_test SOURCES envs/cartpole_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_lure_test SOURCES envs/lure_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_frame_pipeline_test SOURCES envs/frame_pipeline_test.cpp LIBS ivrl_envs opencv_imgproc)
 ivrl_add_test(envs_registry_test SOURCES envs/registry_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_throughput_test SOURCES envs/throughput_test.cpp LIBS ivrl_envs)
@@ -50,6 +51,7 @@ ivrl_add_test(agents_training_device_test TORCH SOURCES agents/training_device_t
 ivrl_add_test(agents_trainer_test TORCH SOURCES agents/trainer_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_dqn_update_test TORCH SOURCES agents/dqn_update_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_actor_critic_update_test TORCH SOURCES agents/actor_critic_update_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_needs_learning_test TORCH SOURCES agents/needs_learning_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_progress_columns_test SOURCES agents/progress_columns_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_dqn_learning_test TORCH SOURCES agents/dqn_learning_test.cpp LIBS ivrl_agents ivrl_presets)
 ivrl_add_test(tools_ivrl_train_test SOURCES tools/ivrl_train_test.cpp)

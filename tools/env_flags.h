@@ -20,7 +20,9 @@ struct EnvFlags {
 
   /// Registers the flags on `app`; `with_buttons` adds --buttons.
   void add_to(CLI::App& app, bool with_buttons) {
-    app.add_option("--env", env, "environment: cartpole, defend_the_center, defend_the_line, or a scenario .yaml")
+    app.add_option("--env", env,
+                   "environment: cartpole, lure, defend_the_center, defend_the_line, deadly_corridor, arena, or a "
+                   "scenario .yaml")
         ->required();
     app.add_option("--frame-skip", frame_skip, "tics per agent step (game envs; default 4)");
     app.add_option("--resolution", resolution, "render resolution WxH (game envs; default 160x120)");

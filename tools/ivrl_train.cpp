@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
     TrainFlags flags;
     app.add_option("--algo", flags.algo, "dqn, double-dqn, dueling-dqn, iv-dqn, a2c, ppo, iv-a2c, iv-ppo")->required();
     app.add_option("--env", flags.env,
-                   "cartpole, defend_the_center, defend_the_line, deadly_corridor, arena, or a "
+                   "cartpole, lure, defend_the_center, defend_the_line, deadly_corridor, arena, or a "
                    "scenario .yaml")
         ->required();
     app.add_option("--preset", flags.preset, "shipped settings for (algo, env): tuned (default) or paper");

@@ -8,7 +8,10 @@ namespace {
 TEST(InnateReward, IsTheWeightedSum) {
   const float w[4] = {0.1F, 0.2F, 0.3F, 0.4F};
   const float u[4] = {1.F, -2.F, 3.F, 0.5F};
-  EXPECT_DOUBLE_EQ(innate_reward(w, u, 4), 0.1 * 1 + 0.2 * -2 + 0.3 * 3 + 0.4 * 0.5);
+  double expected = 0;  // the float weights times the float utilities, summed in double
+  for (int k = 0; k < 4; ++k) expected += static_cast<double>(w[k]) * static_cast<double>(u[k]);
+  EXPECT_DOUBLE_EQ(innate_reward(w, u, 4), expected);
+  EXPECT_NEAR(innate_reward(w, u, 4), 0.8, 1e-6);
   EXPECT_DOUBLE_EQ(innate_reward(w, u, 0), 0.0);
   const float one_hot[3] = {0.F, 1.F, 0.F};
   const float big[3] = {1e30F, 7.F, -1e30F};

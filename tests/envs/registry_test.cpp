@@ -24,9 +24,10 @@ TEST(Registry, UnknownNameSuggestsTheClosest) {
     make_env_factory(config);
     FAIL() << "no error";
   } catch (const EnvError& e) {
-    EXPECT_STREQ(e.what(),
-                 "env 'cartpol' is unknown; did you mean 'cartpole'?; choose one of: cartpole, arena, deadly_corridor, "
-                 "defend_the_center, defend_the_line (or a path to a scenario .yaml)");
+    EXPECT_STREQ(
+        e.what(),
+        "env 'cartpol' is unknown; did you mean 'cartpole'?; choose one of: cartpole, lure, arena, deadly_corridor, "
+        "defend_the_center, defend_the_line (or a path to a scenario .yaml)");
     EXPECT_EQ(e.exit_code(), kExitBadInput);
   }
 }
