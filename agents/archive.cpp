@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "core/error.h"
 
@@ -58,6 +59,17 @@ void check_key(const std::string& key) {
 class ArchiveWriter {
  public:
   explicit ArchiveWriter(std::string& out) : out_(out) {}
+
+  /// The bytes archive(a) appends.
+  static std::size_t size_of(const Archive& a) {
+    std::size_t bytes = sizeof(std::uint32_t);
+    for (const auto& [key, tensor] : a.tensors_) {
+      bytes += 3 + key.size() + 2 + 8 * static_cast<std::size_t>(tensor.dim()) + 8 +
+               static_cast<std::size_t>(tensor.numel()) * tensor.element_size();
+    }
+    for (const auto& [key, child] : a.children_) bytes += 3 + key.size() + size_of(child);
+    return bytes;
+  }
 
   void archive(const Archive& a) {
     put<std::uint32_t>(static_cast<std::uint32_t>(a.tensors_.size() + a.children_.size()));
@@ -216,7 +228,10 @@ void Archive::write(const std::string& key, const torch::Tensor& tensor) {
   if (!known || tensor.dim() > kMaxRank) {
     throw CheckpointError(fmt::format("tensor '{}' cannot be stored (internal error)", key));
   }
-  tensors_[key] = tensor.detach().to(torch::kCPU).contiguous().clone();
+  // One copy, contiguous and on the host, whatever the source (a replay buffer's frames can be gigabytes).
+  torch::Tensor copy = torch::empty(tensor.sizes(), tensor.options().device(torch::kCPU).requires_grad(false));
+  copy.copy_(tensor.detach());
+  tensors_[key] = std::move(copy);
 }
 
 Archive& Archive::add_child(const std::string& key) {
@@ -253,7 +268,9 @@ std::vector<std::string> Archive::keys() const {
 
 std::string Archive::to_bytes() const {
   if (!host_is_little_endian()) throw CheckpointError("ivrl state files are little-endian; this host is not");
-  std::string out(kMagic);
+  std::string out;
+  out.reserve(kMagic.size() + sizeof(kVersion) + ArchiveWriter::size_of(*this));  // no reallocation
+  out.append(kMagic);
   ArchiveWriter writer(out);
   writer.put<std::uint32_t>(kVersion);
   writer.archive(*this);

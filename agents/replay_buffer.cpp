@@ -194,10 +194,10 @@ void ReplayBuffer::save(Archive& archive) const {
     const std::int64_t begin = env * ring_;
     const std::int64_t n = filled(env);
     const std::string prefix = fmt::format("env{}/", env);
-    put_tensor(archive, prefix + "frames", frames_.narrow(0, begin, n).cpu().clone());
-    put_tensor(archive, prefix + "actions", actions_.narrow(0, begin, n).clone());
-    put_tensor(archive, prefix + "rewards", rewards_.narrow(0, begin, n).clone());
-    put_tensor(archive, prefix + "flags", flags.narrow(0, begin, n).clone());
+    put_tensor(archive, prefix + "frames", frames_.narrow(0, begin, n));  // the archive keeps a copy
+    put_tensor(archive, prefix + "actions", actions_.narrow(0, begin, n));
+    put_tensor(archive, prefix + "rewards", rewards_.narrow(0, begin, n));
+    put_tensor(archive, prefix + "flags", flags.narrow(0, begin, n));
   }
 }
 
