@@ -5,5 +5,5 @@
 # to ivrl-train, e.g. scripts/main.sh --run-dir runs/mine. Rerunning it resumes (or re-evaluates) the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh release
+IVRL_BUILD_TESTS=OFF scripts/setup.sh release  # the tools only: the test suites are the test command's
 exec build/release/tools/ivrl-train --algo iv-a2c --env defend_the_center --steps "${IVRL_STEPS:-300000}" "$@"

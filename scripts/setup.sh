@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what ivrl needs from Debian 12 packages (only what is missing; quiet when nothing is), then
-# configures and builds one preset (default: release).
+# configures and builds one preset (default: release). IVRL_BUILD_TESTS=OFF leaves the test suites out of the
+# release/debug/asan presets (the main job does: it needs only the tools); the fuzz preset never builds them.
 #   scripts/setup.sh [release|debug|asan|fuzz]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,5 +37,7 @@ fi
 # CI (CI=true) treats warnings as errors; local builds only warn.
 werror=OFF
 [[ "${CI:-}" == "true" ]] && werror=ON
-cmake --preset "$preset" -DIVRL_WERROR="$werror" >/dev/null
+tests=()
+[[ "$preset" != "fuzz" ]] && tests=(-DIVRL_BUILD_TESTS="${IVRL_BUILD_TESTS:-ON}")
+cmake --preset "$preset" -DIVRL_WERROR="$werror" "${tests[@]}" >/dev/null
 cmake --build --preset "$preset" -j "$(nproc)"
