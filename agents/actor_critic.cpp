@@ -81,7 +81,8 @@ ActorCriticAgent::ActorCriticAgent(const envs::EnvSpec& spec, const AcConfig& co
       num_actions_(spec.num_actions),
       num_utilities_(spec.num_utilities()),
       rng_(derive_seed(seed, "actor-critic")),
-      entropy_sum_(config.entropy_reduction == "sum") {
+      entropy_sum_(config.entropy_reduction == "sum"),
+      reward_rule_(agents::reward_rule(config.reward, config.innate)) {
   torch::manual_seed(derive_seed(seed, "actor-critic-init"));
   networks::ActorCriticOptions options;
   options.encoder = networks::encoder_options(spec, config.mlp_hidden, config.cnn);
@@ -185,8 +186,8 @@ void ActorCriticAgent::reward(float native, const float* utilities, float* out) 
     std::copy(utilities, utilities + num_utilities_, out);
     return;
   }
-  out[0] = static_cast<float>(step_reward(reward_rule(config_.reward, false), native, fixed_weights_.data_ptr<float>(),
-                                          utilities, num_utilities_));
+  out[0] = static_cast<float>(
+      step_reward(reward_rule_, native, fixed_weights_.data_ptr<float>(), utilities, num_utilities_));
 }
 
 void ActorCriticAgent::set_learning_rates(double scale) {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "agents/actor_critic_config.h"
+#include "agents/innate_reward.h"
 #include "agents/rollout_buffer.h"
 #include "core/rng.h"
 #include "envs/env_spec.h"
@@ -64,6 +65,8 @@ class ActorCriticAgent {
   torch::Tensor values(const torch::Tensor& obs);
   /// Critic outputs: K for the innate variants, 1 for the baselines.
   int value_outputs() const;
+  /// How a step's scalar reward is formed (the log's innate return uses it too).
+  RewardRule reward_rule() const { return reward_rule_; }
   /// Writes the reward the critic learns for one step into `out` (value_outputs() floats): the utilities
   /// themselves for the innate variants, else fixed weights · u (or the native reward).
   void reward(float native, const float* utilities, float* out) const;
@@ -98,6 +101,7 @@ class ActorCriticAgent {
   std::unique_ptr<torch::optim::Optimizer> optimizer_;
   std::vector<double> base_lrs_;  ///< per parameter group
   bool entropy_sum_ = false;      ///< config.entropy_reduction == "sum", parsed once
+  RewardRule reward_rule_;        ///< from config.reward, parsed once
   torch::Tensor fixed_weights_;   ///< [K] on the CPU
 };
 

@@ -70,7 +70,7 @@ void ActorCriticLoop::in_agent(Body&& body) {
 void ActorCriticLoop::collect_step(int t) {
   const int n = env_.num_envs();
   const int k = env_.spec().num_utilities();
-  const RewardRule rule = reward_rule(config_.ac.reward, config_.ac.innate);
+  const RewardRule rule = agent_.reward_rule();
   AcAction action;
   in_agent([&] {
     action = agent_.act(obs_);
