@@ -2,7 +2,7 @@
 add_library(ivrl_agents STATIC
   innate_reward.cpp
   dqn.cpp
-  dqn_training.cpp
+  dqn_algorithm.cpp
   replay_buffer.cpp
   run_memory.cpp
   rollout_buffer.cpp
@@ -10,7 +10,8 @@ add_library(ivrl_agents STATIC
   training_log.cpp
   evaluation.cpp
   actor_critic.cpp
-  actor_critic_training.cpp
+  actor_critic_algorithm.cpp
+  algorithm.cpp
   archive.cpp
   state_archive.cpp
   training_loop.cpp

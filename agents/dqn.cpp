@@ -50,41 +50,26 @@ DqnAgent::DqnAgent(const envs::EnvSpec& spec, const DqnConfig& config, torch::De
       num_actions_(spec.num_actions),
       num_utilities_(spec.num_utilities()),
       rng_(derive_seed(seed, "dqn")),
-      reward_rule_(reward_rule(config.reward, config.innate)),
-      huber_(config.loss != "mse") {
+      reward_rule_(agents::reward_rule(config.reward, config.innate)),
+      huber_(config.loss != "mse"),
+      epsilon_by_episodes_(config.epsilon_schedule == "episodes") {
   torch::manual_seed(derive_seed(seed, "dqn-init"));
-  const networks::EncoderOptions encoder = networks::encoder_options(spec, config.mlp_hidden);
-  std::vector<torch::Tensor> parameters;
-  if (config.innate) {
-    iv_ = networks::IvQNetwork(networks::IvQNetworkOptions{encoder, num_actions_, num_utilities_, config.hidden});
-    iv_->to(device_);
-    iv_target_ = std::dynamic_pointer_cast<networks::IvQNetworkImpl>(iv_->clone());
-    parameters = iv_->parameters();
-  } else {
-    q_ = networks::QNetwork(networks::QNetworkOptions{encoder, num_actions_, config.hidden, config.dueling});
-    q_->to(device_);
-    q_target_ = std::dynamic_pointer_cast<networks::QNetworkImpl>(q_->clone());
-    parameters = q_->parameters();
-  }
-  optimizer_ = std::make_unique<torch::optim::Adam>(parameters, torch::optim::AdamOptions(config.lr));
+  online_ = networks::make_value_network(
+      networks::ValueNetworkOptions{networks::encoder_options(spec, config.mlp_hidden), num_actions_, num_utilities_,
+                                    config.hidden, config.dueling, config.innate});
+  online_->module().to(device_);
+  target_ = online_->clone();
+  optimizer_ = std::make_unique<torch::optim::Adam>(network().parameters(), torch::optim::AdamOptions(config.lr));
   fixed_weights_ = torch::full({num_utilities_}, config.fixed_weight, torch::kFloat32);
 }
 
 torch::nn::Module& DqnAgent::network() {
-  return config_.innate ? static_cast<torch::nn::Module&>(*iv_) : *q_;
-}
-
-torch::Tensor DqnAgent::online_q(const torch::Tensor& obs) {
-  return config_.innate ? iv_->forward(obs).q : q_->forward(obs).q;
-}
-
-torch::Tensor DqnAgent::target_q(const torch::Tensor& obs) {
-  return config_.innate ? iv_target_->forward(obs).q : q_target_->forward(obs).q;
+  return online_->module();
 }
 
 torch::Tensor DqnAgent::q_values(const torch::Tensor& obs) {
   torch::NoGradGuard no_grad;
-  return online_q(obs.to(device_));
+  return online_->forward(obs.to(device_)).q;
 }
 
 DqnAction DqnAgent::act(const torch::Tensor& obs, double epsilon) {
@@ -92,16 +77,11 @@ DqnAction DqnAgent::act(const torch::Tensor& obs, double epsilon) {
   const std::int64_t n = obs.size(0);
   DqnAction out;
   out.actions.resize(static_cast<std::size_t>(n));
-  torch::Tensor greedy;
-  torch::Tensor needs;
-  if (config_.innate) {
-    const networks::IvQOutput result = iv_->forward(obs.to(device_));
-    greedy = result.q.argmax(1).to(torch::kCPU);
-    needs = result.weights.to(torch::kCPU);
-  } else {
-    greedy = q_->forward(obs.to(device_)).q.argmax(1).to(torch::kCPU);
-    needs = fixed_weights_.expand({n, num_utilities_}).clone();
-  }
+  const networks::ValueOutput values = online_->forward(obs.to(device_));
+  const torch::Tensor greedy = values.q.argmax(1).to(torch::kCPU);
+  // The needs W(s) of IV-DQN, else the baselines' fixed weights.
+  torch::Tensor needs =
+      values.weights.defined() ? values.weights.to(torch::kCPU) : fixed_weights_.expand({n, num_utilities_}).clone();
   const auto greedy_a = greedy.accessor<std::int64_t, 1>();
   for (std::int64_t i = 0; i < n; ++i) {
     if (epsilon > 0 && rng_.uniform() < epsilon) {  // greedy acting draws nothing from the RNG
@@ -129,17 +109,17 @@ DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
   torch::Tensor target;
   {
     torch::NoGradGuard no_grad;
-    const torch::Tensor next_target = target_q(batch.next_obs);
+    const torch::Tensor next_target = target_->forward(batch.next_obs).q;
     torch::Tensor next_value;
     if (config_.double_q) {
-      const torch::Tensor best = online_q(batch.next_obs).argmax(1, /*keepdim=*/true);
+      const torch::Tensor best = online_->forward(batch.next_obs).q.argmax(1, /*keepdim=*/true);
       next_value = next_target.gather(1, best).squeeze(1);
     } else {
       next_value = std::get<0>(next_target.max(1));
     }
     target = batch.returns + batch.discount * next_value;
   }
-  const torch::Tensor q = online_q(batch.obs).gather(1, batch.actions.unsqueeze(1)).squeeze(1);
+  const torch::Tensor q = online_->forward(batch.obs).q.gather(1, batch.actions.unsqueeze(1)).squeeze(1);
   const torch::Tensor loss = huber_ ? torch::smooth_l1_loss(q, target) : torch::mse_loss(q, target);
   optimizer_->zero_grad();
   loss.backward();
@@ -156,10 +136,8 @@ DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
 
 void DqnAgent::update_target(double tau) {
   torch::NoGradGuard no_grad;
-  torch::nn::Module& online = network();
-  torch::nn::Module& target = config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_;
-  const auto source = online.parameters();
-  auto destination = target.parameters();
+  const auto source = online_->module().parameters();
+  auto destination = target_->module().parameters();
   for (std::size_t i = 0; i < source.size(); ++i) {
     if (tau >= 1.0) {
       destination[i].copy_(source[i]);
@@ -172,7 +150,7 @@ void DqnAgent::update_target(double tau) {
 double DqnAgent::epsilon(std::int64_t steps, std::int64_t episodes, std::int64_t total_steps) const {
   const double start = config_.epsilon_start;
   const double end = config_.epsilon_end;
-  if (config_.epsilon_schedule == "episodes") {
+  if (epsilon_by_episodes_) {
     return end + (start - end) * std::exp(-static_cast<double>(episodes) / config_.epsilon_episodes);
   }
   const double decay_steps = std::max(1.0, config_.epsilon_fraction * static_cast<double>(total_steps));
@@ -191,14 +169,14 @@ void DqnAgent::load(const std::string& path) {
 
 void DqnAgent::save_state(Archive& archive) {
   write_module(archive.add_child("network"), network());
-  write_module(archive.add_child("target"), config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_);
+  write_module(archive.add_child("target"), target_->module());
   write_optimizer(archive.add_child("optimizer"), *optimizer_);
   put_rng(archive, "rng", rng_);
 }
 
 void DqnAgent::load_state(const Archive& archive) {
   read_module(archive.child("network"), network());
-  read_module(archive.child("target"), config_.innate ? static_cast<torch::nn::Module&>(*iv_target_) : *q_target_);
+  read_module(archive.child("target"), target_->module());
   read_optimizer(archive.child("optimizer"), *optimizer_);
   get_rng(archive, "rng", rng_);
 }

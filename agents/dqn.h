@@ -20,7 +20,7 @@
 #include "agents/replay_buffer.h"
 #include "core/rng.h"
 #include "envs/env_spec.h"
-#include "networks/q_network.h"
+#include "networks/value_network.h"
 
 namespace ivrl::agents {
 
@@ -49,6 +49,8 @@ class DqnAgent {
   torch::Tensor q_values(const torch::Tensor& obs);
   /// The scalar reward to store for a step: w·u for IV-DQN and fixed weights, else the native reward.
   float reward(float native, const float* utilities, const float* weights) const;
+  /// How a step's scalar reward is formed, from config.reward.
+  RewardRule reward_rule() const { return reward_rule_; }
   /// One gradient step on `batch`.
   DqnMetrics update(const ReplayBatch& batch);
   /// Hard copy or soft blend of the online weights into the target network.
@@ -68,20 +70,16 @@ class DqnAgent {
   void load_state(const Archive& archive);
 
  private:
-  torch::Tensor online_q(const torch::Tensor& obs);
-  torch::Tensor target_q(const torch::Tensor& obs);
-
   DqnConfig config_;
   torch::Device device_;
   int num_actions_;
   int num_utilities_;
   Rng rng_;
-  RewardRule reward_rule_;  ///< from config.reward, parsed once
-  bool huber_;              ///< config.loss == "huber", parsed once
-  networks::QNetwork q_{nullptr};
-  networks::QNetwork q_target_{nullptr};
-  networks::IvQNetwork iv_{nullptr};
-  networks::IvQNetwork iv_target_{nullptr};
+  RewardRule reward_rule_;                          ///< from config.reward, parsed once
+  bool huber_;                                      ///< config.loss == "huber", parsed once
+  bool epsilon_by_episodes_;                        ///< config.epsilon_schedule == "episodes", parsed once
+  std::unique_ptr<networks::ValueNetwork> online_;  ///< plain, dueling or innate (config)
+  std::unique_ptr<networks::ValueNetwork> target_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
   torch::Tensor fixed_weights_;  ///< [K] on the CPU
 };

@@ -66,8 +66,8 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
   const auto k = static_cast<std::uint64_t>(spec.num_utilities());
   const std::uint64_t float_sample = elements * 4 * 3;  // the input as floats, its activations and gradients
   if (is_dqn_family(config.algo)) {
-    const auto stack = static_cast<std::uint64_t>(config.env.frames.enabled ? config.env.frames.stack : 1);
-    const std::uint64_t frame = elements / std::max<std::uint64_t>(stack, 1) * (pixels ? 1 : 4);
+    const auto stack = static_cast<std::uint64_t>(std::max(spec.frame_stack, 1));
+    const std::uint64_t frame = elements / stack * (pixels ? 1 : 4);
     const auto capacity =
         static_cast<std::uint64_t>(std::max<std::int64_t>(config.dqn.buffer_size, 4 * config.num_envs));
     estimate.buffer = capacity * (frame + 9);

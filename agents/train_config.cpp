@@ -17,6 +17,11 @@ bool is_dqn_family(const std::string& algo) {
   return algo == "dqn" || algo == "double-dqn" || algo == "dueling-dqn" || algo == "iv-dqn";
 }
 
+std::string algorithm_family(const std::string& algo) {
+  if (is_dqn_family(algo)) return "dqn";
+  return algo == "ppo" || algo == "iv-ppo" ? "ppo" : "a2c";
+}
+
 void TrainConfig::describe(ConfigSchema& schema) {
   schema.add("algo", &algo, "algorithm").choices(algorithm_names());
   schema.section("env", &env, "the environment");
@@ -43,7 +48,7 @@ void TrainConfig::apply_algorithm() {
   dqn.dueling = algo == "dueling-dqn";
   dqn.innate = algo == "iv-dqn";
   if (!is_dqn_family(algo)) {
-    ac.method = algo == "ppo" || algo == "iv-ppo" ? "ppo" : "a2c";
+    ac.method = algorithm_family(algo);
     ac.innate = algo == "iv-a2c" || algo == "iv-ppo";
   }
 }

@@ -20,6 +20,8 @@ namespace ivrl::agents {
 const std::vector<std::string>& algorithm_names();
 /// True for dqn, double-dqn, dueling-dqn, iv-dqn; the others (a2c, ppo, iv-a2c, iv-ppo) are actor-critics.
 bool is_dqn_family(const std::string& algo);
+/// The family whose settings `algo` shares: "dqn" (the DQN family), "a2c" (a2c, iv-a2c) or "ppo" (ppo, iv-ppo).
+std::string algorithm_family(const std::string& algo);
 
 struct TrainConfig {
   std::string algo = "dqn";                  ///< one of algorithm_names()

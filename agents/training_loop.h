@@ -1,8 +1,11 @@
 #pragma once
-// A training run as an object that can stop at a safe point, write its whole state and be rebuilt from it:
-// what checkpoints, exact resume and graceful stops are built on. Both algorithm families implement it.
+// The one training loop of every algorithm (agents/algorithm.h), top to bottom:
+//   act on the N envs' observations → step the envs → the innate return and episode statistics for the
+//   log → the algorithm observes the step → update when it is due → a progress row every log_interval
+//   agent steps → at each safe point, the hook that checkpoints, evaluates or stops.
+// A run stopped at a safe point writes its whole state (loop counters, env episodes, the algorithm's own
+// state) and a loop built from the same config resumes from it bit for bit.
 
-#include <torch/nn/module.h>
 #include <torch/types.h>
 
 #include <cstdint>
@@ -11,13 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "agents/algorithm.h"
 #include "agents/train_config.h"
 #include "agents/training_log.h"
 #include "core/error.h"
 #include "envs/episode_log.h"
+#include "envs/vector_env.h"
 
-namespace ivrl::envs {
-struct EnvSpec;
+namespace torch::nn {
+class Module;
 }
 
 namespace ivrl::agents {
@@ -26,7 +31,7 @@ class Archive;
 
 /// What a running loop calls back.
 struct LoopHooks {
-  std::function<void(const ProgressRow&)> log;  ///< every log_interval agent steps and at the end
+  std::function<void(const ProgressRow&)> log;  ///< every log_interval agent steps and at a session's end
   /// At every point where the state may be saved (after each agent step for the DQN family, after each
   /// update for the actor-critics), with the steps done; returning false stops the run there.
   std::function<bool(std::int64_t steps)> at_boundary;
@@ -44,25 +49,59 @@ class NonFiniteError : public Error {
 
 class TrainingLoop {
  public:
-  virtual ~TrainingLoop() = default;
-  /// Trains from the current state until config.steps (or a hook stops it). Throws NonFiniteError.
-  virtual TrainResult run(const LoopHooks& hooks) = 0;
-  /// Writes the loop's whole state: agent, optimizer, RNGs, counters, env episodes, replay buffer.
-  virtual void save(Archive& archive) = 0;
+  /// A loop training `algorithm` (built for config.num_envs envs) on config.env.
+  TrainingLoop(const TrainConfig& config, std::unique_ptr<Algorithm> algorithm);
+  ~TrainingLoop();
+
+  /// Trains from the current state until config.steps, ending at a safe point (or where a hook stops it).
+  /// Throws NonFiniteError.
+  TrainResult run(const LoopHooks& hooks);
+  /// Writes the whole state: counters, env episodes, log windows and the algorithm's state.
+  void save(Archive& archive);
   /// Restores what save() wrote into a loop built from the same config. Throws CheckpointError.
-  virtual void load(const Archive& archive) = 0;
+  void load(const Archive& archive);
   /// Writes the network's parameters alone (model.pt).
-  virtual void save_model(const std::string& path) = 0;
+  void save_model(const std::string& path) { algorithm_->save_model(path); }
   /// Plays `episodes` greedy episodes on a separate env seeded from `seed`.
-  virtual envs::EpisodeLog evaluate(int episodes, std::uint64_t seed) = 0;
-  /// The names of the metrics in ProgressRow::metrics.
-  virtual const std::vector<std::string>& metric_names() const = 0;
-  virtual std::int64_t steps() const = 0;
+  envs::EpisodeLog evaluate(int episodes, std::uint64_t seed);
+  /// The names of the metrics in ProgressRow::metrics: the algorithm's, then torch_fraction (the share of
+  /// the wall time since the last row spent inside the algorithm, the rest being env stepping and
+  /// bookkeeping).
+  const std::vector<std::string>& metric_names() const { return metric_names_; }
+  std::int64_t steps() const { return steps_; }
+  /// The algorithm's updates so far (Algorithm::updates).
+  std::int64_t updates() const { return algorithm_->updates(); }
   /// The network being trained (for checks such as finite parameters).
-  virtual torch::nn::Module& network() = 0;
+  torch::nn::Module& network() { return algorithm_->network(); }
+
+ private:
+  void start();
+  void step_envs();
+  void emit_row(const LoopHooks& hooks, bool scheduled);
+  RunClock clock() const { return RunClock{steps_, episodes_, config_.steps}; }
+  /// Runs `body`, counting its time as time inside the algorithm.
+  template <class Body>
+  auto in_algorithm(Body&& body);
+
+  TrainConfig config_;
+  envs::VectorEnv env_;
+  std::unique_ptr<Algorithm> algorithm_;
+  std::vector<std::string> metric_names_;
+  std::vector<std::uint8_t> batch_;
+  torch::Tensor obs_;
+  StepBatch step_;
+  std::vector<double> innate_return_;
+  TrainingLog log_;
+  bool started_ = false;
+  std::int64_t steps_ = 0;
+  std::int64_t episodes_ = 0;
+  std::int64_t next_log_;
+  std::int64_t logged_steps_ = 0;
+  double algorithm_seconds_ = 0;
+  double window_start_ = 0;
 };
 
-/// The loop for config.algo (either family) on an env with `spec`, its agent seeded from config.seed.
+/// The loop for config.algo on an env with `spec`, its algorithm seeded from config.seed.
 std::unique_ptr<TrainingLoop> make_training_loop(const TrainConfig& config, const envs::EnvSpec& spec,
                                                  torch::Device device);
 

@@ -8,6 +8,11 @@ std::size_t EnvSpec::obs_elements() const {
   return count;
 }
 
+int EnvSpec::frame_channels() const {
+  if (obs_type != ObsType::kPixels || obs_shape.empty()) return 0;
+  return obs_shape[0] / frame_stack;
+}
+
 std::vector<std::string> EnvSpec::utility_names() const {
   std::vector<std::string> names;
   names.reserve(utilities.size());

@@ -29,7 +29,10 @@ struct EnvSpec {
   std::vector<UtilitySpec> utilities;     ///< K ≥ 1 utilities, in the order of StepResult::utilities
   int frame_skip = 1;                     ///< tics advanced per agent step
   int max_episode_tics = 0;               ///< tics before truncation (0: none)
+  int frame_stack = 1;                    ///< frames stacked along obs_shape[0], oldest first (1: none)
 
+  /// Channels of one frame of a pixel observation (obs_shape[0] / frame_stack); 0 for vectors.
+  int frame_channels() const;
   /// Number of observation elements (C·H·W or D).
   std::size_t obs_elements() const;
   /// Bytes one observation occupies (1 per pixel, 4 per float).

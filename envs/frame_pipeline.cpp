@@ -53,6 +53,7 @@ FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipeli
                  static_cast<std::size_t>(config.width);
   spec_ = in;
   spec_.obs_shape = {out_channels_ * config.stack, config.height, config.width};
+  spec_.frame_stack = config.stack;
   const std::size_t in_plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
   raw_.resize(in.obs_bytes());
   if (in_channels_ == 3) {

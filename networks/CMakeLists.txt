@@ -5,6 +5,7 @@ add_library(ivrl_networks STATIC
   encoder.cpp
   heads.cpp
   q_network.cpp
+  value_network.cpp
   actor_critic.cpp
 )
 target_link_libraries(ivrl_networks PUBLIC ivrl_envs)

@@ -65,9 +65,7 @@ int evaluate(const EvalConfig& config) {
 
   std::unique_ptr<envs::AgentVideoWriter> video;
   if (!config.video.empty()) {
-    const envs::EnvConfig& env = loaded.config.env;
-    const bool rgb = env.game.format == "rgb" && !(env.frames.enabled && env.frames.gray);
-    video = std::make_unique<envs::AgentVideoWriter>(config.video, spec, rgb ? 3 : 1, 35.0 / spec.frame_skip);
+    video = std::make_unique<envs::AgentVideoWriter>(config.video, spec, spec.frame_channels(), 35.0 / spec.frame_skip);
   }
   Rng rng(derive_seed(config.seed, "eval-epsilon"));
   agents::PolicyStep last;

@@ -34,9 +34,9 @@ struct TrainFlags {
 
 /// Loads the preset for (algo, env): a named preset must exist; the default "tuned" may be absent.
 void apply_preset(ConfigSchema& schema, const TrainFlags& flags, bool preset_named) {
-  const auto text = tools::preset_text(flags.preset, flags.algo, flags.env);
-  if (text) {
-    load_yaml_string(*text, "tools/presets/" + flags.preset + "__" + flags.algo + "__" + flags.env + ".yaml", schema);
+  const std::vector<tools::PresetLayer> layers = tools::preset_layers(flags.preset, flags.algo, flags.env);
+  if (!layers.empty()) {
+    tools::load_preset(layers, schema);
     return;
   }
   if (!preset_named) return;

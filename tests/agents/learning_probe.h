@@ -55,9 +55,9 @@ inline TrainConfig cartpole_preset(const std::string& algo, std::uint64_t seed) 
   config.describe(schema);
   config.algo = algo;
   config.env.name = "cartpole";
-  const auto preset = tools::preset_text("tuned", algo, "cartpole");
-  EXPECT_TRUE(preset.has_value()) << algo;
-  load_yaml_string(preset.value_or(""), "tuned__" + algo + "__cartpole.yaml", schema);
+  const std::vector<tools::PresetLayer> preset = tools::preset_layers("tuned", algo, "cartpole");
+  EXPECT_FALSE(preset.empty()) << algo;
+  tools::load_preset(preset, schema);
   config.seed = seed;
   config.apply_algorithm();
   return config;

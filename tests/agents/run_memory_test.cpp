@@ -20,10 +20,9 @@ TEST(RunMemory, TheReplayBufferIsCountedPerSlot) {
   TrainConfig config;
   config.algo = "dqn";
   config.env.name = "defend_the_center";
-  config.env.frames.enabled = true;
-  config.env.frames.stack = 4;
   config.dqn.buffer_size = 1000000;
   envs::EnvSpec spec = pixels(4);
+  spec.frame_stack = 4;  // what the frame pipeline says: the buffer stores one frame per slot
   spec.utilities.resize(4);
   const MemoryEstimate estimate = estimate_run_memory(config, spec);
   // One 84x84 frame per slot plus action, reward and flags: 7065 bytes (the utilities are not stored).

@@ -88,6 +88,8 @@ TEST(FramePipeline, CropRemovesTheGivenFractions) {
 TEST(FramePipeline, StackStartsFilledWithTheFirstFrameAndShiftsOldestFirst) {
   FramePipelineEnv env(std::make_unique<BlockEnv>(1, 4, 4), config(2, 2, 4));
   EXPECT_EQ(env.spec().obs_shape, (std::vector<int>{4, 2, 2}));
+  EXPECT_EQ(env.spec().frame_stack, 4);  // what downstream code (replay buffer, video) needs to split frames
+  EXPECT_EQ(env.spec().frame_channels(), 1);
   std::vector<std::uint8_t> obs(env.spec().obs_bytes());
   env.reset(0, ObsSlot(obs.data(), obs.size()));
   const std::vector<std::uint8_t> first = {0, 10, 20, 30};
@@ -167,6 +169,8 @@ TEST(FramePipeline, RgbCanStayColour) {
   c.gray = false;
   FramePipelineEnv env(std::make_unique<BlockEnv>(3, 4, 4), c);
   EXPECT_EQ(env.spec().obs_shape, (std::vector<int>{6, 2, 2}));
+  EXPECT_EQ(env.spec().frame_stack, 2);
+  EXPECT_EQ(env.spec().frame_channels(), 3);
   std::vector<std::uint8_t> obs(env.spec().obs_bytes());
   env.reset(0, ObsSlot(obs.data(), obs.size()));
   const std::vector<std::uint8_t> frame = {0, 10, 20, 30, 50, 60, 70, 80, 100, 110, 120, 130};

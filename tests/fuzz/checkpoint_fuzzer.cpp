@@ -35,7 +35,7 @@ agents::TrainConfig seed_config(const std::string& algo) {
   config.describe(schema);
   config.algo = algo;
   config.env.name = "cartpole";
-  load_yaml_string(tools::preset_text("tuned", algo, "cartpole").value(), "preset", schema);
+  tools::load_preset(tools::preset_layers("tuned", algo, "cartpole"), schema);
   load_yaml_string(algo == "dqn"
                        ? "num_envs: 2\ndqn: {mlp_hidden: [8], hidden: 0, buffer_size: 64, learning_starts: 16}\n"
                        : "num_envs: 2\nac: {mlp_hidden: [8], hidden: 0}\n",

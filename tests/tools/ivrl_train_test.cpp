@@ -28,7 +28,7 @@ TEST_F(IvrlTrain, WritesTheRunDirectory) {
   const std::string csv = slurp(run + "/progress.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "env_steps,frames,episodes,score_mean,innate_return_mean,episode_tics_mean,agent_steps_per_s,epsilon,"
-            "loss,q_mean,needs_alive,needs_centered,needs_upright");
+            "loss,q_mean,torch_fraction,needs_alive,needs_centered,needs_upright");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + rows at 200, 400, 600
   const std::string config = slurp(run + "/config.yaml");
   EXPECT_NE(config.find("algo: \"iv-dqn\""), std::string::npos) << config;

@@ -1,0 +1,108 @@
+#include "agents/actor_critic_algorithm.h"
+
+#include <torch/torch.h>
+
+#include "agents/state_archive.h"
+#include "agents/train_config.h"
+#include "agents/training_loop.h"
+
+namespace ivrl::agents {
+
+const std::vector<std::string>& actor_critic_metric_names() {
+  static const std::vector<std::string> kNames = {"loss",       "policy_loss",   "value_loss",
+                                                  "needs_loss", "entropy",       "explained_variance",
+                                                  "approx_kl",  "clip_fraction", "lr"};
+  return kNames;
+}
+
+namespace {
+
+RolloutBufferOptions rollout_options(const AcConfig& config, const envs::EnvSpec& spec, int n, int values) {
+  RolloutBufferOptions options;
+  options.steps = config.n_steps;
+  options.num_envs = n;
+  options.obs_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  options.pixels = spec.obs_type == envs::ObsType::kPixels;
+  options.num_utilities = values;
+  options.num_weights = config.innate ? spec.num_utilities() : 0;
+  return options;
+}
+
+}  // namespace
+
+ActorCriticAlgorithm::ActorCriticAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec, int num_envs,
+                                           torch::Device device)
+    : config_(config.ac),
+      agent_(spec, config.ac, device, config.seed),
+      rollout_(rollout_options(config.ac, spec, num_envs, agent_.value_outputs())) {
+  const int v = agent_.value_outputs();
+  rewards_ = torch::zeros({num_envs, v});
+  terminated_ = torch::zeros({num_envs});
+  truncated_ = torch::zeros({num_envs});
+  final_values_ = torch::zeros({num_envs, v});
+  actions_ = torch::zeros({num_envs}, torch::kInt64);
+}
+
+Acting ActorCriticAlgorithm::act(const torch::Tensor& obs, const RunClock& /*clock*/) {
+  acted_ = agent_.act(obs);
+  auto chosen = actions_.accessor<std::int64_t, 1>();
+  for (std::size_t i = 0; i < acted_.actions.size(); ++i) chosen[static_cast<std::int64_t>(i)] = acted_.actions[i];
+  rollout_.record_action(t_, obs, actions_, acted_.log_probs, acted_.values,
+                         config_.innate ? acted_.weights : torch::Tensor());
+  return Acting{acted_.actions, acted_.weights};
+}
+
+void ActorCriticAlgorithm::observe(const StepBatch& step) {
+  auto reward_rows = rewards_.accessor<float, 2>();
+  auto term = terminated_.accessor<float, 1>();
+  auto trunc = truncated_.accessor<float, 1>();
+  final_obs_.clear();
+  truncated_envs_.clear();
+  for (int i = 0; i < step.num_envs; ++i) {
+    agent_.reward(step.rewards[i], step.utilities_of(i), &reward_rows[i][0]);
+    term[i] = step.terminated[i] != 0 ? 1.F : 0.F;
+    trunc[i] = step.truncated[i] != 0 ? 1.F : 0.F;
+    if (step.truncated[i] != 0 && step.terminated[i] == 0) {
+      truncated_envs_.push_back(i);
+      final_obs_.push_back(step.final_obs[static_cast<std::size_t>(i)]);
+    }
+  }
+  // A truncated episode's last reward is bootstrapped from the value of the observation it ended on.
+  final_values_.zero_();
+  if (!truncated_envs_.empty()) {
+    const torch::Tensor values = agent_.values(torch::stack(final_obs_));
+    for (std::size_t j = 0; j < truncated_envs_.size(); ++j) final_values_[truncated_envs_[j]].copy_(values[j]);
+  }
+  rollout_.record_outcome(t_, rewards_, terminated_, truncated_, final_values_);
+  ++t_;
+}
+
+void ActorCriticAlgorithm::update(const torch::Tensor& obs, const RunClock& clock) {
+  rollout_.compute(agent_.values(obs), config_.gamma, config_.gae_lambda);
+  last_ = agent_.update(rollout_, static_cast<double>(clock.steps) / static_cast<double>(clock.total_steps));
+  t_ = 0;
+  ++updates_;
+  check_finite(last_.loss, "actor-critic loss", clock.steps);
+}
+
+std::vector<double> ActorCriticAlgorithm::metrics() const {
+  return {last_.loss,       last_.policy_loss,   last_.value_loss,
+          last_.needs_loss, last_.entropy,       last_.explained_variance,
+          last_.approx_kl,  last_.clip_fraction, last_.lr};
+}
+
+std::vector<int> ActorCriticAlgorithm::greedy(const torch::Tensor& obs) {
+  return agent_.act(obs, /*greedy=*/true).actions;
+}
+
+void ActorCriticAlgorithm::save(Archive& archive) {
+  agent_.save_state(archive.add_child("agent"));
+}
+
+void ActorCriticAlgorithm::load(const Archive& archive, const torch::Tensor& /*obs*/, std::int64_t steps) {
+  agent_.load_state(archive.child("agent"));
+  t_ = 0;
+  updates_ = steps / (static_cast<std::int64_t>(config_.n_steps) * rewards_.size(0));  // one per full rollout
+}
+
+}  // namespace ivrl::agents

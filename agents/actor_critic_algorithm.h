@@ -1,0 +1,57 @@
+#pragma once
+// A2C, PPO, IV-A2C and IV-PPO behind the Algorithm interface: T steps of N envs collected into the rollout
+// buffer (the critic's rewards: the utility vector for the innate variants, the fixed-weight sum for the
+// baselines), truncated episodes bootstrapped from their final observation, GAE(λ) returns, one update per
+// full rollout. Its state saves between rollouts.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/actor_critic.h"
+#include "agents/algorithm.h"
+#include "agents/rollout_buffer.h"
+
+namespace ivrl::agents {
+
+struct TrainConfig;
+
+/// The metrics an actor-critic progress row carries, in order.
+const std::vector<std::string>& actor_critic_metric_names();
+
+class ActorCriticAlgorithm : public Algorithm {
+ public:
+  ActorCriticAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec, int num_envs, torch::Device device);
+
+  void begin(const torch::Tensor& /*obs*/) override {}
+  Acting act(const torch::Tensor& obs, const RunClock& clock) override;
+  void observe(const StepBatch& step) override;
+  bool ready(std::int64_t /*steps*/) const override { return t_ == config_.n_steps; }
+  void update(const torch::Tensor& obs, const RunClock& clock) override;
+  bool at_safe_point() const override { return t_ == 0; }
+
+  const std::vector<std::string>& metric_names() const override { return actor_critic_metric_names(); }
+  std::vector<double> metrics() const override;
+  std::int64_t updates() const override { return updates_; }
+  RewardRule reward_rule() const override { return agent_.reward_rule(); }
+
+  std::vector<int> greedy(const torch::Tensor& obs) override;
+  torch::nn::Module& network() override { return agent_.network(); }
+  void save_model(const std::string& path) override { agent_.save(path); }
+  void save(Archive& archive) override;
+  void load(const Archive& archive, const torch::Tensor& obs, std::int64_t steps) override;
+
+ private:
+  AcConfig config_;
+  ActorCriticAgent agent_;
+  RolloutBuffer rollout_;
+  int t_ = 0;  ///< steps collected into the rollout
+  AcAction acted_;
+  torch::Tensor rewards_, terminated_, truncated_, final_values_, actions_;
+  std::vector<torch::Tensor> final_obs_;
+  std::vector<int> truncated_envs_;
+  AcMetrics last_;
+  std::int64_t updates_ = 0;
+};
+
+}  // namespace ivrl::agents

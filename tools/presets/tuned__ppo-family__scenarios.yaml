@@ -1,0 +1,29 @@
+# Layer 1 of the preset (tools/presets.h): the family base, for the four shipped first-person scenarios.
+# PPO and IV-PPO, tuned here on defend_the_center (a starting point on the other three): 160x120 gray render,
+# frame skip 4, 84x84 frames stacked 4; 8 envs x 128 steps, 4 epochs of 4 minibatches, GAE 0.95, Adam 2.5e-4
+# annealed, one light CNN trunk (with a 256-unit layer) shared by linear heads (the Nature CNN trains 3.5x
+# slower on these 2 cores).
+steps: 500000
+num_envs: 8
+torch_threads: 2
+log_interval: 10000
+env:
+  game: {width: 160, height: 120, format: gray, frame_skip: 4}
+  frames: {enabled: true, width: 84, height: 84, stack: 4}
+ac:
+  n_steps: 128
+  gamma: 0.99
+  gae_lambda: 0.95
+  optimizer: adam
+  lr: 0.00025
+  anneal_lr: true
+  ent_coef: 0.01
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  epochs: 4
+  minibatches: 4
+  clip_range: 0.2
+  trunk: shared
+  cnn: light
+  trunk_fc: 256
+  hidden: 0
