@@ -57,27 +57,37 @@ TrainingLoop::TrainingLoop(const TrainConfig& config, std::unique_ptr<Algorithm>
 TrainingLoop::~TrainingLoop() = default;
 
 template <class Body>
-auto TrainingLoop::in_algorithm(Body&& body) {
-  const double t0 = steady_seconds();
+auto TrainingLoop::timed(double LoopTimes::*phase, Body&& body) {
   struct Clock {
-    double t0;
-    double* total;
-    ~Clock() { *total += steady_seconds() - t0; }
-  } clock{t0, &algorithm_seconds_};
+    TrainingLoop& loop;
+    double LoopTimes::*phase;
+    double t0 = steady_seconds();
+    ~Clock() {
+      const double seconds = steady_seconds() - t0;
+      loop.times_.*phase += seconds;
+      if (phase != &LoopTimes::env) loop.algorithm_seconds_ += seconds;
+    }
+  } clock{*this, phase};
   return body();
+}
+
+LoopTimes TrainingLoop::times() const {
+  LoopTimes times = times_;
+  if (run_start_ >= 0) times.total += steady_seconds() - run_start_;
+  return times;
 }
 
 void TrainingLoop::start() {
   env_.reset(batch_);
-  in_algorithm([&] { algorithm_->begin(obs_); });
+  timed(&LoopTimes::observe, [&] { algorithm_->begin(obs_); });
   started_ = true;
 }
 
 void TrainingLoop::step_envs() {
   const int n = env_.num_envs();
   const int k = env_.spec().num_utilities();
-  const Acting acting = in_algorithm([&] { return algorithm_->act(obs_, clock()); });
-  env_.step(acting.actions, batch_);
+  const Acting acting = timed(&LoopTimes::act, [&] { return algorithm_->act(obs_, clock()); });
+  timed(&LoopTimes::env, [&] { env_.step(acting.actions, batch_); });
 
   const RewardRule rule = algorithm_->reward_rule();
   const auto weights = acting.weights.accessor<float, 2>();
@@ -97,7 +107,7 @@ void TrainingLoop::step_envs() {
       ++episodes_;
     }
   }
-  in_algorithm([&] { algorithm_->observe(step_); });
+  timed(&LoopTimes::observe, [&] { algorithm_->observe(step_); });
   steps_ += n;
 }
 
@@ -117,18 +127,22 @@ void TrainingLoop::emit_row(const LoopHooks& hooks, bool scheduled) {
 TrainResult TrainingLoop::run(const LoopHooks& hooks) {
   if (!started_) start();
   const double start = steady_seconds();
+  run_start_ = start;
   window_start_ = start;
   algorithm_seconds_ = 0;
   logged_steps_ = steps_;
   // A run ends at its first safe point at or past config.steps (an actor-critic finishes its rollout).
   while (steps_ < config_.steps || !algorithm_->at_safe_point()) {
     step_envs();
-    if (algorithm_->ready(steps_)) in_algorithm([&] { algorithm_->update(obs_, clock()); });
+    if (algorithm_->ready(steps_)) timed(&LoopTimes::update, [&] { algorithm_->update(obs_, clock()); });
     if (steps_ >= next_log_) emit_row(hooks, true);
     if (algorithm_->at_safe_point() && hooks.at_boundary && !hooks.at_boundary(steps_)) break;
   }
   if (steps_ > logged_steps_) emit_row(hooks, false);
-  return TrainResult{steps_, episodes_, steady_seconds() - start};
+  const double seconds = steady_seconds() - start;
+  times_.total += seconds;
+  run_start_ = -1;
+  return TrainResult{steps_, episodes_, seconds};
 }
 
 void TrainingLoop::save(Archive& archive) {

@@ -47,6 +47,15 @@ class NonFiniteError : public Error {
   std::int64_t step_;
 };
 
+/// Where a loop's wall time went since it was built, in seconds.
+struct LoopTimes {
+  double env = 0;      ///< stepping the envs (VectorEnv::step)
+  double act = 0;      ///< Algorithm::act: the acting forward pass (and the rollout's record of it)
+  double observe = 0;  ///< Algorithm::observe: the replay or rollout buffer (and bootstrap values)
+  double update = 0;   ///< Algorithm::update: the gradient steps
+  double total = 0;    ///< inside run(), the above and the rest (innate returns, logging, hooks) together
+};
+
 class TrainingLoop {
  public:
   /// A loop training `algorithm` (built for config.num_envs envs) on config.env.
@@ -69,6 +78,8 @@ class TrainingLoop {
   /// bookkeeping).
   const std::vector<std::string>& metric_names() const { return metric_names_; }
   std::int64_t steps() const { return steps_; }
+  /// Where the time went so far (a run in progress included).
+  LoopTimes times() const;
   /// The algorithm's updates so far (Algorithm::updates).
   std::int64_t updates() const { return algorithm_->updates(); }
   /// The network being trained (for checks such as finite parameters).
@@ -79,9 +90,9 @@ class TrainingLoop {
   void step_envs();
   void emit_row(const LoopHooks& hooks, bool scheduled);
   RunClock clock() const { return RunClock{steps_, episodes_, config_.steps}; }
-  /// Runs `body`, counting its time as time inside the algorithm.
+  /// Runs `body`, adding its time to `phase` (and, unless it is the env's, to the algorithm's share).
   template <class Body>
-  auto in_algorithm(Body&& body);
+  auto timed(double LoopTimes::*phase, Body&& body);
 
   TrainConfig config_;
   envs::VectorEnv env_;
@@ -97,6 +108,8 @@ class TrainingLoop {
   std::int64_t episodes_ = 0;
   std::int64_t next_log_;
   std::int64_t logged_steps_ = 0;
+  LoopTimes times_;
+  double run_start_ = -1;  ///< steady time run() began, while it runs
   double algorithm_seconds_ = 0;
   double window_start_ = 0;
 };

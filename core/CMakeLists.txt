@@ -18,6 +18,7 @@ add_library(ivrl_core STATIC
   text.cpp
   tfevents.cpp
   thread_pool.cpp
+  fan_out_choice.cpp
   yaml_document.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})

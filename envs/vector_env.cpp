@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
@@ -25,7 +26,8 @@ VectorEnv::VectorEnv(const EnvFactory& factory, const VectorEnvOptions& options)
     : num_envs_(options.num_envs),
       seed_(options.seed),
       pool_(options.num_threads),
-      record_actions_(options.record_actions) {
+      record_actions_(options.record_actions),
+      adaptive_fan_out_(options.adaptive_fan_out) {
   if (options.num_envs < 1) {
     throw EnvError(fmt::format("num_envs = {}: a VectorEnv needs at least one env", options.num_envs));
   }
@@ -116,7 +118,18 @@ void VectorEnv::step(Span<const int> actions, Span<std::uint8_t> batch) {
     const WorkRange range = work_range(num_envs_, pool_.size(), worker);
     for (int env = range.begin; env < range.end; ++env) step_env(env, actions[idx(env)], batch);
   };
-  pool_.run_each(task);
+  if (pool_.size() == 1 || !adaptive_fan_out_) {
+    pool_.run_each(task);
+    return;
+  }
+  const bool fan_out = fan_out_.fan_out();
+  const auto start = std::chrono::steady_clock::now();
+  if (fan_out) {
+    pool_.run_each(task);
+  } else {
+    for (int env = 0; env < num_envs_; ++env) step_env(env, actions[idx(env)], batch);
+  }
+  fan_out_.record(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 std::vector<EnvEpisodeState> VectorEnv::episode_states() const {

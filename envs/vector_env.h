@@ -3,7 +3,9 @@
 // caller-owned contiguous batch buffer [N, obs...]; rewards, utilities and done flags into arrays the
 // VectorEnv owns. A finished env is reset at once (auto-reset): the batch then holds the new episode's
 // first observation, while final_observation(i) and episode(i) keep the finished one. Each env's episode
-// seeds come from one seed and the env's index, so results do not depend on the thread count. A step
+// seeds come from one seed and the env's index, so results do not depend on the thread count. With more
+// than one thread, each step fans out to the pool or runs inline, whichever is faster now
+// (core/fan_out_choice.h): beside a busy process a fork-join step can cost far more than the work. A step
 // allocates nothing.
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/fan_out_choice.h"
 #include "core/span.h"
 #include "core/thread_pool.h"
 #include "envs/env.h"
@@ -21,10 +24,11 @@ namespace ivrl::envs {
 using EnvFactory = std::function<std::unique_ptr<Env>(int index)>;
 
 struct VectorEnvOptions {
-  int num_envs = 1;             ///< N, the number of envs
-  int num_threads = 1;          ///< threads stepping them, the caller's included
-  std::uint64_t seed = 0;       ///< the one seed every episode seed derives from
-  bool record_actions = false;  ///< keep each env's actions since its episode began, so restore() works
+  int num_envs = 1;              ///< N, the number of envs
+  int num_threads = 1;           ///< threads stepping them, the caller's included
+  std::uint64_t seed = 0;        ///< the one seed every episode seed derives from
+  bool record_actions = false;   ///< keep each env's actions since its episode began, so restore() works
+  bool adaptive_fan_out = true;  ///< step inline while that is faster than the pool (false: always the pool)
 };
 
 /// What restore() needs to rebuild one env exactly: which episode it is in and the actions taken in it.
@@ -40,6 +44,8 @@ class VectorEnv {
   const EnvSpec& spec() const { return spec_; }
   int num_envs() const { return num_envs_; }
   int num_threads() const { return pool_.size(); }
+  /// How steps were divided between the pool and the calling thread so far.
+  const FanOutChoice& fan_out_choice() const { return fan_out_; }
   /// Bytes of the batch buffer reset() and step() write: N × spec().obs_bytes().
   std::size_t batch_bytes() const { return obs_bytes_ * static_cast<std::size_t>(num_envs_); }
 
@@ -95,6 +101,8 @@ class VectorEnv {
   std::vector<std::uint8_t> final_obs_;
   std::vector<std::int64_t> episode_counts_;
   bool record_actions_;
+  bool adaptive_fan_out_;
+  FanOutChoice fan_out_;
   std::vector<std::vector<int>> actions_;  ///< per env, the current episode's actions (record_actions)
 };
 

@@ -1,6 +1,6 @@
 # Executables only. Each links the libraries it needs and nothing else.
 add_executable(ivrl-bench ivrl_bench.cpp)
-target_link_libraries(ivrl-bench PRIVATE ivrl_networks CLI11::CLI11)
+target_link_libraries(ivrl-bench PRIVATE ivrl_agents ivrl_presets CLI11::CLI11)
 ivrl_use_torch_pch(ivrl-bench)
 ivrl_set_warnings(ivrl-bench)
 

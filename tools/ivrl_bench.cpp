@@ -1,5 +1,7 @@
 // ivrl-bench: repeatable throughput measurements. `ivrl-bench env` steps a VectorEnv under random actions
-// and reports the median agent steps/s and frames/s of several timed repetitions.
+// and reports the median agent steps/s and frames/s of several timed repetitions. `ivrl-bench train` times
+// the torch pieces of a DQN update alone, or, with --algo and --env, a real training loop end to end: agent
+// steps/s and the share of its time in env stepping, acting, the buffer and updates.
 
 #include <malloc.h>
 
@@ -11,9 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "agents/run_memory.h"
+#include "agents/training_loop.h"
 #include "core/config.h"
 #include "core/files.h"
 #include "core/json_writer.h"
+#include "core/memory.h"
 #include "core/progress.h"
 #include "core/statistics.h"
 #include "envs/registry.h"
@@ -22,6 +27,7 @@
 #include "networks/q_network.h"
 #include "tools/cli.h"
 #include "tools/env_flags.h"
+#include "tools/train_flags.h"
 
 namespace {
 
@@ -100,6 +106,11 @@ int bench_env(const EnvBenchFlags& flags) {
       format_count(std::llround(result.agent_steps_per_s)), format_count(std::llround(result.frames_per_s)),
       config.repeats, format_count(std::llround(result.min_agent_steps_per_s)),
       format_count(std::llround(result.max_agent_steps_per_s)), format_count(result.episodes));
+  if (config.threads > 1) {
+    const FanOutChoice& choice = env.fan_out_choice();
+    fmt::print("  steps on the pool or inline, whichever was faster: ending {}, {} probes, {} switches, {} undone\n",
+               choice.fan_out() ? "on the pool" : "inline", choice.probes(), choice.switches(), choice.reverts());
+  }
   if (!flags.json.empty()) {
     JsonObject json;
     json.add("env", env.spec().name)
@@ -119,6 +130,10 @@ int bench_env(const EnvBenchFlags& flags) {
 }
 
 struct TrainBenchFlags {
+  tools::TrainFlags loop;           ///< --algo, --env, ...: the end-to-end mode
+  std::int64_t loop_steps = 20000;  ///< timed agent steps per repetition (end-to-end)
+  std::int64_t warmup = 2000;       ///< agent steps before the timing starts (end-to-end)
+  int loop_repeats = 3;             ///< repetitions (end-to-end)
   int batch = 256;
   int repeats = 20;
   int threads = 2;
@@ -145,6 +160,13 @@ void add_train_command(CLI::App& app, TrainBenchFlags& flags) {
   train->add_flag("--glibc-defaults", flags.glibc_defaults,
                   "undo ivrl's allocator policy (glibc's default mmap/trim thresholds) to see what it saves");
   train->add_option("--json", flags.json, "write the results to this JSON file");
+  flags.loop.add_to(*train, "", /*required=*/false);
+  train->add_option("--loop-steps", flags.loop_steps, "with --algo: timed agent steps per repetition (default 20000)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
+  train->add_option("--warmup", flags.warmup, "with --algo: agent steps before the timing starts (default 2000)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
+  train->add_option("--loop-repeats", flags.loop_repeats, "with --algo: repetitions, median reported (default 3)")
+      ->check(CLI::Range(1, 1000));
 }
 
 double median_ms(const std::vector<double>& seconds) {
@@ -222,6 +244,88 @@ int bench_train(const TrainBenchFlags& flags) {
   return kExitSuccess;
 }
 
+/// One end-to-end repetition: agent steps/s after the warm-up and where the time went.
+struct LoopSample {
+  double agent_steps_per_s = 0;
+  agents::LoopTimes share;  ///< fractions of the timed wall time (total = 1)
+  std::int64_t updates = 0;
+};
+
+LoopSample time_loop(const agents::TrainConfig& config, const envs::EnvSpec& spec, torch::Device device,
+                     std::int64_t warmup) {
+  const std::unique_ptr<agents::TrainingLoop> loop = agents::make_training_loop(config, spec, device);
+  agents::LoopTimes start;
+  std::int64_t start_steps = -1;
+  std::int64_t start_updates = 0;
+  agents::LoopHooks hooks;
+  hooks.at_boundary = [&](std::int64_t steps) {
+    if (start_steps < 0 && steps >= warmup) {
+      start = loop->times();
+      start_steps = steps;
+      start_updates = loop->updates();
+    }
+    return true;
+  };
+  loop->run(hooks);
+  const agents::LoopTimes end = loop->times();
+  const double wall = end.total - start.total;
+  LoopSample sample;
+  sample.agent_steps_per_s = static_cast<double>(loop->steps() - start_steps) / wall;
+  sample.share = agents::LoopTimes{(end.env - start.env) / wall, (end.act - start.act) / wall,
+                                   (end.observe - start.observe) / wall, (end.update - start.update) / wall, 1.0};
+  sample.updates = loop->updates() - start_updates;
+  return sample;
+}
+
+int bench_loop(const TrainBenchFlags& flags) {
+  if (!flags.json.empty()) check_output_path(flags.json, "--json");
+  if (flags.loop.env.empty()) throw UsageError("--algo needs --env: the env to train on");
+  agents::TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
+  flags.loop.resolve(config, schema);
+  config.steps = flags.warmup + flags.loop_steps;
+  const torch::Device device = networks::resolve_device(config.device);
+  networks::configure_torch(config.torch_threads);
+  const envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
+  agents::check_run_memory(config, spec, available_memory_bytes());
+  std::vector<double> rates, env, act, buffer, update, other;
+  std::int64_t updates = 0;
+  for (int r = 0; r < flags.loop_repeats; ++r) {
+    const LoopSample s = time_loop(config, spec, device, flags.warmup);
+    rates.push_back(s.agent_steps_per_s);
+    env.push_back(s.share.env);
+    act.push_back(s.share.act);
+    buffer.push_back(s.share.observe);
+    update.push_back(s.share.update);
+    other.push_back(1.0 - s.share.env - s.share.act - s.share.observe - s.share.update);
+    updates = s.updates;
+  }
+  fmt::print(
+      "{} on {} ({} envs, {} env threads, {} torch threads, device {}): {} agent steps/s (median of {}; min {}, "
+      "max {}; {} steps after {} of warm-up, {} updates)\n",
+      config.algo, spec.name, config.num_envs, config.env_threads, config.torch_threads, device.str(),
+      format_count(std::llround(median(rates))), flags.loop_repeats,
+      format_count(std::llround(*std::min_element(rates.begin(), rates.end()))),
+      format_count(std::llround(*std::max_element(rates.begin(), rates.end()))), format_count(flags.loop_steps),
+      format_count(flags.warmup), format_count(updates));
+  fmt::print("  time: env {:.1f}%, acting {:.1f}%, buffer {:.1f}%, update {:.1f}%, other {:.1f}% (medians)\n",
+             100 * median(env), 100 * median(act), 100 * median(buffer), 100 * median(update), 100 * median(other));
+  if (!flags.json.empty()) {
+    JsonObject json;
+    json.add("algo", config.algo).add("env", spec.name).add("num_envs", config.num_envs);
+    json.add("env_threads", config.env_threads).add("torch_threads", config.torch_threads);
+    json.add("steps_per_repeat", static_cast<double>(flags.loop_steps))
+        .add("warmup", static_cast<double>(flags.warmup));
+    json.add("repeats", flags.loop_repeats).add("updates_per_repeat", static_cast<double>(updates));
+    json.add("agent_steps_per_s", median(rates));
+    json.add("env_share", median(env)).add("act_share", median(act)).add("buffer_share", median(buffer));
+    json.add("update_share", median(update)).add("other_share", median(other));
+    json.write(flags.json);
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -233,7 +337,10 @@ int main(int argc, char** argv) {
     add_env_command(app, flags);
     add_train_command(app, train_flags);
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
-    if (app.got_subcommand("train")) return bench_train(train_flags);
+    if (app.got_subcommand("train")) {
+      train_flags.loop.preset_named = app.get_subcommand("train")->count("--preset") > 0;
+      return train_flags.loop.algo.empty() ? bench_train(train_flags) : bench_loop(train_flags);
+    }
     return bench_env(flags);
   });
 }

@@ -116,5 +116,31 @@ TEST(Dqn, HardTargetUpdateCopiesTheOnlineNetwork) {
   EXPECT_NEAR(agent.update(probe).target_mean, expected, 1e-5);
 }
 
+TEST(Dqn, TheLightCnnIsAnOptionForPixels) {
+  envs::EnvSpec spec;
+  spec.obs_type = envs::ObsType::kPixels;
+  spec.obs_shape = {4, 84, 84};
+  spec.frame_stack = 4;
+  spec.num_actions = 3;
+  spec.utilities.resize(4);
+  const auto count = [&](const std::string& cnn, bool innate) {
+    DqnConfig config;
+    config.cnn = cnn;
+    config.innate = innate;
+    config.hidden = 256;
+    DqnAgent agent(spec, config, torch::kCPU, 1);
+    std::int64_t n = 0;
+    for (const auto& p : agent.network().parameters()) n += p.numel();
+    EXPECT_EQ(agent.act(torch::zeros({2, 4, 84, 84}, torch::kUInt8), 0.0).actions.size(), 2U);
+    return n;
+  };
+  // Nature: convolutions 77,984 parameters, 3136 features into the 256-unit head (803,072) and 3 Q outputs
+  // (771). Light (16@8x8/4, 32@4x4/2): convolutions 12,336 and 2592 features (663,808 + 771): a sixth of the
+  // convolution work per frame.
+  EXPECT_EQ(count("nature", false), 77984 + 803072 + 771);
+  EXPECT_EQ(count("light", false), 12336 + 663808 + 771);
+  EXPECT_LT(count("light", true), count("nature", true));
+}
+
 }  // namespace
 }  // namespace ivrl::agents

@@ -122,8 +122,11 @@ TEST(VectorEnv, TruncationIsReportedSeparately) {
 }
 
 // FNV-1a over every observation byte, reward, utility and done flag of a random-action run.
-std::uint64_t trajectory_hash(int num_envs, int threads, int steps, std::uint64_t seed) {
-  VectorEnv env(cartpoles(), VectorEnvOptions{num_envs, threads, seed});
+std::uint64_t trajectory_hash(int num_envs, int threads, int steps, std::uint64_t seed, bool adaptive = true,
+                              int* probes = nullptr) {
+  VectorEnvOptions options{num_envs, threads, seed};
+  options.adaptive_fan_out = adaptive;
+  VectorEnv env(cartpoles(), options);
   std::vector<std::uint8_t> batch(env.batch_bytes());
   std::vector<int> actions(static_cast<std::size_t>(num_envs));
   Rng rng(seed + 1);
@@ -146,6 +149,7 @@ std::uint64_t trajectory_hash(int num_envs, int threads, int steps, std::uint64_
       if (env.done(i)) absorb(env.final_observation(i).data(), env.final_observation(i).size());
     }
   }
+  if (probes != nullptr) *probes = env.fan_out_choice().probes();
   return hash;
 }
 
@@ -155,6 +159,15 @@ TEST(VectorEnv, TrajectoriesDoNotDependOnTheThreadCount) {
   EXPECT_EQ(trajectory_hash(64, 4, 300, 5), one);
   EXPECT_EQ(trajectory_hash(7, 3, 300, 5), trajectory_hash(7, 1, 300, 5));
   EXPECT_NE(trajectory_hash(64, 1, 300, 6), one);
+}
+
+TEST(VectorEnv, SteppingInlineOrOnThePoolGivesTheSameTrajectories) {
+  // 3000 steps: the choice probes the other way several times (and may switch); nothing it does shows.
+  int probes = 0;
+  const std::uint64_t adaptive = trajectory_hash(16, 2, 3000, 9, true, &probes);
+  EXPECT_GE(probes, 2);
+  EXPECT_EQ(adaptive, trajectory_hash(16, 2, 3000, 9, false));
+  EXPECT_EQ(adaptive, trajectory_hash(16, 1, 3000, 9));
 }
 
 TEST(VectorEnv, CartPoleTrajectoryIsGolden) {

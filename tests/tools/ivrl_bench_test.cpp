@@ -91,6 +91,27 @@ TEST_F(IvrlBench, UnwritableJsonIsBadInputAndNamesThePath) {
                    "--json /nonexistent-dir/b.json: directory /nonexistent-dir does not exist");
 }
 
+TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
+  const CommandResult result =
+      run("train --algo ppo --env cartpole --loop-steps 2048 --warmup 256 --loop-repeats 2 "
+          "--set ac.n_steps=32 --set num_envs=4 --json " +
+          dir_.file("loop.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("ppo on cartpole (4 envs, 1 env threads, 1 torch threads, device cpu): "),
+            std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("time: env "), std::string::npos) << result.out;
+  const std::string json = slurp(dir_.file("loop.json"));
+  for (const char* key : {"\"agent_steps_per_s\": ", "\"env_share\": ", "\"act_share\": ", "\"buffer_share\": ",
+                          "\"update_share\": ", "\"other_share\": ", "\"updates_per_repeat\": 16,"}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
+  }
+  // Bad input is one line and exit 2, as everywhere.
+  expect_bad_input("train --algo ppo", "--algo needs --env");
+  expect_bad_input("train --algo ppo --env cartpole --set ac.gama=1", "did you mean 'gamma'");
+  expect_bad_input("train --algo ppo --env cartpole --preset paper", "--preset paper: none shipped");
+}
+
 TEST_F(IvrlBench, HelpExitsZero) {
   const CommandResult result = run("env --help");
   EXPECT_EQ(result.exit_code, 0);
