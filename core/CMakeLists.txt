@@ -19,6 +19,7 @@ add_library(ivrl_core STATIC
   tfevents.cpp
   thread_pool.cpp
   fan_out_choice.cpp
+  cpu_load.cpp
   yaml_document.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})

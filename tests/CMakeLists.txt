@@ -12,6 +12,7 @@ ivrl_add_test(core_run_claim_test SOURCES core/run_claim_test.cpp LIBS ivrl_core
 ivrl_add_test(core_text_test SOURCES core/text_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_thread_pool_test SOURCES core/thread_pool_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_fan_out_choice_test SOURCES core/fan_out_choice_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_cpu_load_test SOURCES core/cpu_load_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_yaml_document_test SOURCES core/yaml_document_test.cpp LIBS ivrl_core)
 
 ivrl_add_test(envs_cartpole_test SOURCES envs/cartpole_test.cpp LIBS ivrl_envs)

@@ -27,6 +27,7 @@
 #include "networks/q_network.h"
 #include "tools/cli.h"
 #include "tools/env_flags.h"
+#include "tools/openmp_policy.h"
 #include "tools/train_flags.h"
 
 namespace {
@@ -329,6 +330,7 @@ int bench_loop(const TrainBenchFlags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ivrl::tools::choose_openmp_wait_policy(argv);
   return ivrl::tools::run_tool("ivrl-bench", [&] {
     CLI::App app("ivrl-bench: repeatable throughput measurements", "ivrl-bench");
     app.require_subcommand(1);

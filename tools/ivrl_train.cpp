@@ -21,6 +21,7 @@
 #include "envs/registry.h"
 #include "networks/device.h"
 #include "tools/cli.h"
+#include "tools/openmp_policy.h"
 #include "tools/train_flags.h"
 
 namespace {
@@ -64,6 +65,7 @@ int train(const tools::TrainFlags& flags, const RunFlags& run) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ivrl::tools::choose_openmp_wait_policy(argv);
   return ivrl::tools::run_tool("ivrl-train", [&] {
     CLI::App app("ivrl-train: train an agent and write its run directory (rerun to resume)", "ivrl-train");
     tools::TrainFlags flags;

@@ -1,0 +1,34 @@
+#pragma once
+// OpenMP's wait policy for the training tools. LibTorch's intra-op threads are libgomp's, whose default
+// policy spins at every barrier; beside another busy process a spinning thread takes the core the thread it
+// waits for needs. Measured (`ivrl-bench train --algo ppo --env defend_the_center`, 2 torch threads):
+// beside `yes > /dev/null` 359 agent steps/s spinning vs 828 passive; two trainings at once 241 each vs
+// 851-867 each. On an idle machine spinning is faster (PPO 1,242 vs 1,047, IV-A2C 2,816 vs 2,220, medians
+// of 3 interleaved runs), so the policy follows the load: libgomp reads OMP_WAIT_POLICY once, when it is
+// loaded (before main), so when other processes keep at least half a core busy over 0.1 s at start the tool
+// re-executes itself once with OMP_WAIT_POLICY=PASSIVE. A policy the environment sets is kept, either value
+// (ivrl-sweep-style launchers that share the cores by design should set PASSIVE).
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <optional>
+
+#include "core/cpu_load.h"
+
+namespace ivrl::tools {
+
+/// Other processes' load, in cores, above which the training tools wait passively.
+inline constexpr double kPassiveOpenMpBusyCores = 0.5;
+
+/// Re-executes this program with OMP_WAIT_POLICY=PASSIVE when the environment sets no policy and the
+/// machine is busy; returns otherwise (also when /proc/self/exe cannot be executed).
+inline void choose_openmp_wait_policy(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  const std::optional<double> busy = measure_busy_cores(0.1);
+  if (!busy || *busy < kPassiveOpenMpBusyCores) return;
+  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+}
+
+}  // namespace ivrl::tools
