@@ -82,6 +82,8 @@ ActorCriticAgent::ActorCriticAgent(const envs::EnvSpec& spec, const AcConfig& co
       num_utilities_(spec.num_utilities()),
       rng_(derive_seed(seed, "actor-critic")),
       entropy_sum_(config.entropy_reduction == "sum"),
+      prob_objective_(config.actor_objective == "prob"),
+      ppo_(config.method == "ppo"),
       reward_rule_(agents::reward_rule(config.reward, config.innate)) {
   torch::manual_seed(derive_seed(seed, "actor-critic-init"));
   networks::ActorCriticOptions options;
@@ -214,7 +216,7 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
     ratio = torch::exp(log_p - batch.log_probs);
     const torch::Tensor clipped_ratio = torch::clamp(ratio, 1.0 - config_.clip_range, 1.0 + config_.clip_range);
     policy_loss = -torch::min(ratio * advantage, clipped_ratio * advantage).mean();
-  } else if (config_.actor_objective == "prob") {
+  } else if (prob_objective_) {
     policy_loss = -(advantage * log_p.exp()).mean();
   } else {
     policy_loss = -(advantage * log_p).mean();
@@ -296,7 +298,7 @@ AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress
                     config_.innate ? flat(rollout.weights()) : torch::Tensor()};
 
   AcMetrics metrics;
-  if (config_.method == "a2c") {
+  if (!ppo_) {
     metrics = step(batch, false);
   } else {
     const int minibatches = static_cast<int>(std::min<std::int64_t>(config_.minibatches, size));

@@ -101,6 +101,8 @@ class ActorCriticAgent {
   std::unique_ptr<torch::optim::Optimizer> optimizer_;
   std::vector<double> base_lrs_;  ///< per parameter group
   bool entropy_sum_ = false;      ///< config.entropy_reduction == "sum", parsed once
+  bool prob_objective_ = false;   ///< config.actor_objective == "prob", parsed once
+  bool ppo_ = false;              ///< config.method == "ppo", parsed once
   RewardRule reward_rule_;        ///< from config.reward, parsed once
   torch::Tensor fixed_weights_;   ///< [K] on the CPU
 };
