@@ -43,13 +43,14 @@ ActorCriticAlgorithm::ActorCriticAlgorithm(const TrainConfig& config, const envs
   actions_ = torch::zeros({num_envs}, torch::kInt64);
 }
 
-Acting ActorCriticAlgorithm::act(const torch::Tensor& obs, const RunClock& /*clock*/) {
-  acted_ = agent_.act(obs);
+const Acting& ActorCriticAlgorithm::act(const torch::Tensor& obs, const RunClock& /*clock*/) {
+  AcAction acted = agent_.act(obs);
   auto chosen = actions_.accessor<std::int64_t, 1>();
-  for (std::size_t i = 0; i < acted_.actions.size(); ++i) chosen[static_cast<std::int64_t>(i)] = acted_.actions[i];
-  rollout_.record_action(t_, obs, actions_, acted_.log_probs, acted_.values,
-                         config_.innate ? acted_.weights : torch::Tensor());
-  return Acting{acted_.actions, acted_.weights};
+  for (std::size_t i = 0; i < acted.actions.size(); ++i) chosen[static_cast<std::int64_t>(i)] = acted.actions[i];
+  rollout_.record_action(t_, obs, actions_, acted.log_probs, acted.values,
+                         config_.innate ? acted.weights : torch::Tensor());
+  acting_ = Acting{std::move(acted.actions), acted.weights};
+  return acting_;
 }
 
 void ActorCriticAlgorithm::observe(const StepBatch& step) {

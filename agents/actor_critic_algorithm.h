@@ -24,7 +24,7 @@ class ActorCriticAlgorithm : public Algorithm {
   ActorCriticAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec, int num_envs, torch::Device device);
 
   void begin(const torch::Tensor& /*obs*/) override {}
-  Acting act(const torch::Tensor& obs, const RunClock& clock) override;
+  const Acting& act(const torch::Tensor& obs, const RunClock& clock) override;
   void observe(const StepBatch& step) override;
   bool ready(std::int64_t /*steps*/) const override { return t_ == config_.n_steps; }
   void update(const torch::Tensor& obs, const RunClock& clock) override;
@@ -45,8 +45,8 @@ class ActorCriticAlgorithm : public Algorithm {
   AcConfig config_;
   ActorCriticAgent agent_;
   RolloutBuffer rollout_;
-  int t_ = 0;  ///< steps collected into the rollout
-  AcAction acted_;
+  int t_ = 0;      ///< steps collected into the rollout
+  Acting acting_;  ///< the last act()'s actions and weights
   torch::Tensor rewards_, terminated_, truncated_, final_values_, actions_;
   std::vector<torch::Tensor> final_obs_;
   std::vector<int> truncated_envs_;

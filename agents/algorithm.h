@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/acting.h"
 #include "agents/innate_reward.h"
 
 namespace torch::nn {
@@ -31,12 +32,6 @@ struct RunClock {
   std::int64_t steps = 0;        ///< agent steps done
   std::int64_t episodes = 0;     ///< episodes ended
   std::int64_t total_steps = 0;  ///< the run's budget (config.steps)
-};
-
-/// What an algorithm chose for N observations.
-struct Acting {
-  std::vector<int> actions;  ///< [N]
-  torch::Tensor weights;     ///< [N, K] float32 on the CPU: the needs weights acted with (fixed for the baselines)
 };
 
 /// What N envs with K utilities returned for one vector step. Views, valid until the next step.
@@ -60,8 +55,8 @@ class Algorithm {
 
   /// The envs' first observations [N, obs...] when a run starts.
   virtual void begin(const torch::Tensor& obs) = 0;
-  /// Actions (and the weights that go with them) for obs [N, obs...].
-  virtual Acting act(const torch::Tensor& obs, const RunClock& clock) = 0;
+  /// Actions (and the weights that go with them) for obs [N, obs...]; valid until the next act().
+  virtual const Acting& act(const torch::Tensor& obs, const RunClock& clock) = 0;
   /// What the envs returned for the actions of the last act().
   virtual void observe(const StepBatch& step) = 0;
   /// True when update() is due after `steps` agent steps.

@@ -73,10 +73,10 @@ torch::Tensor DqnAgent::q_values(const torch::Tensor& obs) {
   return online_->forward(obs.to(device_)).q;
 }
 
-DqnAction DqnAgent::act(const torch::Tensor& obs, double epsilon) {
+Acting DqnAgent::act(const torch::Tensor& obs, double epsilon) {
   torch::NoGradGuard no_grad;
   const std::int64_t n = obs.size(0);
-  DqnAction out;
+  Acting out;
   out.actions.resize(static_cast<std::size_t>(n));
   const networks::ValueOutput values = online_->forward(obs.to(device_));
   const torch::Tensor greedy = values.q.argmax(1).to(torch::kCPU);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/acting.h"
 #include "agents/dqn_config.h"
 #include "agents/innate_reward.h"
 #include "agents/replay_buffer.h"
@@ -25,12 +26,6 @@
 namespace ivrl::agents {
 
 class Archive;
-
-/// What act() chose for N observations.
-struct DqnAction {
-  std::vector<int> actions;  ///< [N]
-  torch::Tensor weights;     ///< [N, K]: needs weights used (fixed for baselines)
-};
 
 /// Scalars of one update.
 struct DqnMetrics {
@@ -44,7 +39,7 @@ class DqnAgent {
   DqnAgent(const envs::EnvSpec& spec, const DqnConfig& config, torch::Device device, std::uint64_t seed);
 
   /// ε-greedy actions for obs [N, obs...] and the weights that go with them.
-  DqnAction act(const torch::Tensor& obs, double epsilon);
+  Acting act(const torch::Tensor& obs, double epsilon);
   /// Greedy Q-values for obs [N, obs...] → [N, A].
   torch::Tensor q_values(const torch::Tensor& obs);
   /// The scalar reward to store for a step: w·u for IV-DQN and fixed weights, else the native reward.

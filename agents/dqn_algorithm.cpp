@@ -33,7 +33,6 @@ ReplayBufferOptions replay_options(const DqnConfig& config, const envs::EnvSpec&
 DqnAlgorithm::DqnAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec, int num_envs, torch::Device device)
     : config_(config.dqn),
       checkpoint_replay_(config.checkpoint_replay),
-      num_envs_(num_envs),
       agent_(spec, config.dqn, device, config.seed),
       buffer_(replay_options(config.dqn, spec, num_envs)),
       sample_rng_(derive_seed(config.seed, "replay")),
@@ -42,13 +41,13 @@ DqnAlgorithm::DqnAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec,
       soft_target_(config.dqn.target_update == "soft") {}
 
 void DqnAlgorithm::begin(const torch::Tensor& obs) {
-  for (int i = 0; i < num_envs_; ++i) buffer_.start_episode(i, obs[i]);
+  for (int i = 0; i < obs.size(0); ++i) buffer_.start_episode(i, obs[i]);
 }
 
-Acting DqnAlgorithm::act(const torch::Tensor& obs, const RunClock& clock) {
+const Acting& DqnAlgorithm::act(const torch::Tensor& obs, const RunClock& clock) {
   epsilon_ = agent_.epsilon(clock.steps, clock.episodes, clock.total_steps);
   acted_ = agent_.act(obs, epsilon_);
-  return Acting{acted_.actions, acted_.weights};
+  return acted_;
 }
 
 void DqnAlgorithm::observe(const StepBatch& step) {

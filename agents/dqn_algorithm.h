@@ -25,7 +25,7 @@ class DqnAlgorithm : public Algorithm {
   DqnAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec, int num_envs, torch::Device device);
 
   void begin(const torch::Tensor& obs) override;
-  Acting act(const torch::Tensor& obs, const RunClock& clock) override;
+  const Acting& act(const torch::Tensor& obs, const RunClock& clock) override;
   void observe(const StepBatch& step) override;
   bool ready(std::int64_t steps) const override;
   void update(const torch::Tensor& obs, const RunClock& clock) override;
@@ -45,11 +45,10 @@ class DqnAlgorithm : public Algorithm {
  private:
   DqnConfig config_;
   bool checkpoint_replay_;
-  int num_envs_;
   DqnAgent agent_;
   ReplayBuffer buffer_;
   Rng sample_rng_;
-  DqnAction acted_;
+  Acting acted_;
   double epsilon_ = 0;
   DqnMetrics last_;
   std::int64_t next_target_;

@@ -19,10 +19,7 @@ class DqnPolicy : public Policy {
  public:
   DqnPolicy(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device)
       : agent_(spec, config.dqn, device, config.seed) {}
-  PolicyStep act(const torch::Tensor& obs) override {
-    const DqnAction a = agent_.act(obs, 0.0);
-    return PolicyStep{a.actions, a.weights};
-  }
+  Acting act(const torch::Tensor& obs) override { return agent_.act(obs, 0.0); }
   DqnAgent& agent() { return agent_; }
 
  private:
@@ -33,9 +30,9 @@ class ActorCriticPolicy : public Policy {
  public:
   ActorCriticPolicy(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device)
       : agent_(spec, config.ac, device, config.seed) {}
-  PolicyStep act(const torch::Tensor& obs) override {
-    const AcAction a = agent_.act(obs, /*greedy=*/true);
-    return PolicyStep{a.actions, a.weights};
+  Acting act(const torch::Tensor& obs) override {
+    AcAction a = agent_.act(obs, /*greedy=*/true);
+    return Acting{std::move(a.actions), a.weights};
   }
   ActorCriticAgent& agent() { return agent_; }
 

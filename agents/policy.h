@@ -8,22 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "agents/acting.h"
 #include "agents/train_config.h"
 #include "envs/env_spec.h"
 
 namespace ivrl::agents {
 
-/// The greedy choice for N observations and the needs weights that go with it.
-struct PolicyStep {
-  std::vector<int> actions;  ///< [N]
-  torch::Tensor weights;     ///< [N, K] on the CPU (fixed 0.25 for the baselines)
-};
-
 class Policy {
  public:
   virtual ~Policy() = default;
   /// Greedy actions (argmax Q, or the most probable action) for obs [N, obs...].
-  virtual PolicyStep act(const torch::Tensor& obs) = 0;
+  virtual Acting act(const torch::Tensor& obs) = 0;
 };
 
 /// A checkpoint's policy and the config it was trained with.

@@ -57,17 +57,12 @@ TrainingLoop::TrainingLoop(const TrainConfig& config, std::unique_ptr<Algorithm>
 TrainingLoop::~TrainingLoop() = default;
 
 template <class Body>
-auto TrainingLoop::timed(double LoopTimes::*phase, Body&& body) {
+decltype(auto) TrainingLoop::timed(double LoopTimes::*phase, Body&& body) {
   struct Clock {
-    TrainingLoop& loop;
-    double LoopTimes::*phase;
+    double* total;
     double t0 = steady_seconds();
-    ~Clock() {
-      const double seconds = steady_seconds() - t0;
-      loop.times_.*phase += seconds;
-      if (phase != &LoopTimes::env) loop.algorithm_seconds_ += seconds;
-    }
-  } clock{*this, phase};
+    ~Clock() { *total += steady_seconds() - t0; }
+  } clock{&(times_.*phase)};
   return body();
 }
 
@@ -86,7 +81,7 @@ void TrainingLoop::start() {
 void TrainingLoop::step_envs() {
   const int n = env_.num_envs();
   const int k = env_.spec().num_utilities();
-  const Acting acting = timed(&LoopTimes::act, [&] { return algorithm_->act(obs_, clock()); });
+  const Acting& acting = timed(&LoopTimes::act, [&]() -> const Acting& { return algorithm_->act(obs_, clock()); });
   timed(&LoopTimes::env, [&] { env_.step(acting.actions, batch_); });
 
   const RewardRule rule = algorithm_->reward_rule();
@@ -118,8 +113,8 @@ void TrainingLoop::emit_row(const LoopHooks& hooks, bool scheduled) {
   const double now = steady_seconds();
   ProgressRow row = log_.row(steps_);
   row.metrics = algorithm_->metrics();
-  row.metrics.push_back(algorithm_seconds_ / std::max(1e-9, now - window_start_));
-  algorithm_seconds_ = 0;
+  row.metrics.push_back((times_.algorithm() - window_algorithm_) / std::max(1e-9, now - window_start_));
+  window_algorithm_ = times_.algorithm();
   window_start_ = now;
   if (hooks.log) hooks.log(row);
 }
@@ -129,7 +124,7 @@ TrainResult TrainingLoop::run(const LoopHooks& hooks) {
   const double start = steady_seconds();
   run_start_ = start;
   window_start_ = start;
-  algorithm_seconds_ = 0;
+  window_algorithm_ = times_.algorithm();
   logged_steps_ = steps_;
   // A run ends at its first safe point at or past config.steps (an actor-critic finishes its rollout).
   while (steps_ < config_.steps || !algorithm_->at_safe_point()) {

@@ -54,6 +54,9 @@ struct LoopTimes {
   double observe = 0;  ///< Algorithm::observe: the replay or rollout buffer (and bootstrap values)
   double update = 0;   ///< Algorithm::update: the gradient steps
   double total = 0;    ///< inside run(), the above and the rest (innate returns, logging, hooks) together
+
+  /// The time inside the algorithm: acting, buffer and updates.
+  double algorithm() const { return act + observe + update; }
 };
 
 class TrainingLoop {
@@ -90,9 +93,9 @@ class TrainingLoop {
   void step_envs();
   void emit_row(const LoopHooks& hooks, bool scheduled);
   RunClock clock() const { return RunClock{steps_, episodes_, config_.steps}; }
-  /// Runs `body`, adding its time to `phase` (and, unless it is the env's, to the algorithm's share).
+  /// Runs `body`, adding its time to `phase`; returns what `body` returns.
   template <class Body>
-  auto timed(double LoopTimes::*phase, Body&& body);
+  decltype(auto) timed(double LoopTimes::*phase, Body&& body);
 
   TrainConfig config_;
   envs::VectorEnv env_;
@@ -109,8 +112,8 @@ class TrainingLoop {
   std::int64_t next_log_;
   std::int64_t logged_steps_ = 0;
   LoopTimes times_;
-  double run_start_ = -1;  ///< steady time run() began, while it runs
-  double algorithm_seconds_ = 0;
+  double run_start_ = -1;        ///< steady time run() began, while it runs
+  double window_algorithm_ = 0;  ///< times_.algorithm() when the current progress row's window began
   double window_start_ = 0;
 };
 

@@ -245,6 +245,30 @@ int bench_train(const TrainBenchFlags& flags) {
   return kExitSuccess;
 }
 
+/// Throws UsageError for the first of `flags` given on `command`: a flag of the other mode of `ivrl-bench
+/// train` would silently do nothing.
+void reject_other_mode_flags(const CLI::App& command, const std::vector<const char*>& flags, const char* why) {
+  for (const char* flag : flags) {
+    if (command.count(flag) > 0) throw UsageError(fmt::format("{}: {}", flag, why));
+  }
+}
+
+/// The mode of `ivrl-bench train` the flags ask for, after checking that no flag of the other mode is given.
+bool end_to_end_mode(const CLI::App& train) {
+  if (train.count("--algo") > 0) {
+    reject_other_mode_flags(train,
+                            {"--batch", "--repeats", "--threads", "--cnn", "--size", "--act-batch", "--glibc-defaults"},
+                            "a flag of the micro-benchmarks (without --algo); end to end, use --loop-repeats and "
+                            "--set torch_threads=N or --set dqn.cnn=light");
+    return true;
+  }
+  reject_other_mode_flags(train,
+                          {"--env", "--preset", "--config", "--seed", "--num-envs", "--device", "--set", "--loop-steps",
+                           "--warmup", "--loop-repeats"},
+                          "needs --algo (the end-to-end mode)");
+  return false;
+}
+
 /// One end-to-end repetition: agent steps/s after the warm-up and where the time went.
 struct LoopSample {
   double agent_steps_per_s = 0;
@@ -339,9 +363,9 @@ int main(int argc, char** argv) {
     add_env_command(app, flags);
     add_train_command(app, train_flags);
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
-    if (app.got_subcommand("train")) {
-      train_flags.loop.preset_named = app.get_subcommand("train")->count("--preset") > 0;
-      return train_flags.loop.algo.empty() ? bench_train(train_flags) : bench_loop(train_flags);
+    if (const CLI::App* train = app.get_subcommand("train"); train->parsed()) {
+      train_flags.loop.preset_named = train->count("--preset") > 0;
+      return end_to_end_mode(*train) ? bench_loop(train_flags) : bench_train(train_flags);
     }
     return bench_env(flags);
   });

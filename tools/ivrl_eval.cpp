@@ -68,7 +68,7 @@ int evaluate(const EvalConfig& config) {
     video = std::make_unique<envs::AgentVideoWriter>(config.video, spec, spec.frame_channels(), 35.0 / spec.frame_skip);
   }
   Rng rng(derive_seed(config.seed, "eval-epsilon"));
-  agents::PolicyStep last;
+  agents::Acting last;
   const agents::PolicyFn policy = [&](const torch::Tensor& obs) {
     last = loaded.policy->act(obs);
     for (int& a : last.actions) {

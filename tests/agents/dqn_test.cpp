@@ -57,12 +57,12 @@ TEST(Dqn, RewardIsWeightedUtilitiesOrNative) {
 TEST(Dqn, ActingReturnsTheWeightsUsed) {
   DqnAgent baseline(envs::CartPole().spec(), small(), torch::kCPU, 0);
   const torch::Tensor obs = torch::randn({5, 4});
-  const DqnAction fixed = baseline.act(obs, 0.5);
+  const Acting fixed = baseline.act(obs, 0.5);
   ASSERT_EQ(fixed.actions.size(), 5U);
   EXPECT_TRUE(torch::allclose(fixed.weights, torch::full({5, 3}, 0.25)));
   DqnAgent iv(envs::CartPole().spec(), small(true), torch::kCPU, 0);
-  const DqnAction greedy = iv.act(obs, 0.0);
-  const DqnAction random = iv.act(obs, 1.0);
+  const Acting greedy = iv.act(obs, 0.0);
+  const Acting random = iv.act(obs, 1.0);
   EXPECT_TRUE(torch::allclose(greedy.weights.sum(1), torch::ones({5})));
   EXPECT_TRUE(torch::allclose(random.weights.sum(1), torch::ones({5})));
   EXPECT_FALSE(torch::allclose(greedy.weights, random.weights));  // exploration draws its own weights

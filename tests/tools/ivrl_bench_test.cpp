@@ -110,6 +110,13 @@ TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
   expect_bad_input("train --algo ppo", "--algo needs --env");
   expect_bad_input("train --algo ppo --env cartpole --set ac.gama=1", "did you mean 'gamma'");
   expect_bad_input("train --algo ppo --env cartpole --preset paper", "--preset paper: none shipped");
+  expect_bad_input("train --algo sac --env cartpole", "sac");
+  expect_bad_input("train --algo ppo --env cartpole --loop-steps 0", "--loop-steps");
+  expect_bad_input("train --algo ppo --env nowhere/missing.yaml", "missing.yaml");
+  // A flag of the other mode would do nothing: refused, naming it.
+  expect_bad_input("train --algo ppo --env cartpole --batch 64", "--batch: a flag of the micro-benchmarks");
+  expect_bad_input("train --loop-steps 100", "--loop-steps: needs --algo");
+  expect_bad_input("train --set torch_threads=2", "--set: needs --algo");
 }
 
 TEST_F(IvrlBench, HelpExitsZero) {
