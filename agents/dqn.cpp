@@ -39,6 +39,9 @@ void DqnConfig::describe(ConfigSchema& schema) {
   schema.add("epsilon_episodes", &epsilon_episodes, "episodes schedule: decay constant in episodes").greater_than(0);
   schema.add("hidden", &hidden, "head hidden size (0: linear heads)").min(0).max(65536);
   schema.add("cnn", &cnn, "pixel encoder").choices(networks::cnn_names());
+  schema.add("trunk_fc", &trunk_fc, "a fully connected layer closing the encoder, shared by the heads (0: none)")
+      .min(0)
+      .max(65536);
   schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1).max(65536).max_items(16);
   schema.add("reward", &reward, "baselines: fixed weights over the utilities, or the native reward")
       .choices({"fixed", "native"});
@@ -55,9 +58,10 @@ DqnAgent::DqnAgent(const envs::EnvSpec& spec, const DqnConfig& config, torch::De
       huber_(config.loss != "mse"),
       epsilon_by_episodes_(config.epsilon_schedule == "episodes") {
   torch::manual_seed(derive_seed(seed, "dqn-init"));
-  online_ = networks::make_value_network(
-      networks::ValueNetworkOptions{networks::encoder_options(spec, config.mlp_hidden, config.cnn), num_actions_,
-                                    num_utilities_, config.hidden, config.dueling, config.innate});
+  networks::EncoderOptions encoder = networks::encoder_options(spec, config.mlp_hidden, config.cnn);
+  encoder.fc = config.trunk_fc;
+  online_ = networks::make_value_network(networks::ValueNetworkOptions{std::move(encoder), num_actions_, num_utilities_,
+                                                                       config.hidden, config.dueling, config.innate});
   online_->module().to(device_);
   target_ = online_->clone();
   optimizer_ = std::make_unique<torch::optim::Adam>(network().parameters(), torch::optim::AdamOptions(config.lr));

@@ -35,6 +35,7 @@ struct DqnConfig {
   double epsilon_episodes = 100;  ///< episodes schedule: ε = end + (start − end)·exp(−episode / this)
   std::int64_t hidden = 512;      ///< head hidden size
   std::string cnn = "nature";     ///< pixel encoder: nature (Mnih et al. 2015) or light (networks/encoder.h)
+  std::int64_t trunk_fc = 0;      ///< a Linear + ReLU closing the encoder, shared by the heads (0: none)
   std::vector<std::int64_t> mlp_hidden = {64, 64};  ///< encoder layers for vector observations
   std::string reward = "fixed";                     ///< baselines: fixed weights over the utilities, or native
   double fixed_weight = 0.25;                       ///< the baselines' weight on every utility

@@ -73,7 +73,7 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
     estimate.buffer = capacity * (frame + 9);
     estimate.update = static_cast<std::uint64_t>(config.dqn.batch_size) * 2 * float_sample;
     // Parameters, gradients, Adam's two moments and the target network: 5 copies of 4 bytes.
-    estimate.network = 20 * parameters(spec, config.dqn.mlp_hidden, config.dqn.hidden, 0, 2);
+    estimate.network = 20 * parameters(spec, config.dqn.mlp_hidden, config.dqn.hidden, config.dqn.trunk_fc, 2);
   } else {
     const std::uint64_t samples = static_cast<std::uint64_t>(config.ac.n_steps) * n;
     estimate.buffer = samples * (elements * (pixels ? 1 : 4) + 4 * (4 * k + 8));
@@ -95,7 +95,7 @@ void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std:
   std::string advice;
   const std::uint64_t largest = std::max({estimate.envs, estimate.buffer, estimate.update, estimate.network});
   if (largest == estimate.network) {
-    advice = fmt::format("the network ({}.mlp_hidden, {}.hidden{})", section, section, dqn ? "" : ", ac.trunk_fc");
+    advice = fmt::format("the network ({}.mlp_hidden, {}.hidden, {}.trunk_fc)", section, section, section);
   } else if (largest == estimate.buffer) {
     advice =
         dqn ? fmt::format("dqn.buffer_size (now {}) or --num-envs (now {})", config.dqn.buffer_size, config.num_envs)

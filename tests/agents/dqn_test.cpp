@@ -142,5 +142,34 @@ TEST(Dqn, TheLightCnnIsAnOptionForPixels) {
   EXPECT_LT(count("light", true), count("nature", true));
 }
 
+// dqn.trunk_fc closes the encoder with one layer that every head shares, so IV-DQN's needs and utility heads
+// can be linear: the tuned presets' network (light CNN, a 256-unit trunk layer, hidden 0).
+TEST(Dqn, TrunkFcIsSharedByTheHeads) {
+  envs::EnvSpec spec;
+  spec.obs_type = envs::ObsType::kPixels;
+  spec.obs_shape = {4, 84, 84};
+  spec.frame_stack = 4;
+  spec.num_actions = 3;
+  spec.utilities.resize(4);
+  const auto count = [&](bool innate) {
+    DqnConfig config;
+    config.cnn = "light";
+    config.trunk_fc = 256;
+    config.hidden = 0;
+    config.innate = innate;
+    DqnAgent agent(spec, config, torch::kCPU, 1);
+    std::int64_t n = 0;
+    for (const auto& p : agent.network().parameters()) n += p.numel();
+    const Acting acted = agent.act(torch::zeros({2, 4, 84, 84}, torch::kUInt8), 0.0);
+    EXPECT_EQ(acted.actions.size(), 2U);
+    EXPECT_EQ(acted.weights.sizes(), (torch::IntArrayRef{2, 4}));
+    return n;
+  };
+  // Convolutions 12,336; trunk 2592 x 256 + 256 = 663,808; Q head 256 x 3 + 3 = 771.
+  EXPECT_EQ(count(false), 12336 + 663808 + 771);
+  // IV-DQN: the same trunk, needs head 256 x 4 + 4 = 1,028, utility head 256 x 12 + 12 = 3,084.
+  EXPECT_EQ(count(true), 12336 + 663808 + 1028 + 3084);
+}
+
 }  // namespace
 }  // namespace ivrl::agents

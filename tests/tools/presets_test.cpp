@@ -94,6 +94,17 @@ TEST(Presets, LayersApplyInOrderAndGiveTheDocumentedValues) {
   EXPECT_EQ(tuned_ppo.ac.cnn, "light");
   EXPECT_EQ(tuned_ppo.env.frames.stack, 4);
 
+  // The DQN family on vector envs (issue 13): 8 envs, the light CNN with a shared 256-unit trunk layer,
+  // linear heads, replay ratio 1/16; the paper preset keeps the reference's single env.
+  const agents::TrainConfig tuned_dqn = resolve("tuned", "iv-dqn", "defend_the_center");
+  EXPECT_EQ(tuned_dqn.num_envs, 8);
+  EXPECT_EQ(tuned_dqn.dqn.cnn, "light");
+  EXPECT_EQ(tuned_dqn.dqn.trunk_fc, 256);
+  EXPECT_EQ(tuned_dqn.dqn.hidden, 0);
+  EXPECT_EQ(tuned_dqn.dqn.train_freq, 16);
+  EXPECT_EQ(tuned_dqn.dqn.batch_size, 32);
+  EXPECT_EQ(resolve("paper", "dqn", "defend_the_center").num_envs, 1);
+
   const agents::TrainConfig cartpole = resolve("tuned", "double-dqn", "cartpole");
   EXPECT_EQ(cartpole.steps, 40000);
   EXPECT_EQ(cartpole.dqn.mlp_hidden, (std::vector<std::int64_t>{128, 128}));

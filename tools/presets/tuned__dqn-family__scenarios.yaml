@@ -1,8 +1,16 @@
 # Layer 1 of the preset (tools/presets.h): the family base, for the four shipped first-person scenarios.
 # The DQN family (dqn, double-dqn, dueling-dqn, iv-dqn), tuned here on defend_the_center (a starting point on
-# the other three): 160x120 gray render, frame skip 4, 84x84 frames stacked 4 deep.
-steps: 200000
-log_interval: 5000
+# the other three): 160x120 gray render, frame skip 4, 84x84 frames stacked 4; 8 envs acting with one batched
+# forward pass, the light CNN trunk (16@8x8/4, 32@4x4/2, a 256-unit layer) shared by linear heads, and a
+# replay ratio of 1/16 (one batch-32 update per 16 agent steps, counted over all envs: two transitions
+# replayed per transition collected). Measured (issue 13, docs/experiments/dqn-vector-envs/): IV-DQN 1,000-1,270
+# agent steps/s on 2 cores while learning (`ivrl-bench train --algo iv-dqn --env defend_the_center
+# --loop-steps 8000 --warmup 6000`); seed 1, 100k steps: greedy 16.25 +- 3.87 over 20 episodes.
+# (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
+steps: 500000
+num_envs: 8
+torch_threads: 2
+log_interval: 10000
 env:
   game: {width: 160, height: 120, format: gray, frame_skip: 4}
   frames: {enabled: true, width: 84, height: 84, stack: 4}
@@ -11,10 +19,13 @@ dqn:
   batch_size: 32
   buffer_size: 100000
   learning_starts: 5000
-  train_freq: 4
+  train_freq: 16
+  gradient_steps: 1
   target_update: hard
   target_update_interval: 2000
   epsilon_schedule: steps
   epsilon_fraction: 0.1
   epsilon_end: 0.05
-  hidden: 512
+  cnn: light
+  trunk_fc: 256
+  hidden: 0
