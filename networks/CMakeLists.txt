@@ -4,6 +4,7 @@ add_library(ivrl_networks STATIC
   device.cpp
   encoder.cpp
   heads.cpp
+  layers.cpp
   q_network.cpp
   value_network.cpp
   actor_critic.cpp

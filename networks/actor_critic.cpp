@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "networks/layers.h"
+
 namespace ivrl::networks {
 
 namespace {
@@ -75,7 +77,7 @@ ActorCriticImpl::ActorCriticImpl(ActorCriticOptions options_) : options(std::mov
 
 ActorCriticOutput ActorCriticImpl::forward(const torch::Tensor& obs) {
   const std::vector<torch::Tensor> features = trunks_->forward(obs);
-  return ActorCriticOutput{policy_->forward(features[0]), value_->forward(features[1]), torch::Tensor()};
+  return ActorCriticOutput{run_layers(policy_, features[0]), run_layers(value_, features[1]), torch::Tensor()};
 }
 
 ParameterGroups ActorCriticImpl::parameter_groups() const {
@@ -110,7 +112,8 @@ IvActorCriticImpl::IvActorCriticImpl(ActorCriticOptions options_) : options(std:
 
 ActorCriticOutput IvActorCriticImpl::forward(const torch::Tensor& obs) {
   const std::vector<torch::Tensor> features = trunks_->forward(obs);
-  return ActorCriticOutput{policy_->forward(features[0]), value_->forward(features[2]), needs_->forward(features[1])};
+  return ActorCriticOutput{run_layers(policy_, features[0]), run_layers(value_, features[2]),
+                           needs_->forward(features[1])};
 }
 
 ParameterGroups IvActorCriticImpl::parameter_groups() const {

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "core/error.h"
+#include "networks/layers.h"
 
 namespace ivrl::networks {
 
@@ -88,7 +89,7 @@ torch::Tensor EncoderImpl::forward(torch::Tensor obs) {
     // uint8 → float once, scaled in place on the fresh copy (a float input is not the caller's to modify).
     obs = obs.scalar_type() == torch::kUInt8 ? obs.to(torch::kFloat32).mul_(1.0 / 255.0) : obs.div(255.0);
   }
-  return body_->forward(obs);
+  return run_layers(body_, obs);
 }
 
 void EncoderImpl::pretty_print(std::ostream& stream) const {

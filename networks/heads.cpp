@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include "networks/layers.h"
+
 namespace ivrl::networks {
 
 torch::nn::Sequential mlp_head(const HeadOptions& options) {
@@ -23,7 +25,7 @@ void QHeadImpl::reset() {
   net_ = register_module("net", mlp_head(options));
 }
 torch::Tensor QHeadImpl::forward(const torch::Tensor& features) {
-  return net_->forward(features);
+  return run_layers(net_, features);
 }
 
 DuelingHeadImpl::DuelingHeadImpl(HeadOptions options_) : options(options_) {
@@ -34,8 +36,8 @@ void DuelingHeadImpl::reset() {
   advantage_ = register_module("advantage", mlp_head(options));
 }
 torch::Tensor DuelingHeadImpl::forward(const torch::Tensor& features) {
-  const torch::Tensor advantage = advantage_->forward(features);
-  return value_->forward(features) + advantage - advantage.mean(1, /*keepdim=*/true);
+  const torch::Tensor advantage = run_layers(advantage_, features);
+  return run_layers(value_, features) + advantage - advantage.mean(1, /*keepdim=*/true);
 }
 
 NeedsHeadImpl::NeedsHeadImpl(HeadOptions options_) : options(options_) {
@@ -45,7 +47,7 @@ void NeedsHeadImpl::reset() {
   net_ = register_module("net", mlp_head(options));
 }
 torch::Tensor NeedsHeadImpl::forward(const torch::Tensor& features) {
-  return torch::softmax(net_->forward(features), 1);
+  return torch::softmax(run_layers(net_, features), 1);
 }
 
 UtilityHeadImpl::UtilityHeadImpl(HeadOptions options_, std::int64_t num_actions_, std::int64_t num_utilities_)
@@ -57,7 +59,7 @@ void UtilityHeadImpl::reset() {
   net_ = register_module("net", mlp_head(options));
 }
 torch::Tensor UtilityHeadImpl::forward(const torch::Tensor& features) {
-  return net_->forward(features).view({-1, num_actions, num_utilities});
+  return run_layers(net_, features).view({-1, num_actions, num_utilities});
 }
 
 }  // namespace ivrl::networks
