@@ -15,6 +15,7 @@ add_library(ivrl_envs STATIC
   lure.cpp
   env_spec.cpp
   episode_log.cpp
+  area_resize.cpp
   frame_pipeline.cpp
   registry.cpp
   throughput.cpp

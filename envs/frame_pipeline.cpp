@@ -56,23 +56,29 @@ FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipeli
   spec_.frame_stack = config.stack;
   const std::size_t in_plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
   raw_.resize(in.obs_bytes());
-  if (in_channels_ == 3) {
-    interleaved_.resize(3 * in_plane);
-    gray_.resize(in_plane);
-    resized_.resize(3 * static_cast<std::size_t>(config.height) * static_cast<std::size_t>(config.width));
+  if (in_channels_ == 3 && out_channels_ == 1) gray_.resize(in_plane);
+  if (crop_w_ >= config.width && crop_h_ >= config.height) {
+    shrink_ = std::make_unique<AreaResizer>(crop_w_, crop_h_, config.width, config.height);
   }
   stack_.resize(frame_bytes_ * static_cast<std::size_t>(config.stack));
 }
 
+void FramePipelineEnv::resize_plane(const std::uint8_t* plane, std::uint8_t* out) {
+  const auto stride = static_cast<std::size_t>(in_width_);
+  const std::uint8_t* crop = plane + static_cast<std::size_t>(crop_y_) * stride + static_cast<std::size_t>(crop_x_);
+  if (shrink_) {
+    shrink_->resize(crop, stride, out);
+    return;
+  }
+  const cv::Mat src(crop_h_, crop_w_, CV_8UC1, const_cast<std::uint8_t*>(crop), stride);
+  cv::Mat dst(config_.height, config_.width, CV_8UC1, out);
+  cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
+}
+
 void FramePipelineEnv::process_into(std::size_t slot) {
-  const cv::Size out_size(config_.width, config_.height);
-  const cv::Rect roi(crop_x_, crop_y_, crop_w_, crop_h_);
   std::uint8_t* dst = stack_.data() + slot * frame_bytes_;
-  const std::size_t out_plane = static_cast<std::size_t>(config_.height) * static_cast<std::size_t>(config_.width);
   if (in_channels_ == 1) {
-    const cv::Mat src(in_height_, in_width_, CV_8UC1, raw_.data());
-    cv::Mat out(out_size, CV_8UC1, dst);
-    cv::resize(src(roi), out, out_size, 0, 0, cv::INTER_AREA);
+    resize_plane(raw_.data(), dst);
     return;
   }
   const std::size_t plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
@@ -93,25 +99,11 @@ void FramePipelineEnv::process_into(std::size_t slot) {
         out[x] = static_cast<std::uint8_t>((kR * r[x] + kG * g[x] + kB * b[x] + (1U << 14U)) >> 15U);
       }
     }
-    const cv::Mat gray(in_height_, in_width_, CV_8UC1, gray_.data());
-    cv::Mat out(out_size, CV_8UC1, dst);
-    cv::resize(gray(roi), out, out_size, 0, 0, cv::INTER_AREA);
+    resize_plane(gray_.data(), dst);
     return;
   }
-  // Planar RGB → interleaved for a colour resize.
-  for (std::size_t i = 0; i < plane; ++i) {
-    interleaved_[3 * i] = raw_[i];
-    interleaved_[3 * i + 1] = raw_[plane + i];
-    interleaved_[3 * i + 2] = raw_[2 * plane + i];
-  }
-  const cv::Mat rgb(in_height_, in_width_, CV_8UC3, interleaved_.data());
-  cv::Mat resized(out_size, CV_8UC3, resized_.data());
-  cv::resize(rgb(roi), resized, out_size, 0, 0, cv::INTER_AREA);
-  for (std::size_t i = 0; i < out_plane; ++i) {
-    dst[i] = resized_[3 * i];
-    dst[out_plane + i] = resized_[3 * i + 1];
-    dst[2 * out_plane + i] = resized_[3 * i + 2];
-  }
+  const std::size_t out_plane = static_cast<std::size_t>(config_.height) * static_cast<std::size_t>(config_.width);
+  for (std::size_t c = 0; c < 3; ++c) resize_plane(raw_.data() + c * plane, dst + c * out_plane);
 }
 
 void FramePipelineEnv::write_stack(ObsSlot obs) const {

@@ -1,12 +1,15 @@
 #pragma once
 // The frame pipeline of the DQN/A2C papers as an Env wrapper: optional gray conversion, a crop (the paper
 // drops the bottom 1/12 and 3/32 of the width on each side), an INTER_AREA resize (84×84) and a stack of
-// the last k frames (reset fills the stack with the first frame). Written with OpenCV into preallocated
-// buffers and copied, oldest frame first, into the caller's observation slot: no allocation per step.
+// the last k frames (reset fills the stack with the first frame). Shrinking uses the fixed-point area kernel
+// of envs/area_resize.h (OpenCV's INTER_AREA within one grey level), enlarging cv::resize's INTER_AREA; both
+// write into preallocated buffers, copied oldest frame first into the caller's observation slot: no
+// allocation per step.
 
 #include <memory>
 #include <vector>
 
+#include "envs/area_resize.h"
 #include "envs/env.h"
 
 namespace ivrl {
@@ -49,6 +52,8 @@ class FramePipelineEnv final : public Env {
  private:
   /// Processes raw_ into stack slot `slot`.
   void process_into(std::size_t slot);
+  /// Resizes the crop of one full-frame plane `plane` ([in_height, in_width]) into the output plane `out`.
+  void resize_plane(const std::uint8_t* plane, std::uint8_t* out);
   /// Copies the stack into `obs`, oldest first.
   void write_stack(ObsSlot obs) const;
 
@@ -58,14 +63,13 @@ class FramePipelineEnv final : public Env {
   int in_channels_;
   int in_height_;
   int in_width_;
-  int out_channels_;                       ///< channels of one processed frame (1 gray, 3 rgb)
-  std::size_t frame_bytes_;                ///< bytes of one processed frame
-  std::vector<std::uint8_t> raw_;          ///< the inner env's frame
-  std::vector<std::uint8_t> gray_;         ///< gray conversion of an RGB frame
-  std::vector<std::uint8_t> interleaved_;  ///< RGB planes interleaved for OpenCV
-  std::vector<std::uint8_t> resized_;      ///< interleaved resize output (rgb mode)
-  std::vector<std::uint8_t> stack_;        ///< `stack` processed frames, ring order
-  std::size_t newest_ = 0;                 ///< ring index of the newest frame
+  int out_channels_;                     ///< channels of one processed frame (1 gray, 3 rgb)
+  std::size_t frame_bytes_;              ///< bytes of one processed frame
+  std::vector<std::uint8_t> raw_;        ///< the inner env's frame
+  std::vector<std::uint8_t> gray_;       ///< gray conversion of an RGB frame
+  std::unique_ptr<AreaResizer> shrink_;  ///< the crop to the output size, when that shrinks both sides
+  std::vector<std::uint8_t> stack_;      ///< `stack` processed frames, ring order
+  std::size_t newest_ = 0;               ///< ring index of the newest frame
   int crop_x_ = 0;
   int crop_y_ = 0;
   int crop_w_ = 0;

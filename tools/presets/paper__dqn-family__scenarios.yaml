@@ -3,8 +3,12 @@
 # (shared/reference/ivrl.md): 640x480 RGB render, crop (bottom 1/12, 3/32 of the width each side), 84x84 gray
 # stacked 4, frame skip 2, one env; Adam 1e-4, gamma 0.99, replay 1e5, batch 32, one update every 100 steps
 # after 10000 transitions, soft tau 0.1 after each update, epsilon = 0.01 + 0.98 exp(-episode / 100).
+# torch_threads 2 (not a reference setting): the update every 100 steps runs on both cores; IV-DQN 593 agent
+# steps/s vs 427 with one (`ivrl-bench train --algo iv-dqn --env defend_the_center --preset paper
+# --loop-steps 5000 --warmup 11000`, issue 13).
 steps: 5000000
 num_envs: 1
+torch_threads: 2
 log_interval: 10000
 env:
   game: {width: 640, height: 480, format: rgb, frame_skip: 2}
