@@ -78,7 +78,8 @@ torch::Tensor DqnAgent::q_values(const torch::Tensor& obs) {
 }
 
 Acting DqnAgent::act(const torch::Tensor& obs, double epsilon) {
-  torch::NoGradGuard no_grad;
+  // Inference mode: no autograd bookkeeping at all (version counters, views); the outputs are only read.
+  torch::InferenceMode inference;
   const std::int64_t n = obs.size(0);
   Acting out;
   out.actions.resize(static_cast<std::size_t>(n));
