@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
+# shellcheck disable=SC2046,SC2086  # the argument lists are split into words on purpose
 # Throughput guards (issue 13): each acceptance figure as the ivrl-bench command that measures it, with its
 # threshold. Not a unit test: run it on an idle machine after `scripts/setup.sh release`, and read the
 # medians it prints. Exit status: the number of guards that failed (0: all held).
 #
-#   scripts/perf-guards.sh            # every guard (about 25 min on 2 cores)
+#   scripts/perf-guards.sh            # every guard (about 15 min on 2 cores)
 #   scripts/perf-guards.sh --list     # their names
 #   scripts/perf-guards.sh dqn ppo    # the guards whose name starts with one of these
 #
 # Guards on shared cores start `yes > /dev/null` (one busy core) or a second benchmark themselves.
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 bench=build/release/tools/ivrl-bench
 [[ -x $bench ]] || { echo "perf-guards: $bench is missing; run scripts/setup.sh release first" >&2; exit 2; }
 

@@ -4,8 +4,10 @@
 # forward pass, the light CNN trunk (16@8x8/4, 32@4x4/2, a 256-unit layer) shared by linear heads, and a
 # replay ratio of 1/16 (one batch-32 update per 16 agent steps, counted over all envs: two transitions
 # replayed per transition collected). Measured (issue 13, docs/experiments/dqn-vector-envs/): IV-DQN 1,000-1,270
-# agent steps/s on 2 cores while learning (`ivrl-bench train --algo iv-dqn --env defend_the_center
-# --loop-steps 8000 --warmup 6000`); seed 1, 100k steps: greedy 16.25 +- 3.87 over 20 episodes.
+# agent steps/s on 2 cores while learning (DQN / Double / Dueling / IV-DQN 1,127 / 1,021 / 1,138 / 1,157:
+# scripts/perf-guards.sh dqn). IV-DQN seed 1: --steps 100000 greedy 16.25 +- 3.87 (20 episodes); --steps
+# 500000 greedy 7.76 +- 2.80 (50 episodes; its needs weights drift from kills to health). The 3-seed
+# comparison with the previous preset at 500k steps is in docs/experiments/dqn-vector-envs/ (in progress).
 # (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
 steps: 500000
 num_envs: 8
