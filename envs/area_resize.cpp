@@ -33,7 +33,7 @@ AreaResizer::Axis AreaResizer::make_axis(int src, int dst) {
 }
 
 AreaResizer::AreaResizer(int src_width, int src_height, int dst_width, int dst_height)
-    : src_width_(src_width), src_height_(src_height), dst_width_(dst_width), dst_height_(dst_height) {
+    : src_height_(src_height), dst_width_(dst_width), dst_height_(dst_height) {
   constexpr int kMax = 16384;
   for (const int size : {src_width, src_height, dst_width, dst_height}) {
     if (size < 1 || size > kMax) throw std::invalid_argument("AreaResizer: sizes must be in [1, 16384]");

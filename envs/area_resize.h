@@ -33,7 +33,6 @@ class AreaResizer {
   };
   static Axis make_axis(int src, int dst);
 
-  int src_width_;
   int src_height_;
   int dst_width_;
   int dst_height_;
