@@ -10,7 +10,8 @@ namespace ivrl::agents {
 
 struct Acting {
   std::vector<int> actions;  ///< [N]
-  torch::Tensor weights;     ///< [N, K] float32 on the CPU: the needs weights acted with (fixed for the baselines)
+  torch::Tensor weights;     ///< [N, K] float32 on the CPU: the needs weights acted with (fixed for the baselines);
+                             ///< read-only (the DQN family's is an inference tensor: clone it to modify it)
 };
 
 }  // namespace ivrl::agents

@@ -14,19 +14,20 @@ AreaResizer::Axis AreaResizer::make_axis(int src, int dst) {
     axis.first.push_back(axis.taps.size());
     const double begin = i * scale;
     const double end = std::min<double>(src, (i + 1) * scale);
-    std::uint32_t total = 0;
-    std::size_t largest = axis.taps.size();
-    for (int j = static_cast<int>(std::floor(begin)); j < end; ++j) {
-      const double overlap = std::min<double>(j + 1, end) - std::max<double>(j, begin);
-      const auto weight = static_cast<std::uint32_t>(std::lround(overlap / scale * 65536.0));
-      if (weight == 0) continue;
-      if (largest == axis.taps.size() || weight > axis.taps[largest].weight) largest = axis.taps.size();
-      axis.taps.push_back({j, weight});
-      total += weight;
+    const int first = static_cast<int>(std::floor(begin));
+    const int last = std::min(src, static_cast<int>(std::ceil(end)));  // one past the last source pixel
+    // Each share is the difference of the rounded cumulative shares, the last cumulative pinned to 65536:
+    // no share is negative or off by more than one 1/65536th, and they sum to exactly 65536 (flat stays flat).
+    double covered = 0;
+    std::uint32_t rounded_before = 0;
+    for (int j = first; j < last; ++j) {
+      covered += std::min<double>(j + 1, end) - std::max<double>(j, begin);
+      const auto rounded =
+          j + 1 == last ? 65536U : static_cast<std::uint32_t>(std::lround(std::min(1.0, covered / scale) * 65536.0));
+      const std::uint32_t weight = rounded - std::min(rounded, rounded_before);
+      rounded_before = std::max(rounded, rounded_before);
+      if (weight > 0) axis.taps.push_back({j, weight});
     }
-    // Rounding leaves the sum a few 1/65536ths off: the largest share takes the difference, so a flat
-    // area stays exactly flat.
-    axis.taps[largest].weight += 65536U - total;
   }
   axis.first.push_back(axis.taps.size());
   return axis;
@@ -58,7 +59,7 @@ void AreaResizer::resize(const std::uint8_t* src, std::size_t src_stride, std::u
       out[i] = static_cast<std::uint16_t>((acc + 128U) >> 8U);
     }
   }
-  // Vertical: 8.8 values times 16-bit shares, at most 65280 * 65536 + 2^23 < 2^32, rounded to 8 bits.
+  // Vertical: 8.8 values times shares of at most 65536: at most 65280 * 65536 + 2^23 < 2^32, rounded to 8 bits.
   for (int j = 0; j < dst_height_; ++j) {
     std::fill(sum_.begin(), sum_.end(), 1U << 23U);
     for (std::size_t t = y_.first[static_cast<std::size_t>(j)]; t < y_.first[static_cast<std::size_t>(j) + 1]; ++t) {

@@ -21,7 +21,8 @@ class AreaResizer {
   void resize(const std::uint8_t* src, std::size_t src_stride, std::uint8_t* dst);
 
  private:
-  /// One source pixel's share of one output pixel, in 1/65536ths; the shares of an output pixel sum to 65536.
+  /// One source pixel's share of one output pixel, in 1/65536ths (1 to 65536); the shares of an output pixel
+  /// sum to exactly 65536.
   struct Tap {
     int source;
     std::uint32_t weight;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# shellcheck disable=SC2046,SC2086  # the argument lists are split into words on purpose
+# shellcheck disable=SC2046,SC2086,SC2317  # argument lists split on purpose; stop_children runs from a trap
 # Throughput guards (issue 13): each acceptance figure as the ivrl-bench command that measures it, with its
 # threshold. Not a unit test: run it on an idle machine after `scripts/setup.sh release`, and read the
 # medians it prints. Exit status: the number of guards that failed (0: all held).
@@ -8,18 +8,35 @@
 #   scripts/perf-guards.sh --list     # their names
 #   scripts/perf-guards.sh dqn ppo    # the guards whose name starts with one of these
 #
-# Guards on shared cores start `yes > /dev/null` (one busy core) or a second benchmark themselves.
+# Guards on shared cores start `yes > /dev/null` (one busy core) or a second benchmark themselves, and stop
+# them on exit or interrupt. Exit status 100: bad usage or no ivrl-bench (not a guard count).
 set -uo pipefail
-cd "$(dirname "$0")/.." || exit 2
+cd "$(dirname "$0")/.." || exit 100
 bench=build/release/tools/ivrl-bench
-[[ -x $bench ]] || { echo "perf-guards: $bench is missing; run scripts/setup.sh release first" >&2; exit 2; }
+[[ -x $bench ]] || { echo "perf-guards: $bench is missing; run scripts/setup.sh release first" >&2; exit 100; }
 
 failures=0
+ran=0
 listing=0
 selected=()
 for arg in "$@"; do
-  if [[ $arg == --list ]]; then listing=1; else selected+=("$arg"); fi
+  case $arg in
+    --list) listing=1 ;;
+    -*) echo "perf-guards: unknown option '$arg'; usage: scripts/perf-guards.sh [--list] [NAME-PREFIX...]" >&2; exit 100 ;;
+    *) selected+=("$arg") ;;
+  esac
 done
+
+children=()
+stop_children() {
+  local pid
+  for pid in "${children[@]}"; do
+    pkill -P "$pid" 2> /dev/null  # the ivrl-bench that a background rate_of runs
+    kill "$pid" 2> /dev/null
+  done
+}
+trap stop_children EXIT
+trap 'stop_children; exit 130' INT TERM
 
 matches() {  # NAME: is this guard selected?
   [[ ${#selected[@]} -eq 0 ]] && return 0
@@ -37,12 +54,18 @@ wanted() {  # NAME: run this guard now? (with --list: print its name instead)
   return 0
 }
 
-# The median agent steps/s that an ivrl-bench run prints ("... : 1,234 agent steps/s (median of ...").
+# The median agent steps/s that an ivrl-bench run prints ("... : 1,234 agent steps/s (median of ...");
+# when there is none, ivrl-bench's last lines go to stderr.
 rate_of() {
-  "$bench" "$@" 2>&1 | sed -n 's/.*[:)] \([0-9,]*\) agent steps\/s.*/\1/p' | tail -1 | tr -d ,
+  local output rate
+  output=$("$bench" "$@" 2>&1)
+  rate=$(sed -n 's/.*[:)] \([0-9,]*\) agent steps\/s.*/\1/p' <<< "$output" | tail -1 | tr -d ,)
+  [[ -z $rate ]] && { echo "perf-guards: ivrl-bench $* printed no rate:"; tail -3 <<< "$output"; } >&2
+  echo "$rate"
 }
 
 report() {  # NAME VALUE THRESHOLD UNIT DETAIL
+  ran=$((ran + 1))
   local verdict=PASS
   if [[ -z $2 ]] || ! awk -v v="$2" -v t="$3" 'BEGIN { exit !(v >= t) }'; then
     verdict=FAIL
@@ -65,6 +88,7 @@ guard_rate() {  # NAME THRESHOLD ivrl-bench-args...
 with_busy_core() {  # runs "$@" beside one process that keeps a core busy
   yes > /dev/null &
   local busy=$!
+  children+=("$busy")
   "$@"
   kill "$busy"
   wait "$busy" 2> /dev/null
@@ -94,6 +118,7 @@ if [[ $listing == 0 ]] && { matches shared-ppo-busy-core || matches shared-ppo-p
   if matches shared-ppo-pair; then
     first=$(mktemp)
     rate_of $ppo_args > "$first" &
+    children+=("$!")
     second=$(rate_of $ppo_args)
     wait
     a=$(cat "$first")
@@ -113,5 +138,9 @@ if [[ $listing == 1 ]]; then
   for name in shared-ppo-busy-core shared-ppo-pair shared-env-threads; do wanted "$name"; done
   exit 0
 fi
-echo "perf-guards: $failures failed"
+if [[ $ran == 0 ]]; then
+  echo "perf-guards: no guard matches '${selected[*]}'; see --list" >&2
+  exit 100
+fi
+echo "perf-guards: $failures of $ran failed"
 exit "$failures"

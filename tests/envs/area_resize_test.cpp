@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -78,6 +79,27 @@ TEST(AreaResize, AgreesWithOpenCvsInterAreaWithinOneGreyLevel) {
       differ += diff;
     }
     EXPECT_LT(differ, c.out_w * c.out_h / 10) << c.w << "x" << c.h;  // off by one only near a rounding tie
+  }
+}
+
+TEST(AreaResize, ExtremeShrinksKeepTheMean) {
+  // 480 -> 1: each source pixel's share is 65536 / 480 = 136.53; the shares are rounded cumulatively, so none
+  // is negative and one bright pixel gives its true mean 255 / 480 = 0.53 -> 1 (not a wrapped share's 255).
+  std::vector<std::uint8_t> row(480, 0);
+  row[0] = 255;
+  EXPECT_EQ(resized(row, 480, 1, 1, 1), (std::vector<std::uint8_t>{1}));
+  row[0] = 0;
+  row[479] = 255;
+  EXPECT_EQ(resized(row, 480, 1, 1, 1), (std::vector<std::uint8_t>{1}));
+  // 4093 -> 8 (about the largest render into the smallest frame, a non-integer factor): OpenCV within one grey level.
+  std::mt19937 rng(11);
+  std::vector<std::uint8_t> src(4093 * 24);
+  for (std::uint8_t& v : src) v = static_cast<std::uint8_t>(rng() % 256);
+  const std::vector<std::uint8_t> ours = resized(src, 4093, 24, 8, 3);
+  cv::Mat expected;
+  cv::resize(cv::Mat(24, 4093, CV_8UC1, src.data()), expected, cv::Size(8, 3), 0, 0, cv::INTER_AREA);
+  for (int i = 0; i < 24; ++i) {
+    EXPECT_LE(std::abs(static_cast<int>(ours[static_cast<std::size_t>(i)]) - expected.data[i]), 1) << i;
   }
 }
 

@@ -85,6 +85,23 @@ TEST(FramePipeline, CropRemovesTheGivenFractions) {
   EXPECT_EQ(obs, expected);
 }
 
+TEST(FramePipeline, EnlargingACropIsOpenCvsInterArea) {
+  // 8x8 frame, the left and top quarter cropped (6x6 left), enlarged to 9x9: cv::resize's INTER_AREA (which
+  // interpolates when enlarging), not the shrinking kernel.
+  FramePipelineConfig c = config(9, 9, 1);
+  c.crop.left = 0.25;
+  c.crop.top = 0.25;
+  FramePipelineEnv env(std::make_unique<BlockEnv>(1, 8, 8), c);
+  std::vector<std::uint8_t> obs(env.spec().obs_bytes());
+  env.reset(0, ObsSlot(obs.data(), obs.size()));
+  std::vector<std::uint8_t> frame(64);
+  BlockEnv(1, 8, 8).reset(0, ObsSlot(frame.data(), frame.size()));
+  cv::Mat expected;
+  cv::resize(cv::Mat(8, 8, CV_8UC1, frame.data())(cv::Rect(2, 2, 6, 6)), expected, cv::Size(9, 9), 0, 0,
+             cv::INTER_AREA);
+  EXPECT_EQ(obs, std::vector<std::uint8_t>(expected.datastart, expected.dataend));
+}
+
 TEST(FramePipeline, StackStartsFilledWithTheFirstFrameAndShiftsOldestFirst) {
   FramePipelineEnv env(std::make_unique<BlockEnv>(1, 4, 4), config(2, 2, 4));
   EXPECT_EQ(env.spec().obs_shape, (std::vector<int>{4, 2, 2}));

@@ -37,7 +37,7 @@ TEST(RunLayers, BatchesAndGradientsTakeTheSequentialPathBitForBit) {
     EXPECT_TRUE(torch::equal(run_layers(layers, batch), layers->forward(batch)));
   }
   const torch::Tensor row = torch::randn({1, 300});
-  const torch::Tensor with_grad = run_layers(layers, row);  // training: the GEMM, so gradients flow
+  const torch::Tensor with_grad = run_layers(layers, row);  // training: the GEMM, bit for bit
   EXPECT_TRUE(with_grad.requires_grad());
   EXPECT_TRUE(torch::equal(with_grad, layers->forward(row)));
   with_grad.sum().backward();
@@ -54,8 +54,11 @@ TEST(RunLayers, OneRowInInferenceModeTakesTheMatrixVectorProduct) {
   }
   torch::InferenceMode inference;
   const torch::Tensor fast = run_layers(layers, x);
-  EXPECT_FALSE(fast.requires_grad());
   EXPECT_TRUE(torch::allclose(fast, reference, 1e-5, 1e-5));
+  const auto* first = layers->ptr(0)->as<torch::nn::Linear>();
+  const auto* last = layers->ptr(2)->as<torch::nn::Linear>();
+  const torch::Tensor hidden = torch::relu(torch::addmv(first->bias, first->weight, x[0]));
+  EXPECT_TRUE(torch::equal(fast[0], torch::mv(last->weight, hidden)));  // the matrix-vector product
 }
 
 }  // namespace
