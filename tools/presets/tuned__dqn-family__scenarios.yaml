@@ -5,9 +5,10 @@
 # replay ratio of 1/16 (one batch-32 update per 16 agent steps, counted over all envs: two transitions
 # replayed per transition collected). Measured (issue 13, docs/experiments/dqn-vector-envs/): IV-DQN 1,000-1,270
 # agent steps/s on 2 cores while learning (DQN / Double / Dueling / IV-DQN 1,127 / 1,021 / 1,138 / 1,157:
-# scripts/perf-guards.sh dqn). IV-DQN seed 1: --steps 100000 greedy 16.25 +- 3.87 (20 episodes); --steps
-# 500000 greedy 7.76 +- 2.80 (50 episodes; its needs weights drift from kills to health). The 3-seed
-# comparison with the previous preset at 500k steps is in docs/experiments/dqn-vector-envs/ (in progress).
+# scripts/perf-guards.sh dqn). Epsilon decays over the first 2% of the run (10k of 500k steps): DQN seed 1
+# at 500k steps greedy 11.94 +- 3.63 over 50 episodes, against 7.58 +- 3.35 with 10% (IV-DQN 7.76 +- 2.80;
+# a 100k-step run, decaying over 10k, 16.25). One seed each: the 3-seed comparison with the previous preset
+# is docs/experiments/dqn-vector-envs/grid.sh (in progress; results there).
 # (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
 steps: 500000
 num_envs: 8
@@ -26,7 +27,7 @@ dqn:
   target_update: hard
   target_update_interval: 2000
   epsilon_schedule: steps
-  epsilon_fraction: 0.1
+  epsilon_fraction: 0.02
   epsilon_end: 0.05
   cnn: light
   trunk_fc: 256

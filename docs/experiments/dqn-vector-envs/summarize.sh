@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Writes results.md from the finished cells here: per cell the greedy evaluation (eval.json) and the
+# Writes DIR/results.md (DIR: this folder, or one given) from the finished cells in DIR: per cell the greedy evaluation (eval.json) and the
 # training score (mean of the last 100 episodes, progress.csv) at 100k..500k agent steps; per (kind, algo)
 # the mean over the seeds that finished.
-cd "$(dirname "$0")" || exit 2
+cd "${1:-$(dirname "$0")}" || exit 2
 value() { sed -n "s/^ *\"$2\": \([-0-9.e]*\),*$/\1/p" "$1/eval.json" | head -1; }
 at_step() { awk -F, -v s="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "score_mean") c = i } $1 == s { print $c }' "$1/progress.csv"; }
 {
