@@ -12,6 +12,17 @@
 namespace ivrl::agents {
 namespace {
 
+// 4 stacked 84x84 gray frames, 3 actions, 4 utilities.
+envs::EnvSpec pixel_spec() {
+  envs::EnvSpec spec;
+  spec.obs_type = envs::ObsType::kPixels;
+  spec.obs_shape = {4, 84, 84};
+  spec.frame_stack = 4;
+  spec.num_actions = 3;
+  spec.utilities.resize(4);
+  return spec;
+}
+
 DqnConfig small(bool innate = false) {
   DqnConfig config;
   config.innate = innate;
@@ -117,12 +128,7 @@ TEST(Dqn, HardTargetUpdateCopiesTheOnlineNetwork) {
 }
 
 TEST(Dqn, TheLightCnnIsAnOptionForPixels) {
-  envs::EnvSpec spec;
-  spec.obs_type = envs::ObsType::kPixels;
-  spec.obs_shape = {4, 84, 84};
-  spec.frame_stack = 4;
-  spec.num_actions = 3;
-  spec.utilities.resize(4);
+  const envs::EnvSpec spec = pixel_spec();
   const auto count = [&](const std::string& cnn, bool innate) {
     DqnConfig config;
     config.cnn = cnn;
@@ -145,12 +151,7 @@ TEST(Dqn, TheLightCnnIsAnOptionForPixels) {
 // dqn.trunk_fc closes the encoder with one layer that every head shares, so IV-DQN's needs and utility heads
 // can be linear: the tuned presets' network (light CNN, a 256-unit trunk layer, hidden 0).
 TEST(Dqn, TrunkFcIsSharedByTheHeads) {
-  envs::EnvSpec spec;
-  spec.obs_type = envs::ObsType::kPixels;
-  spec.obs_shape = {4, 84, 84};
-  spec.frame_stack = 4;
-  spec.num_actions = 3;
-  spec.utilities.resize(4);
+  const envs::EnvSpec spec = pixel_spec();
   const auto count = [&](bool innate) {
     DqnConfig config;
     config.cnn = "light";
