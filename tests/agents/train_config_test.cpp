@@ -60,6 +60,23 @@ TEST(TrainConfig, SwitchesTheAlgoImpliesAreRefusedWhenTheUserSetsThem) {
   EXPECT_EQ(settings_error("dqn", "dqn:\n  lr: 0.001\n"), "");
 }
 
+// dqn.trunk_fc (issue 13): a negative, huge or non-numeric width is refused at load, naming the key.
+TEST(TrainConfig, TrunkFcOutOfRangeOrMalformedIsRefused) {
+  for (const std::string value : {"-1", "65537", "wide", "''"}) {
+    TrainConfig config;
+    ConfigSchema schema;
+    config.describe(schema);
+    try {
+      load_yaml_string("dqn:\n  trunk_fc: " + value + "\n", "user.yaml", schema);
+      ADD_FAILURE() << value << " was accepted";
+    } catch (const ConfigError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("trunk_fc"), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+}
+
 TEST(TrainConfig, SettingsTheRunWouldIgnoreAreRefused) {
   EXPECT_NE(settings_error("ppo", "dqn:\n  lr: 0.1\n").find("user.yaml:2: dqn.lr is a DQN-family setting"),
             std::string::npos);
