@@ -21,6 +21,10 @@ add_library(ivrl_core STATIC
   fan_out_choice.cpp
   cpu_load.cpp
   yaml_document.cpp
+  lock_file.cpp
+  child_process.cpp
+  job_pool.cpp
+  sweep_grid.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")

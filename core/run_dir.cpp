@@ -1,19 +1,16 @@
 #include "core/run_dir.h"
 
-#include <fcntl.h>
 #include <limits.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "core/error.h"
+#include "core/lock_file.h"
 #include "core/text.h"
 
 namespace ivrl {
@@ -25,26 +22,6 @@ namespace {
 bool is_empty_directory(const std::string& path) {
   std::error_code error;
   return fs::is_empty(path, error) && !error;
-}
-
-// The pid another process wrote into the marker, or "" if none can be read.
-std::string holder_of(int fd) {
-  char text[64] = {};
-  const ssize_t n = ::pread(fd, text, sizeof(text) - 1, 0);
-  if (n <= 0) return "";
-  const std::string content(text, static_cast<std::size_t>(n));
-  const std::size_t at = content.find("pid ");
-  if (at == std::string::npos) return "";
-  const std::size_t end = content.find('\n', at);
-  return content.substr(at + 4, end == std::string::npos ? std::string::npos : end - at - 4);
-}
-
-// Records this process in the locked marker (best effort: the lock, not the text, is what excludes).
-void write_holder(int fd) {
-  const std::string text = fmt::format("ivrl run directory\npid {}\n", ::getpid());
-  if (::ftruncate(fd, 0) == 0) {
-    [[maybe_unused]] const ssize_t n = ::pwrite(fd, text.data(), text.size(), 0);
-  }
 }
 
 }  // namespace
@@ -86,35 +63,24 @@ RunDir RunDir::claim(const std::string& path) {
                     exit_code_for_errno(error.value()));
     }
   }
-  const int fd = ::open(marker.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (fd < 0) {
-    const int e = errno;
-    throw IoError(fmt::format("{}: cannot open the run directory's marker: {}", marker, std::strerror(e)),
-                  exit_code_for_errno(e));
+  std::string holder;
+  std::optional<LockFile> lock = LockFile::try_lock(marker, "ivrl run directory", "run directory's marker", &holder);
+  if (!lock) {
+    throw IoError(
+        fmt::format("{}: another ivrl-train{} is training in this run directory; wait for it to end "
+                    "or choose another --run-dir",
+                    path, holder.empty() ? "" : " (pid " + holder + ")"));
   }
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int e = errno;
-    const std::string holder = holder_of(fd);
-    ::close(fd);
-    if (e == EWOULDBLOCK) {
-      throw IoError(
-          fmt::format("{}: another ivrl-train{} is training in this run directory; wait for it to end "
-                      "or choose another --run-dir",
-                      path, holder.empty() ? "" : " (pid " + holder + ")"));
-    }
-    throw IoError(fmt::format("{}: cannot lock the run directory: {}", marker, std::strerror(e)), kExitFailure);
-  }
-  write_holder(fd);
-  return RunDir(path, fd);
+  return RunDir(path, std::move(*lock));
 }
 
-RunDir::RunDir(RunDir&& other) noexcept : path_(std::move(other.path_)), lock_fd_(other.lock_fd_) {
-  other.lock_fd_ = -1;
+bool RunDir::busy(const std::string& path) {
+  return LockFile::held_by_another((fs::path(path) / kMarker).string());
 }
 
-RunDir::~RunDir() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
-}
+RunDir::RunDir(RunDir&& other) noexcept = default;
+
+RunDir::~RunDir() = default;  // the lock goes with it
 
 std::string RunDir::file(std::string_view name) const {
   return (fs::path(path_) / std::string(name)).string();

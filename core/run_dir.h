@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/lock_file.h"
+
 namespace ivrl {
 
 class RunDir {
@@ -24,6 +26,8 @@ class RunDir {
   /// Throws IoError (exit 2) unless `path` can name a directory here: not empty, no control characters,
   /// each name at most NAME_MAX bytes and the whole under PATH_MAX.
   static void check_path(const std::string& path);
+  /// True when another process holds `path`'s run-directory lock now (it is training there).
+  static bool busy(const std::string& path);
 
   RunDir(RunDir&& other) noexcept;
   RunDir& operator=(RunDir&&) = delete;
@@ -46,9 +50,9 @@ class RunDir {
   std::string scenario_path() const { return file("scenario.yaml"); }
 
  private:
-  RunDir(std::string path, int lock_fd) : path_(std::move(path)), lock_fd_(lock_fd) {}
+  RunDir(std::string path, LockFile lock) : path_(std::move(path)), lock_(std::move(lock)) {}
   std::string path_;
-  int lock_fd_ = -1;
+  LockFile lock_;
 };
 
 }  // namespace ivrl

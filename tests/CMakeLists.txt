@@ -89,3 +89,10 @@ ivrl_add_test(tools_ivrl_train_safety_test SOURCES tools/ivrl_train_safety_test.
 target_compile_definitions(tools_ivrl_train_safety_test PRIVATE IVRL_TRAIN_PATH="$<TARGET_FILE:ivrl-train>"
                            IVRL_EVAL_PATH="$<TARGET_FILE:ivrl-eval>" IVRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tools_ivrl_train_safety_test ivrl-train ivrl-eval)
+ivrl_add_test(core_lock_file_test SOURCES core/lock_file_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_child_process_test SOURCES core/child_process_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_job_pool_test SOURCES core/job_pool_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_sweep_grid_test SOURCES core/sweep_grid_test.cpp LIBS ivrl_core)
+ivrl_add_test(tools_ivrl_sweep_test SOURCES tools/ivrl_sweep_test.cpp LIBS ivrl_core)
+target_compile_definitions(tools_ivrl_sweep_test PRIVATE IVRL_SWEEP_PATH="$<TARGET_FILE:ivrl-sweep>")
+add_dependencies(tools_ivrl_sweep_test ivrl-sweep ivrl-train)

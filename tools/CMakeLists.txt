@@ -32,3 +32,8 @@ ivrl_set_warnings(ivrl-eval)
 add_executable(ivrl-plot ivrl_plot.cpp)
 target_link_libraries(ivrl-plot PRIVATE ivrl_agents CLI11::CLI11)
 ivrl_set_warnings(ivrl-plot)
+
+add_executable(ivrl-sweep ivrl_sweep.cpp)
+target_link_libraries(ivrl-sweep PRIVATE ivrl_agents ivrl_presets CLI11::CLI11)
+ivrl_set_warnings(ivrl-sweep)
+add_dependencies(ivrl-sweep ivrl-train)

@@ -1,0 +1,52 @@
+#pragma once
+// A child program run in the background: no shell, its own process group (a Ctrl-C reaches the parent,
+// which decides), standard input from /dev/null, standard output and error appended to a log file, and
+// SIGTERM sent to it should the parent die (SIGKILL included), so a killed sweep leaves no orphan training
+// in a run directory.
+
+#include <sys/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ivrl {
+
+/// How a child ended.
+struct ChildExit {
+  bool exited = false;  ///< it exited (rather than being killed by a signal)
+  int status = 0;       ///< its exit status when it exited
+  int signal = 0;       ///< the signal that killed it otherwise
+  bool ok() const { return exited && status == 0; }
+  /// "exit 2", "signal 9".
+  std::string describe() const;
+};
+
+class ChildProcess {
+ public:
+  /// Starts `argv` (argv[0] is a path, not looked up on PATH) with its output appended to `log_path`
+  /// (created 0644; a symlink is refused). Throws IoError (exit 1) when the log cannot be opened or the
+  /// program cannot be executed, naming which.
+  static ChildProcess start(const std::vector<std::string>& argv, const std::string& log_path);
+
+  ChildProcess(ChildProcess&& other) noexcept;
+  ChildProcess& operator=(ChildProcess&& other) noexcept;
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  /// A child still running is sent SIGTERM and waited for (it writes its state and exits).
+  ~ChildProcess();
+
+  pid_t pid() const { return pid_; }
+  /// How it ended, once it has (without waiting; reported once); nothing while it runs.
+  std::optional<ChildExit> poll();
+  /// Waits until it ends (a default ChildExit when it was already reported).
+  ChildExit wait();
+  /// Sends `sig` to it while it runs.
+  void signal(int sig) const;
+
+ private:
+  explicit ChildProcess(pid_t pid) : pid_(pid) {}
+  pid_t pid_ = -1;  ///< -1 once reaped
+};
+
+}  // namespace ivrl

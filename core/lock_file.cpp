@@ -1,0 +1,74 @@
+#include "core/lock_file.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "core/error.h"
+
+namespace ivrl {
+
+namespace {
+
+// The pid the holder wrote into the file, or "" if none can be read.
+std::string holder_of(int fd) {
+  char text[64] = {};
+  const ssize_t n = ::pread(fd, text, sizeof(text) - 1, 0);
+  if (n <= 0) return "";
+  const std::string content(text, static_cast<std::size_t>(n));
+  const std::size_t at = content.find("pid ");
+  if (at == std::string::npos) return "";
+  const std::size_t end = content.find('\n', at);
+  return content.substr(at + 4, end == std::string::npos ? std::string::npos : end - at - 4);
+}
+
+// Records this process in the locked file (best effort).
+void write_holder(int fd, const std::string& title) {
+  const std::string text = fmt::format("{}\npid {}\n", title, ::getpid());
+  if (::ftruncate(fd, 0) == 0) {
+    [[maybe_unused]] const ssize_t n = ::pwrite(fd, text.data(), text.size(), 0);
+  }
+}
+
+}  // namespace
+
+std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::string& title, const std::string& what,
+                                           std::string* holder) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0) {
+    const int e = errno;
+    throw IoError(fmt::format("{}: cannot open the {}: {}", path, what, std::strerror(e)), exit_code_for_errno(e));
+  }
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    if (holder != nullptr) *holder = holder_of(fd);
+    ::close(fd);
+    if (e == EWOULDBLOCK) return std::nullopt;
+    throw IoError(fmt::format("{}: cannot lock the {}: {}", path, what, std::strerror(e)), kExitFailure);
+  }
+  write_holder(fd, title);
+  return LockFile(fd);
+}
+
+bool LockFile::held_by_another(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // releases a lock this call took
+  return held;
+}
+
+LockFile::LockFile(LockFile&& other) noexcept : fd_(other.fd_) {
+  other.fd_ = -1;
+}
+
+LockFile::~LockFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+}  // namespace ivrl

@@ -1,0 +1,91 @@
+#include "core/job_pool.h"
+
+#include <signal.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "tests/test_support.h"
+
+namespace ivrl {
+namespace {
+
+using ivrl::testing::ScratchDir;
+using ivrl::testing::slurp;
+
+JobSpec shell(const std::string& script, const std::string& log) {
+  return JobSpec{{"/bin/sh", "-c", script}, log};
+}
+
+// Runs the pool to its end, checking the limit at every step; returns every end, in the order they came.
+std::vector<JobEnd> drain(JobPool& pool, std::size_t limit) {
+  std::vector<JobEnd> all;
+  for (int i = 0; i < 2000 && !pool.finished(); ++i) {
+    for (JobEnd& e : pool.step(0.05)) all.push_back(std::move(e));
+    EXPECT_LE(pool.running().size(), limit);
+  }
+  EXPECT_TRUE(pool.finished());
+  return all;
+}
+
+TEST(JobPool, RunsAtMostNAtATimeInListOrderAndAFailureStopsNothing) {
+  ScratchDir scratch;
+  const std::string order = scratch.file("order");
+  std::vector<JobSpec> jobs;
+  for (int i = 0; i < 5; ++i) {
+    // Each job notes its start, and at its end how many jobs were running then (marker files).
+    const std::string mark = scratch.file("running-" + std::to_string(i));
+    jobs.push_back(shell("echo start " + std::to_string(i) + " >> " + order + "; touch " + mark + "; sleep 0.3; ls " +
+                             scratch.file("") + " | grep -c running- >> " + scratch.file("counts") + "; rm " + mark +
+                             "; exit " + (i == 1 ? "3" : "0"),
+                         scratch.file("log-" + std::to_string(i))));
+  }
+  JobPool pool(std::move(jobs), 2);
+  const std::vector<JobEnd> ends = drain(pool, 2);
+  ASSERT_EQ(ends.size(), 5u);
+  EXPECT_EQ(slurp(order), "start 0\nstart 1\nstart 2\nstart 3\nstart 4\n");
+  for (const JobEnd& e : ends) {
+    EXPECT_EQ(e.ok(), e.index != 1) << e.index;
+    if (e.index == 1) {
+      EXPECT_EQ(e.exit.status, 3);
+    }
+  }
+  const std::string counts = slurp(scratch.file("counts"));
+  EXPECT_EQ(counts.find('3'), std::string::npos) << counts;  // never three at once
+  EXPECT_NE(counts.find('2'), std::string::npos) << counts;  // and two did run together
+}
+
+TEST(JobPool, AJobThatCannotStartIsReportedAndTheRestRun) {
+  ScratchDir scratch;
+  std::vector<JobSpec> jobs{JobSpec{{scratch.file("missing")}, scratch.file("log-0")},
+                            shell("exit 0", scratch.file("log-1"))};
+  JobPool pool(std::move(jobs), 1);
+  const std::vector<JobEnd> ends = drain(pool, 1);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0].index, 0u);
+  EXPECT_NE(ends[0].start_error.find("cannot run"), std::string::npos) << ends[0].start_error;
+  EXPECT_FALSE(ends[0].ok());
+  EXPECT_EQ(ends[1].index, 1u);
+  EXPECT_TRUE(ends[1].ok());
+}
+
+TEST(JobPool, StopSignalsTheRunningAndStartsNoMore) {
+  ScratchDir scratch;
+  std::vector<JobSpec> jobs;
+  for (int i = 0; i < 3; ++i) jobs.push_back(shell("exec sleep 30", scratch.file("log-" + std::to_string(i))));
+  JobPool pool(std::move(jobs), 2);
+  EXPECT_TRUE(pool.step(0).empty());
+  EXPECT_EQ(pool.running().size(), 2u);
+  EXPECT_EQ(pool.waiting(), 1u);
+  pool.stop(SIGTERM);
+  const std::vector<JobEnd> ends = drain(pool, 2);
+  ASSERT_EQ(ends.size(), 2u);
+  for (const JobEnd& e : ends) EXPECT_EQ(e.exit.signal, SIGTERM);
+  EXPECT_EQ(pool.waiting(), 1u);  // the third never started
+}
+
+}  // namespace
+}  // namespace ivrl

@@ -1,0 +1,172 @@
+// ivrl-sweep as a user runs it: a CartPole grid of 2 algos x 2 seeds, run, rerun (skipped), a failing run
+// isolated, a SIGKILLed sweep resumed by rerunning it, and bad grids refused before anything is written.
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/child_process.h"
+#include "core/csv_reader.h"
+#include "core/lock_file.h"
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kCells[] = {"cartpole/a2c/seed1", "cartpole/a2c/seed2", "cartpole/ppo/seed1", "cartpole/ppo/seed2"};
+
+class IvrlSweep : public ToolTest {
+ protected:
+  IvrlSweep() : ToolTest(IVRL_SWEEP_PATH) {}
+
+  // A grid file of a2c and ppo on CartPole, seeds 1 and 2, `steps` each.
+  std::string grid(std::int64_t steps, const std::string& extra = "") {
+    const std::string path = dir_.file("grid.yaml");
+    write_text(path, "algos: [a2c, ppo]\nenvs: [cartpole]\nseeds: [1, 2]\nsteps: " + std::to_string(steps) +
+                         "\nset: [\"eval_episodes=2\", \"log_interval=500\", \"checkpoint_interval=1000\"" + extra +
+                         "]\n");
+    return path;
+  }
+  std::string root() const { return dir_.file("sweep"); }
+  std::string cell(const char* name) const { return root() + "/" + name; }
+
+  // Checks that a cell's progress.csv never goes back and ends at `steps` or at most one rollout later (an
+  // actor-critic run ends on a rollout boundary).
+  void expect_trained_to(const char* name, std::int64_t steps) {
+    const std::int64_t last = last_logged_step(name);
+    EXPECT_GE(last, steps) << name;
+    EXPECT_LT(last, steps + 1024) << name;
+  }
+  // The last env_steps a cell's progress.csv holds, checking that rows never go back.
+  std::int64_t last_logged_step(const char* name) {
+    const CsvTable table = read_csv_numbers(cell(name) + "/progress.csv");
+    double last = -1;
+    for (const auto& row : table.rows) {
+      EXPECT_GT(row[0], last) << name;
+      last = row[0];
+    }
+    return static_cast<std::int64_t>(last);
+  }
+};
+
+TEST_F(IvrlSweep, DryRunListsEveryRunWithItsCommandAndWritesNothing) {
+  const CommandResult r = run(grid(3000) + " --root " + root() + " --jobs 2 --dry-run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("4 runs (0 done, 0 to resume, 4 new), 2 at a time"), std::string::npos) << r.out;
+  for (const char* c : kCells) EXPECT_NE(r.out.find("--run-dir " + cell(c)), std::string::npos) << c;
+  EXPECT_NE(r.out.find("--algo ppo --env cartpole --steps 3000 --seed 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--set eval_episodes=2"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(root()));
+}
+
+TEST_F(IvrlSweep, RunsEveryCellInItsOwnRunDirectoryAndARerunSkipsThem) {
+  const std::string g = grid(3000);
+  const CommandResult r = run(g + " --root " + root() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* c : kCells) {
+    EXPECT_TRUE(fs::exists(cell(c) + "/eval.json")) << c;
+    EXPECT_TRUE(fs::exists(cell(c) + "/config.yaml")) << c;
+    expect_trained_to(c, 3000);
+    EXPECT_NE(r.out.find(std::string("done  ") + c), std::string::npos) << r.out;
+    // Two jobs on this machine's cores: each job's threads are capped at its share.
+    const std::string config = slurp(cell(c) + "/config.yaml");
+    EXPECT_NE(config.find("seed: " + std::string(c).substr(std::string(c).size() - 1)), std::string::npos);
+  }
+  EXPECT_EQ(slurp(root() + "/grid.yaml"), slurp(g));
+  EXPECT_NE(r.out.find("4 runs: 4 done, 0 running, 0 failed, 0 waiting"), std::string::npos) << r.out;
+
+  const std::string log_before = slurp(cell(kCells[0]) + ".log");
+  const CommandResult again = run(g + " --root " + root() + " --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("4 runs (4 done, 0 to resume, 0 new)"), std::string::npos) << again.out;
+  EXPECT_EQ(slurp(cell(kCells[0]) + ".log"), log_before);  // not started again
+
+  // A larger budget continues every run to the new total.
+  const CommandResult longer = run(grid(4000) + " --root " + root() + " --jobs 2");
+  ASSERT_EQ(longer.exit_code, 0) << longer.err;
+  EXPECT_NE(longer.out.find("4 runs (0 done, 4 to resume, 0 new)"), std::string::npos) << longer.out;
+  for (const char* c : kCells) expect_trained_to(c, 4000);
+}
+
+TEST_F(IvrlSweep, AFailingRunIsReportedAndTheOthersFinish) {
+  // Something that is not a run directory stands where one run would go: ivrl-train refuses it (exit 2).
+  fs::create_directories(cell("cartpole/ppo/seed1"));
+  write_text(cell("cartpole/ppo/seed1") + "/notes.txt", "mine\n");
+  fs::create_directories(root());
+  write_text(root() + "/.ivrl-sweep", "");
+  const CommandResult r = run(grid(2000) + " --root " + root() + " --jobs 1");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("failed: cartpole/ppo/seed1: exit 2: ivrl-train: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is not an ivrl run directory"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(cell("cartpole/ppo/seed1") + "/notes.txt"), "mine\n");
+  for (const char* c : {"cartpole/a2c/seed1", "cartpole/a2c/seed2", "cartpole/ppo/seed2"}) {
+    EXPECT_TRUE(fs::exists(cell(c) + "/eval.json")) << c;
+  }
+  EXPECT_NE(r.out.find("3 done, 0 running, 1 failed"), std::string::npos) << r.out;
+}
+
+TEST_F(IvrlSweep, ASweepKilledWithSigkillResumesWhenRerun) {
+  const std::string g = grid(60000);
+  const std::string log = dir_.file("first.log");
+  {
+    ChildProcess sweep = ChildProcess::start({IVRL_SWEEP_PATH, g, "--root", root(), "--jobs", "1"}, log);
+    // Kill it once the first run has written a checkpoint and is past it.
+    const std::string latest = cell(kCells[0]) + "/checkpoints/latest";
+    for (int i = 0; i < 1200 && !fs::exists(latest + "/meta.yaml"); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ASSERT_TRUE(fs::exists(latest)) << slurp(log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sweep.signal(SIGKILL);
+    const ChildExit exit = sweep.wait();
+    EXPECT_EQ(exit.signal, SIGKILL);
+  }
+  EXPECT_FALSE(fs::exists(cell(kCells[0]) + "/eval.json"));
+  // The rerun waits for the orphaned run (SIGTERM from its dead parent) to write latest and exit, then resumes.
+  const CommandResult r = run(grid(60000) + " --root " + root() + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("(0 done, 1 to resume, 3 new)"), std::string::npos) << r.out;
+  const std::string first_log = slurp(cell(kCells[0]) + ".log");
+  EXPECT_NE(first_log.find("interrupted at step"), std::string::npos) << first_log;
+  EXPECT_NE(first_log.find("(resuming at step"), std::string::npos) << first_log;
+  for (const char* c : kCells) expect_trained_to(c, 60000);
+}
+
+TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
+  write_text(dir_.file("bad-algo.yaml"), "algos: [ppo, dqx]\nenvs: [cartpole]\nseeds: [1]\nsteps: 100\n");
+  expect_bad_input(dir_.file("bad-algo.yaml") + " --root " + root(), "bad-algo.yaml: run cartpole/dqx/seed1:");
+  write_text(dir_.file("bad-set.yaml"),
+             "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 100\nset: [\"ac.lr=fast\"]\n");
+  expect_bad_input(dir_.file("bad-set.yaml") + " --root " + root(), "ac.lr");
+  write_text(dir_.file("bad-env.yaml"), "algos: [ppo]\nenvs: [missing/scenario.yaml]\nseeds: [1]\nsteps: 100\n");
+  expect_bad_input(dir_.file("bad-env.yaml") + " --root " + root(), "missing/scenario.yaml");
+  write_text(dir_.file("no-steps.yaml"), "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\n");
+  expect_bad_input(dir_.file("no-steps.yaml") + " --root " + root(), "'steps' is missing");
+  expect_bad_input(dir_.file("absent.yaml"), "absent.yaml");
+  expect_bad_input(grid(100) + " --jobs 0", "--jobs");
+  EXPECT_FALSE(fs::exists(root()));
+
+  // A root that holds someone else's files is refused; so is a root another sweep holds.
+  fs::create_directories(root());
+  write_text(root() + "/thesis.tex", "x");
+  expect_bad_input(grid(100) + " --root " + root(), "is not a sweep root");
+  EXPECT_EQ(slurp(root() + "/thesis.tex"), "x");
+  const std::string busy = dir_.file("busy");
+  fs::create_directories(busy);
+  const std::optional<LockFile> other = LockFile::try_lock(busy + "/.ivrl-sweep", "ivrl sweep root", "marker");
+  ASSERT_TRUE(other.has_value());
+  expect_bad_input(grid(100) + " --root " + busy, "another ivrl-sweep (pid " + std::to_string(::getpid()) + ")");
+}
+
+}  // namespace
+}  // namespace ivrl::testing

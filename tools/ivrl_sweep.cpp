@@ -1,0 +1,435 @@
+// ivrl-sweep GRID.yaml [--root DIR] [--jobs N] [--dry-run]: runs a grid of ordinary ivrl-train runs (one
+// run directory ROOT/ENV/ALGO/seedS per cell, core/sweep_grid.h), at most N at a time, each a separate
+// process. Every cell is resolved and checked before anything is written. The cores are split between the
+// jobs: a job's torch and env threads are capped at cores / N (a cell resumed keeps the threads it started
+// with, so its config still matches). Rerunning the same command resumes unfinished runs and skips finished
+// ones (eval.json at the grid's steps); a failing run is reported and the others go on; SIGINT/SIGTERM stop
+// every run at its next update (each writes checkpoints/latest) and exit 130. One sweep per root at a time.
+
+#include <sched.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "agents/train_config.h"
+#include "core/config.h"
+#include "core/csv_reader.h"
+#include "core/files.h"
+#include "core/job_pool.h"
+#include "core/lock_file.h"
+#include "core/progress.h"
+#include "core/run_dir.h"
+#include "core/signals.h"
+#include "core/sweep_grid.h"
+#include "core/text.h"
+#include "core/yaml_document.h"
+#include "envs/registry.h"
+#include "tools/cli.h"
+#include "tools/train_flags.h"
+
+namespace {
+
+using namespace ivrl;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kRootMarker = ".ivrl-sweep";
+
+struct SweepFlags {
+  std::string grid, root;
+  int jobs = 0;
+  bool dry_run = false;
+};
+
+/// Where a cell stands before this session.
+enum class CellState { kNew, kPartial, kDone };
+
+struct Cell {
+  SweepCell cell;
+  std::string run_dir;
+  CellState state = CellState::kNew;
+  std::vector<std::string> argv;
+};
+
+const char* state_name(CellState s) {
+  return s == CellState::kDone ? "done" : s == CellState::kPartial ? "resume" : "new";
+}
+
+int available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
+}
+
+/// ivrl-train next to this executable.
+std::string train_program() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  const fs::path train = (error ? fs::path(".") : self.parent_path()) / "ivrl-train";
+  if (!fs::exists(train)) {
+    throw IoError(
+        fmt::format("{}: ivrl-train is not installed beside ivrl-sweep; build both (scripts/setup.sh)", train.string()),
+        kExitFailure);
+  }
+  return train.string();
+}
+
+/// The steps eval.json records, when the run finished (ivrl-train writes eval.json last).
+std::optional<double> finished_steps(const std::string& run_dir) {
+  const std::string path = (fs::path(run_dir) / "eval.json").string();
+  if (!fs::is_regular_file(path)) return std::nullopt;
+  try {
+    const YAML::Node json = parse_yaml_document(read_file(path, 1 << 20), path);
+    if (json.IsMap() && json["steps"] && json["steps"].IsScalar()) return json["steps"].as<double>();
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;  // damaged: the run is redone from its checkpoint
+}
+
+/// The resolved TrainConfig of a cell with `sets` applied; errors name the cell.
+agents::TrainConfig resolve_cell(const SweepGrid& grid, const SweepCell& cell, const std::vector<std::string>& sets,
+                                 const std::string& source) {
+  tools::TrainFlags flags;
+  flags.algo = cell.algo;
+  flags.env = cell.env;
+  flags.steps = std::to_string(grid.steps);
+  flags.seed = std::to_string(cell.seed);
+  if (!grid.preset.empty()) {
+    flags.preset = grid.preset;
+    flags.preset_named = true;
+  }
+  flags.sets = sets;
+  agents::TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
+  try {
+    flags.resolve(config, schema);
+    envs::scenario_text_of(config.env);  // the scenario file exists and is readable
+  } catch (const Error& e) {
+    throw ConfigError(fmt::format("{}: run {}: {}", source, cell.dir, tools::one_line(e.what())));
+  }
+  return config;
+}
+
+/// The threads a cell runs with: those it started with when it resumes, else the preset's capped at `share`,
+/// unless the grid sets them.
+std::vector<std::string> thread_sets(const SweepGrid& grid, const agents::TrainConfig& resolved, const Cell& cell,
+                                     int share) {
+  const auto user_sets = [&](const std::string& key) {
+    return std::any_of(grid.sets.begin(), grid.sets.end(),
+                       [&](const std::string& s) { return s.rfind(key + "=", 0) == 0; });
+  };
+  int torch_threads = std::min(resolved.torch_threads, share);
+  int env_threads = std::min(resolved.env_threads, share);
+  if (cell.state == CellState::kPartial) {
+    agents::TrainConfig stored;
+    ConfigSchema schema;
+    stored.describe(schema);
+    load_yaml_file((fs::path(cell.run_dir) / "config.yaml").string(), schema);
+    torch_threads = stored.torch_threads;
+    env_threads = stored.env_threads;
+  }
+  std::vector<std::string> sets;
+  if (!user_sets("torch_threads")) sets.push_back(fmt::format("torch_threads={}", torch_threads));
+  if (!user_sets("env_threads")) sets.push_back(fmt::format("env_threads={}", env_threads));
+  return sets;
+}
+
+/// Every cell resolved and checked, with its state and command; throws on the first bad one.
+std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, const std::string& source, int share,
+                             const std::string& train) {
+  std::vector<Cell> cells;
+  for (const SweepCell& c : sweep_cells(grid)) {
+    Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, {}};
+    const agents::TrainConfig resolved = resolve_cell(grid, c, grid.sets, source);
+    const std::optional<double> done = finished_steps(cell.run_dir);
+    if (done && *done >= static_cast<double>(grid.steps)) {
+      cell.state = CellState::kDone;
+    } else if (fs::exists(fs::path(cell.run_dir) / "config.yaml")) {
+      cell.state = CellState::kPartial;
+    }
+    std::vector<std::string> sets = thread_sets(grid, resolved, cell, share);
+    sets.insert(sets.end(), grid.sets.begin(), grid.sets.end());
+    resolve_cell(grid, c, sets, source);  // the threads are valid too
+    cell.argv = {train,
+                 "--algo",
+                 c.algo,
+                 "--env",
+                 c.env,
+                 "--steps",
+                 std::to_string(grid.steps),
+                 "--seed",
+                 std::to_string(c.seed),
+                 "--run-dir",
+                 cell.run_dir};
+    if (!grid.preset.empty()) cell.argv.insert(cell.argv.end(), {"--preset", grid.preset});
+    for (const std::string& s : sets) cell.argv.insert(cell.argv.end(), {"--set", s});
+    cells.push_back(std::move(cell));
+  }
+  return cells;
+}
+
+/// The argv as one shell-readable line (for --dry-run and the log).
+std::string command_line(const std::vector<std::string>& argv) {
+  std::string line;
+  for (const std::string& a : argv) {
+    const bool plain = !a.empty() && std::all_of(a.begin(), a.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("._-/=+,:").find(c) != std::string::npos;
+    });
+    line += (line.empty() ? "" : " ") + (plain ? a : "'" + printable(a) + "'");
+  }
+  return line;
+}
+
+/// The last non-empty line of a log (its last 4 KiB), printable.
+std::string last_log_line(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return "";
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  const std::size_t cut = tail.find_last_of("\r\n");
+  return printable(cut == std::string::npos ? tail : tail.substr(cut + 1));
+}
+
+/// "45,000/1,000,000 steps, 1,234 steps/s, score 5.20" from a running cell's progress.csv ("" before any row).
+std::string progress_of(const Cell& cell, std::int64_t total) {
+  const std::string path = (fs::path(cell.run_dir) / "progress.csv").string();
+  if (!fs::is_regular_file(path)) return "starting";
+  try {
+    const CsvTable table = read_csv_numbers(path);
+    if (table.rows.empty()) return "starting";
+    const std::vector<double>& row = table.rows.back();
+    const auto value = [&](const char* name) {
+      const int col = table.column(name);
+      return col < 0 ? std::nan("") : row[static_cast<std::size_t>(col)];
+    };
+    std::string text =
+        fmt::format("{}/{} steps", format_count(static_cast<std::int64_t>(value("env_steps"))), format_count(total));
+    if (std::isfinite(value("agent_steps_per_s"))) {
+      text += fmt::format(", {} steps/s", format_count(static_cast<std::int64_t>(value("agent_steps_per_s"))));
+    }
+    if (std::isfinite(value("score_mean"))) text += fmt::format(", score {:.2f}", value("score_mean"));
+    return text;
+  } catch (const Error&) {
+    return "progress.csv unreadable";
+  }
+}
+
+/// What the sweep reports as it goes: event lines, and a status screen (a terminal) or a periodic summary.
+class StatusBoard {
+ public:
+  StatusBoard(const std::vector<Cell>& cells, std::int64_t steps, const std::string& root)
+      : cells_(cells), steps_(steps), root_(root), terminal_(is_terminal(stdout)), start_(Clock::now()) {}
+
+  void event(const std::string& line) {
+    const std::string stamped = fmt::format("[{}] {}", format_duration(elapsed()), line);
+    if (terminal_) {
+      recent_.push_back(stamped);
+      if (recent_.size() > 8) recent_.erase(recent_.begin());
+    } else {
+      fmt::print("{}\n", stamped);
+      std::fflush(stdout);
+    }
+  }
+
+  /// Redraws the screen (a terminal: every 2 s and when `changed`) or prints a summary (otherwise: every
+  /// 60 s); `running` are cell indices.
+  void refresh(const std::vector<std::size_t>& running, const std::string& counts, bool changed) {
+    if (terminal_ ? !changed && elapsed() - last_ < 2.0 : elapsed() - last_ < 60.0) return;
+    print(running, counts);
+  }
+
+  /// The summary and the running cells, now.
+  void print(const std::vector<std::size_t>& running, const std::string& counts) {
+    last_ = elapsed();
+    std::string text;
+    if (terminal_) text += "\x1b[H\x1b[J";
+    text += fmt::format("ivrl-sweep {}: {} ({})\n", root_, counts, format_duration(elapsed()));
+    for (const std::size_t i : running) {
+      text += fmt::format("  running  {:<40} {}\n", cells_[i].cell.dir, progress_of(cells_[i], steps_));
+    }
+    if (terminal_) {
+      for (const std::string& r : recent_) text += "  " + r + "\n";
+    }
+    fmt::print("{}", text);
+    std::fflush(stdout);
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  const std::vector<Cell>& cells_;
+  std::int64_t steps_;
+  std::string root_;
+  bool terminal_;
+  Clock::time_point start_;
+  double last_ = -1e9;
+  std::vector<std::string> recent_;
+};
+
+/// Claims the sweep root: creates it, or accepts an empty directory or an earlier sweep's root, and locks it.
+LockFile claim_root(const std::string& root) {
+  RunDir::check_path(root);
+  if (fs::exists(root) && !fs::is_directory(root)) {
+    throw UsageError(fmt::format("--root {}: exists and is not a directory; choose another --root", root));
+  }
+  const fs::path marker = fs::path(root) / kRootMarker;
+  std::error_code error;
+  if (fs::exists(root) && !fs::exists(fs::symlink_status(marker)) && !fs::is_empty(root, error)) {
+    throw UsageError(
+        fmt::format("--root {}: is not empty and is not a sweep root (it has no {}); choose a new or "
+                    "empty --root",
+                    root, kRootMarker));
+  }
+  fs::create_directories(root);
+  std::string holder;
+  std::optional<LockFile> lock = LockFile::try_lock(marker.string(), "ivrl sweep root", "sweep root's marker", &holder);
+  if (!lock) {
+    throw UsageError(
+        fmt::format("--root {}: another ivrl-sweep{} is running on it; wait for it to end or choose "
+                    "another --root",
+                    root, holder.empty() ? "" : " (pid " + holder + ")"));
+  }
+  return std::move(*lock);
+}
+
+/// Waits (up to a minute) for runs that another process still holds, e.g. a killed sweep's runs writing
+/// their last checkpoint; throws naming one that stays held.
+void wait_for_busy_runs(const std::vector<Cell>& cells) {
+  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  for (const Cell& cell : cells) {
+    if (cell.state == CellState::kDone) continue;
+    bool told = false;
+    while (RunDir::busy(cell.run_dir)) {
+      if (Clock::now() > deadline) {
+        throw UsageError(
+            fmt::format("{}: another process is still training in it; stop it or wait, then rerun", cell.run_dir));
+      }
+      if (!told) fmt::print("waiting for {} (another process is finishing in it)\n", cell.run_dir);
+      told = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+}
+
+int sweep(const SweepFlags& flags) {
+  const std::string grid_text = read_file(flags.grid, kMaxConfigFileBytes);
+  const SweepGrid grid = parse_sweep_grid(grid_text, flags.grid);
+  const std::string root =
+      flags.root.empty() ? (fs::path("runs/sweeps") / fs::path(flags.grid).stem()).string() : flags.root;
+  const int cores = available_cores();
+  const int jobs = flags.jobs > 0 ? flags.jobs : std::max(1, cores / 2);
+  const int share = std::max(1, cores / jobs);
+  const std::string train = train_program();
+  std::vector<Cell> cells = plan_cells(grid, root, flags.grid, share, train);
+  const auto count = [&](CellState s) {
+    return std::count_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.state == s; });
+  };
+  fmt::print("ivrl-sweep {}: {} runs ({} done, {} to resume, {} new), {} at a time, {} of {} cores each\n", root,
+             cells.size(), count(CellState::kDone), count(CellState::kPartial), count(CellState::kNew), jobs, share,
+             cores);
+  if (flags.dry_run) {
+    for (const Cell& cell : cells) fmt::print("{:<6} {}\n", state_name(cell.state), command_line(cell.argv));
+    return kExitSuccess;
+  }
+
+  const LockFile lock = claim_root(root);
+  write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);
+  wait_for_busy_runs(cells);
+  std::vector<JobSpec> specs;
+  std::vector<std::size_t> cell_of;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].state == CellState::kDone) continue;
+    fs::create_directories(fs::path(cells[i].run_dir).parent_path());
+    specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log"});
+    cell_of.push_back(i);
+  }
+
+  StopSignals::install();
+  StatusBoard board(cells, grid.steps, root);
+  JobPool pool(std::move(specs), jobs);
+  std::size_t done = static_cast<std::size_t>(count(CellState::kDone)), failed = 0, stopped = 0;
+  std::vector<std::string> failures;
+  std::vector<std::size_t> started;
+  const auto counts = [&] {
+    return fmt::format("{} runs: {} done, {} running, {} failed, {} waiting", cells.size(), done, pool.running().size(),
+                       failed, pool.waiting());
+  };
+  while (!pool.finished()) {
+    if (StopSignals::requested() && !pool.stopped()) {
+      board.event("stopping: every run writes checkpoints/latest and exits");
+      pool.stop(SIGTERM);
+    }
+    const std::vector<JobEnd> ends = pool.step(0.5);
+    for (const std::size_t j : pool.running()) {
+      if (std::find(started.begin(), started.end(), j) == started.end()) {
+        started.push_back(j);
+        board.event(fmt::format("start {} ({})", cells[cell_of[j]].cell.dir, state_name(cells[cell_of[j]].state)));
+      }
+    }
+    for (const JobEnd& end : ends) {
+      const Cell& cell = cells[cell_of[end.index]];
+      const std::optional<double> steps = finished_steps(cell.run_dir);
+      if (end.ok() && steps && *steps >= static_cast<double>(grid.steps)) {
+        ++done;
+        board.event(fmt::format("done  {}", cell.cell.dir));
+      } else if (pool.stopped() && end.exit.exited && end.exit.status == kExitInterrupted) {
+        ++stopped;
+        board.event(fmt::format("stopped {} (rerun to resume)", cell.cell.dir));
+      } else {
+        ++failed;
+        const std::string why = !end.start_error.empty() ? end.start_error
+                                : end.ok()               ? "ended without eval.json"
+                                           : end.exit.describe() + ": " + last_log_line(cell.run_dir + ".log");
+        failures.push_back(fmt::format("{}: {} (log: {}.log)", cell.cell.dir, why, cell.run_dir));
+        board.event(fmt::format("FAILED {}: {}", cell.cell.dir, why));
+      }
+    }
+    std::vector<std::size_t> running_cells;
+    for (const std::size_t j : pool.running()) running_cells.push_back(cell_of[j]);
+    board.refresh(running_cells, counts(), !ends.empty());
+  }
+  board.print({}, counts());
+  for (const std::string& f : failures) fmt::print(stderr, "ivrl-sweep: failed: {}\n", f);
+  if (StopSignals::requested()) {
+    fmt::print(stderr, "ivrl-sweep: interrupted ({} runs stopped); rerun the same command to resume\n", stopped);
+    return kExitInterrupted;
+  }
+  if (failed == 0)
+    fmt::print("results: {}/ENV/ALGO/seedS/ (a table with confidence intervals: ivrl-report {} --out DIR)\n", root,
+               root);
+  return failed > 0 ? kExitFailure : kExitSuccess;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return ivrl::tools::run_tool("ivrl-sweep", [&] {
+    CLI::App app("ivrl-sweep: a grid of ordinary ivrl-train runs, N at a time (rerun resumes)", "ivrl-sweep");
+    SweepFlags flags;
+    app.add_option("grid", flags.grid, "the grid YAML: algos, envs, seeds, steps, optional preset and set")->required();
+    app.add_option("--root", flags.root, "the sweep root (default runs/sweeps/GRID-NAME); one run dir per cell");
+    app.add_option("--jobs", flags.jobs, "runs at a time (default: half the cores, at least 1)")
+        ->check(CLI::Range(1, 256));
+    app.add_flag("--dry-run", flags.dry_run, "list the runs, their state and commands; write nothing");
+    if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
+    return sweep(flags);
+  });
+}
