@@ -96,3 +96,8 @@ ivrl_add_test(core_sweep_grid_test SOURCES core/sweep_grid_test.cpp LIBS ivrl_co
 ivrl_add_test(tools_ivrl_sweep_test SOURCES tools/ivrl_sweep_test.cpp LIBS ivrl_core)
 target_compile_definitions(tools_ivrl_sweep_test PRIVATE IVRL_SWEEP_PATH="$<TARGET_FILE:ivrl-sweep>")
 add_dependencies(tools_ivrl_sweep_test ivrl-sweep ivrl-train)
+ivrl_add_test(core_score_statistics_test SOURCES core/score_statistics_test.cpp LIBS ivrl_core)
+ivrl_add_test(tools_ivrl_report_test SOURCES tools/ivrl_report_test.cpp LIBS fmt::fmt)
+target_compile_definitions(tools_ivrl_report_test PRIVATE IVRL_REPORT_PATH="$<TARGET_FILE:ivrl-report>"
+                           IVRL_SWEEP_PATH="$<TARGET_FILE:ivrl-sweep>")
+add_dependencies(tools_ivrl_report_test ivrl-report ivrl-sweep ivrl-train)

@@ -37,3 +37,7 @@ add_executable(ivrl-sweep ivrl_sweep.cpp)
 target_link_libraries(ivrl-sweep PRIVATE ivrl_agents ivrl_presets CLI11::CLI11)
 ivrl_set_warnings(ivrl-sweep)
 add_dependencies(ivrl-sweep ivrl-train)
+
+add_executable(ivrl-report ivrl_report.cpp)
+target_link_libraries(ivrl-report PRIVATE ivrl_agents CLI11::CLI11)
+ivrl_set_warnings(ivrl-report)

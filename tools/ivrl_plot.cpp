@@ -23,9 +23,9 @@
 #include "core/config.h"
 #include "core/csv_reader.h"
 #include "core/files.h"
-#include "core/subprocess.h"
 #include "core/text.h"
 #include "tools/cli.h"
+#include "tools/gnuplot.h"
 
 namespace {
 
@@ -119,22 +119,6 @@ std::string datablock(const std::string& name, const Group& group, const std::ve
   return text + "EOD\n";
 }
 
-/// `s` as a gnuplot single-quoted string: inside one, only '' is special (no backquote or macro
-/// substitution); control characters, which would end the command, become spaces.
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) {
-    if (c == '\'') {
-      out += "''";
-    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
 /// The gnuplot script drawing `metric` for `groups`; the data go inline as datablocks, the PNG to stdout.
 std::string plot_script(const std::map<std::string, Group>& groups, const std::string& metric, const std::string& title,
                         const std::vector<std::string>& needs) {
@@ -145,13 +129,14 @@ std::string plot_script(const std::map<std::string, Group>& groups, const std::s
     for (const auto& [algo, group] : groups) script += datablock(fmt::format("d{}", index++), group, needs, 1.0);
     const int n = static_cast<int>(groups.size());
     script += fmt::format("set multiplot layout 1,{} title {}\nset yrange [0:1]\nset ylabel 'needs weight'\n", n,
-                          quoted(title.empty() ? "needs weights per utility" : title));
+                          tools::gnuplot_quoted(title.empty() ? "needs weights per utility" : title));
     index = 0;
     for (const auto& [algo, group] : groups) {
-      script += fmt::format("set title {}\nplot ", quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
+      script += fmt::format("set title {}\nplot ",
+                            tools::gnuplot_quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
       for (std::size_t k = 0; k < needs.size(); ++k) {
         script += fmt::format("{}$d{} using 1:{} with lines lw 2 title {}", k > 0 ? ", " : "", index, 2 + 2 * k,
-                              quoted(needs[k].substr(6)));
+                              tools::gnuplot_quoted(needs[k].substr(6)));
       }
       script += "\n";
       ++index;
@@ -164,16 +149,16 @@ std::string plot_script(const std::map<std::string, Group>& groups, const std::s
     script += datablock(fmt::format("d{}", index++), group, {column}, innate ? 100.0 : 1.0);
   }
   script += fmt::format("set title {}\nset ylabel {}\nset style fill transparent solid 0.2 noborder\nplot ",
-                        quoted(title.empty() ? (innate ? "innate return" : "scenario score") : title),
-                        quoted(innate ? "100 x moving mean of the innate return (last 100 episodes)"
-                                      : "score, mean of the last 100 episodes"));
+                        tools::gnuplot_quoted(title.empty() ? (innate ? "innate return" : "scenario score") : title),
+                        tools::gnuplot_quoted(innate ? "100 x moving mean of the innate return (last 100 episodes)"
+                                                     : "score, mean of the last 100 episodes"));
   index = 0;
   for (const auto& [algo, group] : groups) {
     const int colour = index + 1;
     script += fmt::format(
         "{}$d{} using 1:($2-$3):($2+$3) with filledcurves lc {} notitle, $d{} using 1:2 with lines lw 2 lc {} title {}",
         index > 0 ? ", " : "", index, colour, index, colour,
-        quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
+        tools::gnuplot_quoted(fmt::format("{} ({} runs)", algo, group.runs.size())));
     ++index;
   }
   return script + "\n";
@@ -201,22 +186,7 @@ int plot(const std::vector<std::string>& runs, const std::string& out, const std
   }
 
   // No shell, no script or data file: the script goes to gnuplot's stdin, the PNG comes back on its stdout.
-  const ProcessResult gnuplot = run_process({"gnuplot"}, plot_script(groups, metric, title, needs), 256 << 20,
-                                            "install it with 'apt-get install gnuplot-nox' (scripts/setup.sh does)");
-  const std::string png_magic("\x89PNG\r\n\x1a\n", 8);
-  if (!gnuplot.ok() || gnuplot.out.compare(0, png_magic.size(), png_magic) != 0) {
-    const std::string& err = gnuplot.err;
-    std::string reason = err.empty() ? "no message" : err;
-    // gnuplot echoes the failing line, then "line N: reason"; keep the reason.
-    const std::size_t line = reason.find("line ");
-    if (line != std::string::npos) reason = reason.substr(line);
-    throw Error(fmt::format("gnuplot failed ({}): {}",
-                            gnuplot.exited ? fmt::format("exit {}", gnuplot.exit_status)
-                                           : fmt::format("signal {}", gnuplot.signal),
-                            reason.substr(0, reason.find('\n'))),
-                kExitFailure);
-  }
-  write_file_atomic(out, gnuplot.out);
+  tools::render_gnuplot_png(plot_script(groups, metric, title, needs), out);
   std::vector<std::string> utilities;
   for (const std::string& n : needs) utilities.push_back(n.substr(6));
   fmt::print("plot: {} ({}{}, {} runs in {} groups)\n", out, metric,

@@ -1,0 +1,131 @@
+// ivrl-report on a sweep root: the IQM, its bootstrap interval and the probability of improvement checked
+// against values computed by hand on fixed scores; the figures; unfinished and damaged runs left out and
+// named; bad input one line; and a real CartPole sweep reported end to end.
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tests/test_support.h"
+#include "tests/tools/run_command.h"
+
+namespace ivrl::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class IvrlReport : public ToolTest {
+ protected:
+  IvrlReport() : ToolTest(IVRL_REPORT_PATH) {}
+
+  std::string root() const { return dir_.file("sweep"); }
+  std::string out() const { return dir_.file("report"); }
+
+  // A finished run ENV/ALGO/seedS whose greedy score is `greedy` and last training score `train`.
+  void add_run(const std::string& env, const std::string& algo, int seed, double greedy, double train,
+               bool finished = true) {
+    const std::string dir = fmt::format("{}/{}/{}/seed{}", root(), env, algo, seed);
+    fs::create_directories(dir);
+    write_text(dir + "/.ivrl-run", "");
+    write_text(dir + "/config.yaml",
+               fmt::format("algo: {}\nenv: {{name: cartpole}}\nsteps: 2000\nseed: {}\n", algo, seed));
+    write_text(dir + "/progress.csv",
+               fmt::format("env_steps,episodes,score_mean,innate_return_mean,needs_health,needs_kills\n"
+                           "1000,5,nan,0.1,0.5,0.5\n2000,9,{},0.2,0.3,0.7\n",
+                           train));
+    if (finished) {
+      write_text(dir + "/eval.json",
+                 fmt::format("{{\"algo\": \"{}\", \"steps\": 2000, \"score_mean\": {}, \"score_std\": 1, "
+                             "\"kills_mean\": {}, \"episode_tics_mean\": 300, \"final_health_mean\": 40, "
+                             "\"final_ammo_mean\": 12, \"episodes\": 10}}",
+                             algo, greedy, greedy + 1));
+    }
+  }
+};
+
+TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImprovement) {
+  // ppo greedy {1, 2, 3}: mean 2, IQM 2 (fewer than 4 runs: the mean); resampling 3 of 3 gives a mean of 1
+  // with probability 1/27 > 2.5%, so the 95% interval is [1, 3].
+  add_run("cartpole", "ppo", 1, 1, 10);
+  add_run("cartpole", "ppo", 2, 2, 20);
+  add_run("cartpole", "ppo", 3, 3, 30);
+  // iv-ppo greedy {4, 3, 2, 5}: IQM (3 + 4) / 2 = 3.5; the resampled IQM is 2 when three or four draws of
+  // four are 2: 13/256 = 5.1% > 2.5%, so the interval is [2, 5].
+  add_run("cartpole", "iv-ppo", 1, 4, 1);
+  add_run("cartpole", "iv-ppo", 2, 3, 1);
+  add_run("cartpole", "iv-ppo", 3, 2, 1);
+  add_run("cartpole", "iv-ppo", 4, 5, 1);
+  // P(iv-ppo > ppo) on cartpole: 4 beats 3 runs, 3 beats 2 and ties 1, 2 beats 1 and ties 1, 5 beats 3:
+  // (3 + 2.5 + 1.5 + 3) / 12 = 0.8333. On arena 1 > 0: 1. Over both scenarios: 0.9167.
+  add_run("arena", "ppo", 1, 0, 0);
+  add_run("arena", "iv-ppo", 1, 1, 0);
+  add_run("arena", "iv-ppo", 2, 9, 0, /*finished=*/false);
+
+  const CommandResult r = run(root() + " --out " + out() + " --bootstrap 20000");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| ppo | 3 | 20.00 · 20.00 [10.00, 30.00] | 2.00 · 2.00 [1.00, 3.00] | 3.0 | 300.0 | 40.0 | "
+                    "12.0 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| iv-ppo | 4 | 1.00 · 1.00 [1.00, 1.00] | 3.50 · 3.50 [2.00, 5.00] | 4.5 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| iv-ppo vs ppo | cartpole | 0.83 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| iv-ppo vs ppo | arena | 1.00 [1.00, 1.00] | 1 × 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| iv-ppo vs ppo | all 2 scenarios | 0.92 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("arena/iv-ppo/seed2 (2,000 of 2,000 steps)"), std::string::npos) << md;  // unfinished
+  EXPECT_NE(md.find("9 finished runs in 2 scenarios; 1 unfinished (left out)"), std::string::npos) << md;
+  for (const char* png :
+       {"score_cartpole.png", "innate_cartpole.png", "needs_cartpole.png", "score_arena.png", "profile.png"}) {
+    const std::string data = slurp(out() + "/" + png);
+    EXPECT_EQ(data.substr(0, 4), "\x89PNG") << png;
+    EXPECT_NE(md.find(std::string("(") + png + ")"), std::string::npos) << png;
+  }
+  // The same command gives the same report (the bootstrap is seeded).
+  const std::string first = md;
+  ASSERT_EQ(run(root() + " --out " + out() + " --bootstrap 20000").exit_code, 0);
+  EXPECT_EQ(slurp(out() + "/report.md"), first);
+}
+
+TEST_F(IvrlReport, ADamagedRunIsNamedAndLeftOut) {
+  add_run("cartpole", "ppo", 1, 1, 10);
+  add_run("cartpole", "ppo", 2, 2, 20);
+  write_text(root() + "/cartpole/ppo/seed2/progress.csv", "env_steps,score_mean\n1000,abc\n");
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("left out cartpole/ppo/seed2:"), std::string::npos) << r.err;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("1 finished runs in 1 scenarios; 1 damaged (left out)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ppo | 1 |"), std::string::npos) << md;
+}
+
+TEST_F(IvrlReport, BadInputIsOneLine) {
+  expect_bad_input(dir_.file("missing") + " --out " + out(), "not a directory");
+  fs::create_directories(root());
+  expect_bad_input(root() + " --out " + out(), "holds no finished run");
+  add_run("cartpole", "ppo", 1, 1, 10);
+  write_text(dir_.file("file"), "x");
+  expect_bad_input(root() + " --out " + dir_.file("file"), "--out");
+  expect_bad_input(root() + " --out " + out() + " --bootstrap 5", "--bootstrap");
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+TEST_F(IvrlReport, ReportsARealCartPoleSweep) {
+  const std::string grid = dir_.file("grid.yaml");
+  write_text(grid, "algos: [a2c, ppo]\nenvs: [cartpole]\nseeds: [1, 2]\nsteps: 3000\nset: [\"eval_episodes=2\"]\n");
+  const CommandResult sweep = run_command(std::string(IVRL_SWEEP_PATH) + " " + grid + " --root " + root(), dir_);
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("4 finished runs, 1 scenarios"), std::string::npos) << r.out;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| a2c | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ppo | 2 |"), std::string::npos) << md;
+  EXPECT_EQ(slurp(out() + "/score_cartpole.png").substr(0, 4), "\x89PNG");
+}
+
+}  // namespace
+}  // namespace ivrl::testing

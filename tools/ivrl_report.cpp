@@ -1,0 +1,468 @@
+// ivrl-report SWEEP_ROOT --out DIR: the results of a sweep (ivrl-sweep's ROOT/ENV/ALGO/seedS run directories)
+// as DIR/report.md with PNG figures. Per (env, algo): the final scenario score (the last progress row's
+// last-100-episode mean) and the greedy evaluation (eval.json), kills, episode length, health and ammo; across
+// seeds the mean, the interquartile mean and its stratified-bootstrap 95% interval (core/score_statistics.h,
+// the rliable recipe), and the probability that each IV algorithm improves on its baseline. Figures (gnuplot):
+// score vs agent steps with 95% bands per scenario, the paper's 100 x innate return, the needs weights, and a
+// performance profile. Unfinished runs are listed and left out; a damaged run is named and left out.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/train_config.h"
+#include "core/config.h"
+#include "core/csv_reader.h"
+#include "core/files.h"
+#include "core/progress.h"
+#include "core/score_statistics.h"
+#include "core/sweep_grid.h"
+#include "core/text.h"
+#include "core/yaml_document.h"
+#include "tools/cli.h"
+#include "tools/gnuplot.h"
+
+namespace {
+
+using namespace ivrl;
+namespace fs = std::filesystem;
+
+/// One finished run of the sweep.
+struct Run {
+  std::string dir;  ///< ENV/ALGO/seedS
+  CsvTable progress;
+  double train_score = std::nan("");   ///< the last finite score_mean (last 100 episodes)
+  std::map<std::string, double> eval;  ///< eval.json's numbers
+};
+
+/// The runs of one (env, algo).
+using AlgoRuns = std::map<std::string, std::vector<Run>>;
+
+/// What the sweep root holds.
+struct Sweep {
+  std::map<std::string, AlgoRuns> envs;  ///< by env directory name
+  std::vector<std::string> unfinished;   ///< "ENV/ALGO/seedS (N steps)"
+  std::vector<std::string> skipped;      ///< "ENV/ALGO/seedS: reason"
+  std::size_t finished = 0;
+};
+
+struct ReportOptions {
+  std::string root, out;
+  int bootstrap = 10000;
+  std::uint64_t seed = 0;
+};
+
+/// The algorithms in the order the tables list them; others follow by name.
+int algo_rank(const std::string& algo) {
+  static const char* const kOrder[] = {"dqn", "double-dqn", "dueling-dqn", "iv-dqn", "a2c", "iv-a2c", "ppo", "iv-ppo"};
+  for (int i = 0; i < 8; ++i) {
+    if (algo == kOrder[i]) return i;
+  }
+  return 8;
+}
+
+std::vector<std::string> ordered_algos(const AlgoRuns& runs) {
+  std::vector<std::string> algos;
+  for (const auto& [algo, list] : runs) algos.push_back(algo);
+  std::stable_sort(algos.begin(), algos.end(),
+                   [](const std::string& a, const std::string& b) { return algo_rank(a) < algo_rank(b); });
+  return algos;
+}
+
+std::vector<fs::path> subdirectories(const fs::path& dir) {
+  std::vector<fs::path> dirs;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.symlink_status().type() == fs::file_type::directory) dirs.push_back(entry.path());
+  }
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+/// Reads one run directory; nothing when it has not finished (then `unfinished` names it).
+std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
+  agents::TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
+  load_yaml_file((path / "config.yaml").string(), schema);
+  Run run{dir, read_csv_numbers((path / "progress.csv").string()), std::nan(""), {}};
+  if (run.progress.columns.empty() || run.progress.columns[0] != "env_steps") {
+    throw UsageError(fmt::format("{}/progress.csv: not a progress.csv (its first column is not env_steps)", dir));
+  }
+  const fs::path eval = path / "eval.json";
+  const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
+  if (!fs::is_regular_file(eval)) {
+    *unfinished = fmt::format("{} ({} of {} steps)", dir, format_count(static_cast<std::int64_t>(last_step)),
+                              format_count(config.steps));
+    return std::nullopt;
+  }
+  const YAML::Node json = parse_yaml_document(read_file(eval.string(), 1 << 20), eval.string());
+  if (!json.IsMap()) throw UsageError(fmt::format("{}/eval.json: not a JSON object", dir));
+  for (const auto& item : json) {
+    double value = 0;
+    if (item.second.IsScalar() && YAML::convert<double>::decode(item.second, value)) {
+      run.eval[item.first.as<std::string>()] = value;
+    }
+  }
+  const int score = run.progress.column("score_mean");
+  for (auto row = run.progress.rows.rbegin(); score >= 0 && row != run.progress.rows.rend(); ++row) {
+    if (std::isfinite((*row)[static_cast<std::size_t>(score)])) {
+      run.train_score = (*row)[static_cast<std::size_t>(score)];
+      break;
+    }
+  }
+  return run;
+}
+
+/// Every ENV/ALGO/seedS run directory under the root.
+Sweep read_sweep(const std::string& root) {
+  if (!fs::is_directory(root)) {
+    throw UsageError(fmt::format("{}: not a directory; give an ivrl-sweep root (its --root)", root));
+  }
+  Sweep sweep;
+  std::size_t seen = 0;
+  for (const fs::path& env : subdirectories(root)) {
+    for (const fs::path& algo : subdirectories(env)) {
+      for (const fs::path& seed : subdirectories(algo)) {
+        if (!fs::exists(seed / "config.yaml")) continue;
+        if (++seen > kMaxSweepCells) {
+          throw UsageError(fmt::format("{}: holds more than {} runs; report on a smaller sweep", root, kMaxSweepCells));
+        }
+        const std::string dir =
+            fmt::format("{}/{}/{}", env.filename().string(), algo.filename().string(), seed.filename().string());
+        try {
+          std::string unfinished;
+          std::optional<Run> run = read_run(seed, dir, &unfinished);
+          if (!run) {
+            sweep.unfinished.push_back(unfinished);
+            continue;
+          }
+          sweep.envs[env.filename().string()][algo.filename().string()].push_back(std::move(*run));
+          ++sweep.finished;
+        } catch (const Error& e) {
+          sweep.skipped.push_back(fmt::format("{}: {}", dir, tools::one_line(e.what())));
+          fmt::print(stderr, "ivrl-report: left out {}: {}\n", dir, tools::one_line(e.what()));
+        }
+      }
+    }
+  }
+  if (sweep.finished == 0) {
+    throw UsageError(
+        fmt::format("{}: holds no finished run (ENV/ALGO/seedS with eval.json){}", root,
+                    sweep.unfinished.empty() ? "" : fmt::format("; {} unfinished", sweep.unfinished.size())));
+  }
+  return sweep;
+}
+
+/// A metric of every run of a group (non-finite values left out).
+std::vector<double> values_of(const std::vector<Run>& runs, const std::function<double(const Run&)>& metric) {
+  std::vector<double> values;
+  for (const Run& r : runs) {
+    const double v = metric(r);
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  return values;
+}
+
+double eval_metric(const Run& r, const std::string& name) {
+  const auto it = r.eval.find(name);
+  return it == r.eval.end() ? std::nan("") : it->second;
+}
+
+class Report {
+ public:
+  Report(const Sweep& sweep, const ReportOptions& options) : sweep_(sweep), options_(options) {}
+
+  std::string markdown();
+
+ private:
+  BootstrapOptions bootstrap(double confidence = 0.95) const {
+    return BootstrapOptions{options_.bootstrap, confidence, options_.seed};
+  }
+  /// "mean · IQM [low, high]" of `values` over seeds, or "–".
+  std::string summary(const std::vector<double>& values) const;
+  std::string env_table(const std::string& env, const AlgoRuns& runs) const;
+  std::string improvement_table() const;
+  std::string curve_figure(const std::string& env, const AlgoRuns& runs, const std::string& column, double scale,
+                           const std::string& name, const std::string& ylabel);
+  std::string needs_figure(const std::string& env, const AlgoRuns& runs);
+  std::string profile_figure();
+  std::string datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first, double scale) const;
+
+  const Sweep& sweep_;
+  const ReportOptions& options_;
+  int figures_ = 0;
+};
+
+std::string Report::summary(const std::vector<double>& values) const {
+  if (values.empty()) return "–";
+  const TaskScores table{values};
+  const Estimate e = stratified_bootstrap(
+      table, [](const TaskScores& t) { return interquartile_mean(flatten(t)); }, bootstrap());
+  return fmt::format("{:.2f} · {:.2f} [{:.2f}, {:.2f}]", mean_of(values), e.value, e.low, e.high);
+}
+
+std::string Report::env_table(const std::string& env, const AlgoRuns& runs) const {
+  std::string md = fmt::format("### {}\n\n", env);
+  md +=
+      "| algo | runs | score, last 100 episodes: mean · IQM [95% CI] | greedy score: mean · IQM [95% CI] | kills | "
+      "episode tics | final health | final ammo |\n|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& algo : ordered_algos(runs)) {
+    const std::vector<Run>& list = runs.at(algo);
+    const auto mean_eval = [&](const char* name) {
+      const std::vector<double> v = values_of(list, [&](const Run& r) { return eval_metric(r, name); });
+      return v.empty() ? std::string("–") : fmt::format("{:.1f}", mean_of(v));
+    };
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", algo, list.size(),
+                      summary(values_of(list, [](const Run& r) { return r.train_score; })),
+                      summary(values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); })),
+                      mean_eval("kills_mean"), mean_eval("episode_tics_mean"), mean_eval("final_health_mean"),
+                      mean_eval("final_ammo_mean"));
+  }
+  return md + "\n";
+}
+
+std::string Report::improvement_table() const {
+  static const std::pair<const char*, const char*> kPairs[] = {{"iv-dqn", "dqn"}, {"iv-a2c", "a2c"}, {"iv-ppo", "ppo"}};
+  std::string md;
+  for (const auto& [iv, base] : kPairs) {
+    TaskScores x, y;
+    std::vector<std::string> envs;
+    for (const auto& [env, runs] : sweep_.envs) {
+      if (runs.count(iv) == 0 || runs.count(base) == 0) continue;
+      std::vector<double> a = values_of(runs.at(iv), [](const Run& r) { return eval_metric(r, "score_mean"); });
+      std::vector<double> b = values_of(runs.at(base), [](const Run& r) { return eval_metric(r, "score_mean"); });
+      if (a.empty() || b.empty()) continue;
+      x.push_back(std::move(a));
+      y.push_back(std::move(b));
+      envs.push_back(env);
+    }
+    if (envs.empty()) continue;
+    for (std::size_t t = 0; t <= envs.size(); ++t) {
+      if (t == envs.size() && envs.size() < 2) break;
+      const TaskScores tx = t < envs.size() ? TaskScores{x[t]} : x;
+      const TaskScores ty = t < envs.size() ? TaskScores{y[t]} : y;
+      const Estimate e = stratified_bootstrap(tx, ty, probability_of_improvement, bootstrap());
+      md += fmt::format("| {} vs {} | {} | {:.2f} [{:.2f}, {:.2f}] | {} × {} |\n", iv, base,
+                        t < envs.size() ? envs[t] : fmt::format("all {} scenarios", envs.size()), e.value, e.low,
+                        e.high, flatten(tx).size(), flatten(ty).size());
+    }
+  }
+  if (md.empty()) return "";
+  return "## Do the innate values help?\n\nP(IV > baseline): the probability that a run of the IV algorithm gets a "
+         "higher greedy score than a run of its baseline (Mann-Whitney, ties count half; over several scenarios, "
+         "the mean over them), with a stratified-bootstrap 95% interval. 0.5 is no difference; an interval above "
+         "0.5 is an improvement at that confidence.\n\n| pair | scenario | P(IV > baseline) [95% CI] | runs |\n"
+         "|---|---|---|---|\n" +
+         md + "\n";
+}
+
+// steps, then per step the mean over the runs of `column` and the bootstrap 95% interval of that mean.
+std::string Report::datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first,
+                              double scale) const {
+  const std::string& column = runs.front().progress.columns[static_cast<std::size_t>(column_of_first)];
+  std::string text = fmt::format("${} << EOD\n", name);
+  for (const auto& row : runs.front().progress.rows) {
+    std::vector<double> values;
+    for (const Run& r : runs) {
+      const int col = r.progress.column(column);
+      if (col < 0) continue;
+      // The last row of this run at or before the first run's step.
+      const auto& rows = r.progress.rows;
+      const auto after = std::upper_bound(rows.begin(), rows.end(), row[0],
+                                          [](double s, const std::vector<double>& x) { return s < x[0]; });
+      if (after == rows.begin()) continue;
+      const double v = scale * (*(after - 1))[static_cast<std::size_t>(col)];
+      if (std::isfinite(v)) values.push_back(v);
+    }
+    if (values.empty()) continue;
+    const Estimate e = stratified_bootstrap(
+        TaskScores{values}, [](const TaskScores& t) { return mean_of(flatten(t)); },
+        BootstrapOptions{std::min(options_.bootstrap, 1000), 0.95, options_.seed});
+    text += fmt::format("{} {} {} {}\n", static_cast<std::int64_t>(row[0]), e.value, e.low, e.high);
+  }
+  return text + "EOD\n";
+}
+
+std::string Report::curve_figure(const std::string& env, const AlgoRuns& runs, const std::string& column, double scale,
+                                 const std::string& name, const std::string& ylabel) {
+  std::string script =
+      "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\nset output\nset key top left\nset "
+      "grid\nset xlabel 'agent steps'\nset style fill transparent solid 0.2 noborder\n";
+  std::string plot;
+  int index = 0;
+  for (const std::string& algo : ordered_algos(runs)) {
+    const std::vector<Run>& list = runs.at(algo);
+    const int col = list.front().progress.column(column);
+    if (col < 0) continue;
+    script += datablock(fmt::format("d{}", index), list, col, scale);
+    plot +=
+        fmt::format("{}$d{} using 1:3:4 with filledcurves lc {} notitle, $d{} using 1:2 with lines lw 2 lc {} title {}",
+                    plot.empty() ? "" : ", ", index, index + 1, index, index + 1,
+                    tools::gnuplot_quoted(fmt::format("{} ({} runs)", algo, list.size())));
+    ++index;
+  }
+  if (plot.empty()) return "";
+  script +=
+      fmt::format("set title {}\nset ylabel {}\nplot {}\n", tools::gnuplot_quoted(fmt::format("{}: {}", env, ylabel)),
+                  tools::gnuplot_quoted(ylabel + " (mean over runs, 95% band)"), plot);
+  const std::string file = fmt::format("{}_{}.png", name, env);
+  tools::render_gnuplot_png(script, (fs::path(options_.out) / file).string());
+  ++figures_;
+  return fmt::format("![{} on {}]({})\n\n", ylabel, env, file);
+}
+
+std::string Report::needs_figure(const std::string& env, const AlgoRuns& runs) {
+  std::vector<std::string> algos;
+  for (const std::string& algo : ordered_algos(runs)) {
+    if (algo.rfind("iv-", 0) == 0) algos.push_back(algo);
+  }
+  if (algos.empty()) return "";
+  std::string script =
+      "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\nset output\nset key "
+      "top left\nset grid\nset xlabel 'agent steps'\nset yrange [0:1]\nset ylabel 'needs weight'\n";
+  std::string panels;
+  int index = 0;
+  for (const std::string& algo : algos) {
+    const std::vector<Run>& list = runs.at(algo);
+    std::string plot;
+    for (std::size_t c = 0; c < list.front().progress.columns.size(); ++c) {
+      const std::string& name = list.front().progress.columns[c];
+      if (name.rfind("needs_", 0) != 0 || name == "needs_loss") continue;
+      script += datablock(fmt::format("d{}", index), list, static_cast<int>(c), 1.0);
+      plot += fmt::format("{}$d{} using 1:2 with lines lw 2 title {}", plot.empty() ? "" : ", ", index,
+                          tools::gnuplot_quoted(name.substr(6)));
+      ++index;
+    }
+    if (!plot.empty()) {
+      panels += fmt::format("set title {}\nplot {}\n",
+                            tools::gnuplot_quoted(fmt::format("{} on {} ({} runs)", algo, env, list.size())), plot);
+    }
+  }
+  if (panels.empty()) return "";
+  script += fmt::format("set multiplot layout 1,{}\n{}unset multiplot\n", algos.size(), panels);
+  const std::string file = fmt::format("needs_{}.png", env);
+  tools::render_gnuplot_png(script, (fs::path(options_.out) / file).string());
+  ++figures_;
+  return fmt::format("![needs weights on {}]({})\n\n", env, file);
+}
+
+std::string Report::profile_figure() {
+  // Greedy scores normalised per scenario between the worst (0) and the best (1) run of the sweep there.
+  std::map<std::string, TaskScores> by_algo;
+  for (const auto& [env, runs] : sweep_.envs) {
+    std::vector<double> all;
+    for (const auto& [algo, list] : runs) {
+      for (const double v : values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); }))
+        all.push_back(v);
+    }
+    if (all.size() < 2) continue;
+    const double lo = *std::min_element(all.begin(), all.end());
+    const double hi = *std::max_element(all.begin(), all.end());
+    if (!(hi > lo)) continue;
+    for (const auto& [algo, list] : runs) {
+      std::vector<double> normalised;
+      for (const double v : values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); })) {
+        normalised.push_back((v - lo) / (hi - lo));
+      }
+      if (!normalised.empty()) by_algo[algo].push_back(std::move(normalised));
+    }
+  }
+  if (by_algo.empty()) return "";
+  std::vector<double> taus;
+  for (int i = 0; i <= 50; ++i) taus.push_back(i / 50.0);
+  std::string script =
+      "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\nset output\nset key "
+      "bottom left\nset grid\nset xlabel 'normalised greedy score tau (0: worst run, 1: best run "
+      "of the scenario)'\nset ylabel 'fraction of runs with score > tau'\nset yrange [0:1]\n";
+  std::string plot;
+  int index = 0;
+  for (const auto& [algo, table] : by_algo) {
+    const std::vector<double> profile = performance_profile(table, taus);
+    script += fmt::format("$d{} << EOD\n", index);
+    for (std::size_t i = 0; i < taus.size(); ++i) script += fmt::format("{} {}\n", taus[i], profile[i]);
+    script += "EOD\n";
+    plot += fmt::format("{}$d{} using 1:2 with steps lw 2 title {}", plot.empty() ? "" : ", ", index,
+                        tools::gnuplot_quoted(fmt::format("{} ({} runs)", algo, flatten(table).size())));
+    ++index;
+  }
+  script += "set title 'performance profile over all scenarios'\nplot " + plot + "\n";
+  tools::render_gnuplot_png(script, (fs::path(options_.out) / "profile.png").string());
+  ++figures_;
+  return "![performance profile](profile.png)\n\n";
+}
+
+std::string Report::markdown() {
+  std::string md = "# Sweep report\n\n";
+  md += fmt::format("Regenerate: `ivrl-report {} --out {} --bootstrap {} --seed {}`.\n\n", options_.root, options_.out,
+                    options_.bootstrap, options_.seed);
+  md += fmt::format("{} finished runs in {} scenarios", sweep_.finished, sweep_.envs.size());
+  if (!sweep_.unfinished.empty()) md += fmt::format("; {} unfinished (left out)", sweep_.unfinished.size());
+  if (!sweep_.skipped.empty()) md += fmt::format("; {} damaged (left out)", sweep_.skipped.size());
+  md +=
+      ".\n\nScores are the scenario's native score. \"Last 100 episodes\" is the training score in the run's "
+      "last progress row (exploration on); \"greedy\" is the final greedy evaluation (eval.json). Across seeds: "
+      "the mean, the interquartile mean (the mean of the middle 50% of runs: with fewer than 4 runs, the mean) and "
+      "its 95% percentile interval over ";
+  md += fmt::format(
+      "{} stratified-bootstrap resamples (seed {}; Agarwal et al. 2021). Kills, episode tics, health "
+      "and ammo are the greedy evaluation's, averaged over seeds.\n\n",
+      options_.bootstrap, options_.seed);
+  md += "## Scores\n\n";
+  for (const auto& [env, runs] : sweep_.envs) md += env_table(env, runs);
+  md += improvement_table();
+  md += "## Figures\n\n";
+  for (const auto& [env, runs] : sweep_.envs) {
+    md += curve_figure(env, runs, "score_mean", 1.0, "score", "score, last 100 episodes");
+    md += curve_figure(env, runs, "innate_return_mean", 100.0, "innate", "100 x innate return");
+    md += needs_figure(env, runs);
+  }
+  md += profile_figure();
+  if (!sweep_.unfinished.empty()) {
+    md += "## Unfinished runs (left out)\n\n";
+    for (const std::string& u : sweep_.unfinished) md += "- " + u + "\n";
+    md += "\n";
+  }
+  if (!sweep_.skipped.empty()) {
+    md += "## Damaged runs (left out)\n\n";
+    for (const std::string& s : sweep_.skipped) md += "- " + printable(s) + "\n";
+    md += "\n";
+  }
+  return md;
+}
+
+int report(const ReportOptions& options) {
+  if (fs::exists(options.out) && !fs::is_directory(options.out)) {
+    throw UsageError(fmt::format("--out {}: exists and is not a directory; choose a directory", options.out));
+  }
+  const Sweep sweep = read_sweep(options.root);
+  fs::create_directories(options.out);
+  Report report(sweep, options);
+  const std::string md = report.markdown();
+  write_file_atomic((fs::path(options.out) / "report.md").string(), md);
+  fmt::print("report: {}/report.md ({} finished runs, {} scenarios{})\n", options.out, sweep.finished,
+             sweep.envs.size(),
+             sweep.unfinished.empty() ? "" : fmt::format(", {} unfinished", sweep.unfinished.size()));
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return ivrl::tools::run_tool("ivrl-report", [&] {
+    CLI::App app("ivrl-report: a sweep's results with IQM, bootstrap intervals and figures", "ivrl-report");
+    ReportOptions options;
+    app.add_option("root", options.root, "the sweep root (ivrl-sweep --root)")->required();
+    app.add_option("--out", options.out, "the directory for report.md and its figures")->required();
+    app.add_option("--bootstrap", options.bootstrap, "bootstrap resamples (default 10000)")
+        ->check(CLI::Range(100, 1000000));
+    app.add_option("--seed", options.seed, "the bootstrap's seed (default 0)");
+    if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
+    return report(options);
+  });
+}
