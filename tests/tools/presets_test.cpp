@@ -103,6 +103,8 @@ TEST(Presets, LayersApplyInOrderAndGiveTheDocumentedValues) {
   EXPECT_EQ(tuned_dqn.dqn.hidden, 0);
   EXPECT_EQ(tuned_dqn.dqn.train_freq, 16);
   EXPECT_EQ(tuned_dqn.dqn.batch_size, 32);
+  EXPECT_EQ(tuned_dqn.dqn.n_step, 3);
+  EXPECT_EQ(tuned_dqn.dqn.target_update_interval, 8000);
   EXPECT_EQ(resolve("paper", "dqn", "defend_the_center").num_envs, 1);
 
   const agents::TrainConfig cartpole = resolve("tuned", "double-dqn", "cartpole");

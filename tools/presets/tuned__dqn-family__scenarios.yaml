@@ -3,12 +3,12 @@
 # the other three): 160x120 gray render, frame skip 4, 84x84 frames stacked 4; 8 envs acting with one batched
 # forward pass, the light CNN trunk (16@8x8/4, 32@4x4/2, a 256-unit layer) shared by linear heads, and a
 # replay ratio of 1/16 (one batch-32 update per 16 agent steps, counted over all envs: two transitions
-# replayed per transition collected). Measured (issue 13, docs/experiments/dqn-vector-envs/): IV-DQN 1,000-1,270
-# agent steps/s on 2 cores while learning (DQN / Double / Dueling / IV-DQN 1,127 / 1,021 / 1,138 / 1,157:
-# scripts/perf-guards.sh dqn). Epsilon decays over the first 2% of the run (10k of 500k steps): DQN seed 1
-# at 500k steps greedy 11.94 +- 3.63 over 50 episodes, against 7.58 +- 3.35 with 10% (IV-DQN 7.76 +- 2.80;
-# a 100k-step run, decaying over 10k, 16.25). One seed each: the 3-seed comparison with the previous preset
-# is docs/experiments/dqn-vector-envs/grid.sh (in progress; results there).
+# replayed per transition collected), 3-step returns and a target copy every 8,000 agent steps (500 updates).
+# Measured (issue 13, docs/experiments/dqn-vector-envs/): 1,000-1,270 agent steps/s on 2 cores while learning
+# (DQN / Double / Dueling / IV-DQN 1,127 / 1,021 / 1,138 / 1,157: scripts/perf-guards.sh dqn). Epsilon decays
+# over the first 2% of the run (10k of 500k steps). DQN at 500k steps, greedy over 50 episodes: seed 1 16.08,
+# seed 2 12.16 (1-step returns and a copy every 2,000 steps: 11.94 and 5.06; the training score sagged after
+# 200k); the 3-seed results of all four are docs/experiments/dqn-vector-envs/results.md.
 # (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
 steps: 500000
 num_envs: 8
@@ -25,7 +25,8 @@ dqn:
   train_freq: 16
   gradient_steps: 1
   target_update: hard
-  target_update_interval: 2000
+  target_update_interval: 8000
+  n_step: 3
   epsilon_schedule: steps
   epsilon_fraction: 0.02
   epsilon_end: 0.05
