@@ -84,6 +84,24 @@ std::vector<fs::path> subdirectories(const fs::path& dir) {
   return dirs;
 }
 
+// The utilities whose needs_<utility> columns a run's progress.csv holds (needs_loss is a metric).
+std::vector<std::string> needs_columns(const CsvTable& table) {
+  std::vector<std::string> names;
+  for (const std::string& c : table.columns) {
+    if (c.rfind("needs_", 0) == 0 && c != "needs_loss") names.push_back(c);
+  }
+  return names;
+}
+
+// The last finite value of `column` in a run's progress.csv (NaN when none).
+double last_value(const Run& run, const std::string& column) {
+  const int col = run.progress.column(column);
+  for (auto row = run.progress.rows.rbegin(); col >= 0 && row != run.progress.rows.rend(); ++row) {
+    if (std::isfinite((*row)[static_cast<std::size_t>(col)])) return (*row)[static_cast<std::size_t>(col)];
+  }
+  return std::nan("");
+}
+
 /// Reads one run directory; nothing when it has not finished (then `unfinished` names it).
 std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
   agents::TrainConfig config;
@@ -109,13 +127,7 @@ std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::s
       run.eval[item.first.as<std::string>()] = value;
     }
   }
-  const int score = run.progress.column("score_mean");
-  for (auto row = run.progress.rows.rbegin(); score >= 0 && row != run.progress.rows.rend(); ++row) {
-    if (std::isfinite((*row)[static_cast<std::size_t>(score)])) {
-      run.train_score = (*row)[static_cast<std::size_t>(score)];
-      break;
-    }
-  }
+  run.train_score = last_value(run, "score_mean");
   return run;
 }
 
@@ -188,6 +200,7 @@ class Report {
   std::string summary(const std::vector<double>& values) const;
   std::string env_table(const std::string& env, const AlgoRuns& runs) const;
   std::string improvement_table() const;
+  std::string needs_table() const;
   std::string curve_figure(const std::string& env, const AlgoRuns& runs, const std::string& column, double scale,
                            const std::string& name, const std::string& ylabel);
   std::string needs_figure(const std::string& env, const AlgoRuns& runs);
@@ -225,6 +238,50 @@ std::string Report::env_table(const std::string& env, const AlgoRuns& runs) cons
                       mean_eval("final_ammo_mean"));
   }
   return md + "\n";
+}
+
+std::string Report::needs_table() const {
+  std::string md;
+  for (const auto& [env, runs] : sweep_.envs) {
+    for (const std::string& algo : ordered_algos(runs)) {
+      if (algo.rfind("iv-", 0) != 0) continue;
+      const std::vector<Run>& list = runs.at(algo);
+      const std::vector<std::string> needs = needs_columns(list.front().progress);
+      if (needs.empty()) continue;
+      std::string cells;
+      std::string top;
+      double best = -1;
+      int runs_on_top = 0;
+      for (const std::string& n : needs) {
+        const std::vector<double> v = values_of(list, [&](const Run& r) { return last_value(r, n); });
+        const double m = v.empty() ? std::nan("") : mean_of(v);
+        cells += fmt::format(" {}={:.2f}", n.substr(6), m);
+        if (m > best) {
+          best = m;
+          top = n.substr(6);
+        }
+      }
+      for (const Run& r : list) {
+        std::string run_top;
+        double run_best = -1;
+        for (const std::string& n : needs) {
+          const double v = last_value(r, n);
+          if (v > run_best) {
+            run_best = v;
+            run_top = n.substr(6);
+          }
+        }
+        if (run_top == top) ++runs_on_top;
+      }
+      md += fmt::format("| {} | {} | {} |{} | {} | {} of {} |\n", env, algo, list.size(), cells, top, runs_on_top,
+                        list.size());
+    }
+  }
+  if (md.empty()) return "";
+  return "## Where the needs weights go\n\nThe needs weights of the last progress row, the mean over seeds, and the "
+         "utility with the largest mean weight (with how many runs put their own largest weight there).\n\n"
+         "| scenario | algo | runs | final needs weights | largest | runs agreeing |\n|---|---|---|---|---|---|\n" +
+         md + "\n";
 }
 
 std::string Report::improvement_table() const {
@@ -331,10 +388,8 @@ std::string Report::needs_figure(const std::string& env, const AlgoRuns& runs) {
   for (const std::string& algo : algos) {
     const std::vector<Run>& list = runs.at(algo);
     std::string plot;
-    for (std::size_t c = 0; c < list.front().progress.columns.size(); ++c) {
-      const std::string& name = list.front().progress.columns[c];
-      if (name.rfind("needs_", 0) != 0 || name == "needs_loss") continue;
-      script += datablock(fmt::format("d{}", index), list, static_cast<int>(c), 1.0);
+    for (const std::string& name : needs_columns(list.front().progress)) {
+      script += datablock(fmt::format("d{}", index), list, list.front().progress.column(name), 1.0);
       plot += fmt::format("{}$d{} using 1:2 with lines lw 2 title {}", plot.empty() ? "" : ", ", index,
                           tools::gnuplot_quoted(name.substr(6)));
       ++index;
@@ -416,6 +471,7 @@ std::string Report::markdown() {
   md += "## Scores\n\n";
   for (const auto& [env, runs] : sweep_.envs) md += env_table(env, runs);
   md += improvement_table();
+  md += needs_table();
   md += "## Figures\n\n";
   for (const auto& [env, runs] : sweep_.envs) {
     md += curve_figure(env, runs, "score_mean", 1.0, "score", "score, last 100 episodes");

@@ -1,4 +1,4 @@
-// ivrl-sweep GRID.yaml [--root DIR] [--jobs N] [--dry-run]: runs a grid of ordinary ivrl-train runs (one
+// ivrl-sweep GRID.yaml [--root DIR] [--jobs N] [--export DIR] [--dry-run]: runs a grid of ordinary ivrl-train runs (one
 // run directory ROOT/ENV/ALGO/seedS per cell, core/sweep_grid.h), at most N at a time, each a separate
 // process. Every cell is resolved and checked before anything is written. The cores are split between the
 // jobs: a job's torch and env threads are capped at cores / N (a cell resumed keeps the threads it started
@@ -48,7 +48,7 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kRootMarker = ".ivrl-sweep";
 
 struct SweepFlags {
-  std::string grid, root;
+  std::string grid, root, export_dir;
   int jobs = 0;
   bool dry_run = false;
 };
@@ -284,6 +284,16 @@ class StatusBoard {
   std::vector<std::string> recent_;
 };
 
+/// Copies a finished run's small outputs (config.yaml, progress.csv, eval.json) to `export_root`/ENV/ALGO/seedS,
+/// each file atomically: what can be committed, and what ivrl-report reads.
+void export_cell(const Cell& cell, const std::string& export_root) {
+  const fs::path to = fs::path(export_root) / cell.cell.dir;
+  fs::create_directories(to);
+  for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
+    write_file_atomic((to / name).string(), read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
+  }
+}
+
 /// Claims the sweep root: creates it, or accepts an empty directory or an earlier sweep's root, and locks it.
 LockFile claim_root(const std::string& root) {
   RunDir::check_path(root);
@@ -350,9 +360,17 @@ int sweep(const SweepFlags& flags) {
     return kExitSuccess;
   }
 
+  if (!flags.export_dir.empty() && fs::exists(flags.export_dir) && !fs::is_directory(flags.export_dir)) {
+    throw UsageError(fmt::format("--export {}: exists and is not a directory; choose a directory", flags.export_dir));
+  }
   const LockFile lock = claim_root(root);
   write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);
   wait_for_busy_runs(cells);
+  if (!flags.export_dir.empty()) {
+    for (const Cell& cell : cells) {
+      if (cell.state == CellState::kDone) export_cell(cell, flags.export_dir);
+    }
+  }
   std::vector<JobSpec> specs;
   std::vector<std::size_t> cell_of;
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -389,6 +407,7 @@ int sweep(const SweepFlags& flags) {
       const std::optional<double> steps = finished_steps(cell.run_dir);
       if (end.ok() && steps && *steps >= static_cast<double>(grid.steps)) {
         ++done;
+        if (!flags.export_dir.empty()) export_cell(cell, flags.export_dir);
         board.event(fmt::format("done  {}", cell.cell.dir));
       } else if (pool.stopped() && end.exit.exited && end.exit.status == kExitInterrupted) {
         ++stopped;
@@ -428,6 +447,8 @@ int main(int argc, char** argv) {
     app.add_option("--root", flags.root, "the sweep root (default runs/sweeps/GRID-NAME); one run dir per cell");
     app.add_option("--jobs", flags.jobs, "runs at a time (default: half the cores, at least 1)")
         ->check(CLI::Range(1, 256));
+    app.add_option("--export", flags.export_dir,
+                   "copy each finished run's config.yaml, progress.csv and eval.json to DIR/ENV/ALGO/seedS");
     app.add_flag("--dry-run", flags.dry_run, "list the runs, their state and commands; write nothing");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
     return sweep(flags);

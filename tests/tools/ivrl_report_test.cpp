@@ -76,6 +76,8 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   EXPECT_NE(md.find("| iv-ppo vs ppo | cartpole | 0.83 ["), std::string::npos) << md;
   EXPECT_NE(md.find("| iv-ppo vs ppo | arena | 1.00 [1.00, 1.00] | 1 × 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| iv-ppo vs ppo | all 2 scenarios | 0.92 ["), std::string::npos) << md;
+  // The needs weights of the last row: health 0.3, kills 0.7 in every run.
+  EXPECT_NE(md.find("| cartpole | iv-ppo | 4 | health=0.30 kills=0.70 | kills | 4 of 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("arena/iv-ppo/seed2 (2,000 of 2,000 steps)"), std::string::npos) << md;  // unfinished
   EXPECT_NE(md.find("9 finished runs in 2 scenarios; 1 unfinished (left out)"), std::string::npos) << md;
   for (const char* png :

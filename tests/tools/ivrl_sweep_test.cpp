@@ -86,10 +86,17 @@ TEST_F(IvrlSweep, RunsEveryCellInItsOwnRunDirectoryAndARerunSkipsThem) {
   EXPECT_NE(r.out.find("4 runs: 4 done, 0 running, 0 failed, 0 waiting"), std::string::npos) << r.out;
 
   const std::string log_before = slurp(cell(kCells[0]) + ".log");
-  const CommandResult again = run(g + " --root " + root() + " --jobs 2");
+  const CommandResult again = run(g + " --root " + root() + " --jobs 2 --export " + dir_.file("export"));
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.out.find("4 runs (4 done, 0 to resume, 0 new)"), std::string::npos) << again.out;
   EXPECT_EQ(slurp(cell(kCells[0]) + ".log"), log_before);  // not started again
+  // --export copies the small outputs of every finished run, and only those.
+  for (const char* c : kCells) {
+    for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
+      EXPECT_EQ(slurp(dir_.file("export") + "/" + c + "/" + name), slurp(cell(c) + "/" + name)) << c << name;
+    }
+    EXPECT_FALSE(fs::exists(dir_.file("export") + "/" + c + "/checkpoints")) << c;
+  }
 
   // A larger budget continues every run to the new total.
   const CommandResult longer = run(grid(4000) + " --root " + root() + " --jobs 2");
@@ -154,6 +161,8 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   expect_bad_input(dir_.file("no-steps.yaml") + " --root " + root(), "'steps' is missing");
   expect_bad_input(dir_.file("absent.yaml"), "absent.yaml");
   expect_bad_input(grid(100) + " --jobs 0", "--jobs");
+  write_text(dir_.file("a-file"), "x");
+  expect_bad_input(grid(100) + " --root " + root() + " --export " + dir_.file("a-file"), "--export");
   EXPECT_FALSE(fs::exists(root()));
 
   // A root that holds someone else's files is refused; so is a root another sweep holds.
