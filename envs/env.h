@@ -37,6 +37,14 @@ struct StepResult {
   bool done() const { return terminated || truncated; }
 };
 
+/// A rectangle of an image in pixels: columns [x, x + width), rows [y, y + height).
+struct PixelWindow {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+};
+
 /// Where an env writes one observation: spec().obs_bytes() bytes, floats for vector observations.
 using ObsSlot = Span<std::uint8_t>;
 
@@ -52,6 +60,10 @@ class Env {
   virtual void reset(std::uint64_t seed, ObsSlot obs) = 0;
   /// Applies `action` ∈ [0, num_actions) and writes the next observation into `obs`.
   virtual StepResult step(int action, ObsSlot obs) = 0;
+  /// Tells a pixel env that its caller reads only `window` of each observation plane (a crop), so the pixels
+  /// outside it may hold anything from then on: a renderer may skip them. The pixels inside stay exactly as
+  /// they would be. The default ignores the hint.
+  virtual void set_read_window(const PixelWindow& window) { static_cast<void>(window); }
 };
 
 /// The float view of a vector observation slot.

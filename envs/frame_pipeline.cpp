@@ -48,6 +48,7 @@ FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipeli
     throw EnvError(fmt::format("env.frames.crop leaves {}x{} of a {}x{} frame; crop less", crop_w_, crop_h_, in_width_,
                                in_height_));
   }
+  inner_->set_read_window(PixelWindow{crop_x_, crop_y_, crop_w_, crop_h_});  // the rest is never read
   out_channels_ = (config.gray || in_channels_ == 1) ? 1 : 3;
   frame_bytes_ = static_cast<std::size_t>(out_channels_) * static_cast<std::size_t>(config.height) *
                  static_cast<std::size_t>(config.width);

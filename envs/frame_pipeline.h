@@ -4,7 +4,8 @@
 // the last k frames (reset fills the stack with the first frame). Shrinking uses the fixed-point area kernel
 // of envs/area_resize.h (OpenCV's INTER_AREA within one grey level), enlarging cv::resize's INTER_AREA; both
 // write into preallocated buffers, copied oldest frame first into the caller's observation slot: no
-// allocation per step.
+// allocation per step. The inner env is told that only the crop is read (Env::set_read_window), so the
+// game renders only that window.
 
 #include <memory>
 #include <vector>

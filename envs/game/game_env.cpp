@@ -86,6 +86,10 @@ void GameEnv::reset(std::uint64_t seed, ObsSlot obs) {
   renderer_.render(game_, obs.data());
 }
 
+void GameEnv::set_read_window(const PixelWindow& window) {
+  renderer_.set_window(window.x, window.y, window.x + window.width, window.y + window.height);
+}
+
 StepResult GameEnv::step(int action, ObsSlot obs) {
   const TicInput& input = inputs_[static_cast<std::size_t>(action)];
   const double reward_before = game_.scenario_reward();

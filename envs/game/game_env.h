@@ -38,6 +38,8 @@ class GameEnv final : public Env {
   const EnvSpec& spec() const override { return spec_; }
   void reset(std::uint64_t seed, ObsSlot obs) override;
   StepResult step(int action, ObsSlot obs) override;
+  /// Renders only `window` from now on (Renderer::set_window).
+  void set_read_window(const PixelWindow& window) override;
 
   const Game& game() const { return game_; }
   Game& mutable_game() { return game_; }

@@ -38,7 +38,7 @@ std::uint8_t flat_channel(const Rgb& color, int channels, int c) {
 }  // namespace
 
 Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& options)
-    : assets_(std::move(assets)), options_(options) {
+    : assets_(std::move(assets)), options_(options), x1_(options.width), y1_(options.height) {
   if (options.width < 8 || options.height < 8 || options.width > 4096 || options.height > 4096) {
     throw std::invalid_argument("Renderer: resolution must be between 8x8 and 4096x4096");
   }
@@ -62,6 +62,16 @@ Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& op
   }
   if (options.depth) depth_.resize(pixels_);
   if (options.labels) labels_.resize(pixels_);
+}
+
+void Renderer::set_window(int x0, int y0, int x1, int y1) {
+  if (x0 < 0 || y0 < 0 || x1 > options_.width || y1 > options_.height || x0 >= x1 || y0 >= y1) {
+    throw std::invalid_argument("Renderer::set_window: the window must be a non-empty part of the frame");
+  }
+  x0_ = x0;
+  y0_ = y0;
+  x1_ = x1;
+  y1_ = y1;
 }
 
 int Renderer::shade_level(double distance, int light) const {
@@ -123,8 +133,8 @@ void Renderer::project_walls(const Game& game, const Camera& camera) {
     double xa = width / 2.0 + a.y / a.x * focal_;
     double xb = width / 2.0 + b.y / b.x * focal_;
     if (xa > xb) std::swap(xa, xb);
-    const int c0 = std::max(0, static_cast<int>(std::ceil(xa - 0.5)) - 1);
-    const int c1 = std::min(width - 1, static_cast<int>(std::ceil(xb - 0.5)));
+    const int c0 = std::max(x0_, static_cast<int>(std::ceil(xa - 0.5)) - 1);
+    const int c1 = std::min(x1_ - 1, static_cast<int>(std::ceil(xb - 0.5)));
     for (int c = c0; c <= c1; ++c) {
       const auto col = static_cast<std::size_t>(c);
       const Vec2 ray = camera.forward + camera.right * column_offset_[col];  // forward component 1: t = depth
@@ -153,19 +163,20 @@ void Renderer::draw_flats(const Game& game, const Camera& camera, std::uint8_t* 
   const auto width = static_cast<std::size_t>(options_.width);
   const Rgb& floor = assets_->flats[static_cast<std::size_t>(surfaces.floor_texture)];
   const Rgb& ceiling = assets_->flats[static_cast<std::size_t>(surfaces.ceiling_texture)];
-  for (int y = 0; y < options_.height; ++y) {
+  const auto span = static_cast<std::size_t>(x1_ - x0_);
+  for (int y = y0_; y < y1_; ++y) {
     const double offset = y + 0.5 - horizon_;
     const bool is_floor = offset > 0;
     const double height = is_floor ? camera.eye_z - surfaces.floor_height : surfaces.ceiling_height - camera.eye_z;
     const double dist = height * focal_ / std::abs(offset);
     const auto& lut = shade_[static_cast<std::size_t>(shade_level(dist, surfaces.light))];
-    const std::size_t row = static_cast<std::size_t>(y) * width;
+    const std::size_t row = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x0_);
     for (int c = 0; c < Channels; ++c) {
       const std::uint8_t value = lut[flat_channel(is_floor ? floor : ceiling, Channels, c)];
-      std::memset(out + static_cast<std::size_t>(c) * pixels_ + row, value, width);
+      std::memset(out + static_cast<std::size_t>(c) * pixels_ + row, value, span);
     }
-    if (options_.depth) std::fill_n(depth_.begin() + static_cast<std::ptrdiff_t>(row), width, static_cast<float>(dist));
-    if (options_.labels) std::fill_n(labels_.begin() + static_cast<std::ptrdiff_t>(row), width, std::uint16_t{0});
+    if (options_.depth) std::fill_n(depth_.begin() + static_cast<std::ptrdiff_t>(row), span, static_cast<float>(dist));
+    if (options_.labels) std::fill_n(labels_.begin() + static_cast<std::ptrdiff_t>(row), span, std::uint16_t{0});
   }
 }
 
@@ -174,7 +185,7 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
   const MapSurfaces& surfaces = game.map().surfaces();
   const std::vector<Wall>& walls = game.map().walls();
   const auto width = static_cast<std::size_t>(options_.width);
-  for (int x = 0; x < options_.width; ++x) {
+  for (int x = x0_; x < x1_; ++x) {
     const auto col = static_cast<std::size_t>(x);
     if (column_wall_[col] < 0) continue;
     const Wall& wall = walls[static_cast<std::size_t>(column_wall_[col])];
@@ -183,8 +194,9 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
     const double scale = 1.0 / units_per_pixel;
     const double top = horizon_ - (surfaces.ceiling_height - camera.eye_z) * scale;
     const double bottom = horizon_ + (camera.eye_z - surfaces.floor_height) * scale;
-    const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
-    const int y1 = std::min(options_.height, static_cast<int>(std::ceil(bottom - 0.5)));
+    const int wall_y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
+    const int y0 = std::max(y0_, wall_y0);
+    const int y1 = std::min(y1_, static_cast<int>(std::ceil(bottom - 0.5)));
     if (y0 >= y1) continue;
     // Mip level: one texel per pixel or coarser.
     const std::vector<Image>& levels = assets_->walls[static_cast<std::size_t>(wall.texture)].levels;
@@ -200,7 +212,10 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
     const auto& lut = shade_[static_cast<std::size_t>(shade_level(depth, surfaces.light))];
     // 16.16 fixed-point texel row, stepped once per pixel.
     const auto v_step = static_cast<std::uint32_t>(65536.0 * texels_per_pixel);
-    const auto v_start = static_cast<std::uint32_t>((y0 + 0.5 - top) * texels_per_pixel * 65536.0);
+    // The texel row of the wall's first visible row, stepped to the window's first row exactly as a full
+    // render steps it (unsigned arithmetic wraps the same way).
+    const auto v_start = static_cast<std::uint32_t>((wall_y0 + 0.5 - top) * texels_per_pixel * 65536.0) +
+                         static_cast<std::uint32_t>(y0 - wall_y0) * v_step;
     const std::size_t column_base = static_cast<std::size_t>(u) * static_cast<std::size_t>(texture.height);
     const auto v_mask = static_cast<std::uint32_t>(texture.height - 1);
     for (int c = 0; c < Channels; ++c) {
@@ -285,10 +300,10 @@ void Renderer::draw_sprite(const SpriteDraw& draw, const Camera& camera, std::ui
   const double height = sprite.world_height * draw.height_scale;
   const double top = horizon_ - (draw.base_z + height - camera.eye_z) * scale;
   const double bottom = horizon_ - (draw.base_z - camera.eye_z) * scale;
-  const int x0 = std::max(0, static_cast<int>(std::ceil(center_x - half_width - 0.5)));
-  const int x1 = std::min(options_.width, static_cast<int>(std::ceil(center_x + half_width - 0.5)));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(top - 0.5)));
-  const int y1 = std::min(options_.height, static_cast<int>(std::ceil(bottom - 0.5)));
+  const int x0 = std::max(x0_, static_cast<int>(std::ceil(center_x - half_width - 0.5)));
+  const int x1 = std::min(x1_, static_cast<int>(std::ceil(center_x + half_width - 0.5)));
+  const int y0 = std::max(y0_, static_cast<int>(std::ceil(top - 0.5)));
+  const int y1 = std::min(y1_, static_cast<int>(std::ceil(bottom - 0.5)));
   if (x0 >= x1 || y0 >= y1) return;
   const int level = sprite.bright ? kShadeLevels - 1 : shade_level(draw.depth, 255);
   const auto& lut = shade_[static_cast<std::size_t>(level)];
@@ -332,10 +347,10 @@ void Renderer::draw_weapon(const Game& game, std::uint8_t* out) {
   const int y0 = options_.height - h + drop;
   const auto width = static_cast<std::size_t>(options_.width);
   auto blit = [&](const Image& img, int bx, int by, int bw, int bh) {
-    const int x_begin = std::max(0, bx);
-    const int x_end = std::min(options_.width, bx + bw);
-    const int y_begin = std::max(0, by);
-    const int y_end = std::min(options_.height, by + bh);
+    const int x_begin = std::max(x0_, bx);
+    const int x_end = std::min(x1_, bx + bw);
+    const int y_begin = std::max(y0_, by);
+    const int y_end = std::min(y1_, by + bh);
     for (int x = x_begin; x < x_end; ++x) {
       const int u = std::min(img.width - 1, (x - bx) * img.width / bw);
       const std::size_t base = img.index(u, 0);

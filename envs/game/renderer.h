@@ -41,6 +41,10 @@ class Renderer {
   std::size_t frame_bytes() const { return static_cast<std::size_t>(channels()) * pixels_; }
   /// Draws the player's view of `game` into `out` ([C, H, W], C = channels()).
   void render(const Game& game, std::uint8_t* out);
+  /// From now on draws only columns [x0, x1) and rows [y0, y1) of each plane (and of depth() and labels()):
+  /// those pixels are exactly what a full render gives, the others are left as they were. Throws
+  /// std::invalid_argument for an empty window or one outside the frame.
+  void set_window(int x0, int y0, int x1, int y1);
   /// Per-pixel distance [H, W] (row-major), when RenderOptions::depth.
   const std::vector<float>& depth() const { return depth_; }
   /// Per-pixel object label [H, W], when RenderOptions::labels.
@@ -78,6 +82,10 @@ class Renderer {
 
   std::shared_ptr<const Assets> assets_;
   RenderOptions options_;
+  int x0_ = 0;  ///< the drawn window: columns [x0_, x1_), rows [y0_, y1_)
+  int y0_ = 0;
+  int x1_;
+  int y1_;
   std::size_t pixels_;
   double focal_;
   double inverse_focal_;

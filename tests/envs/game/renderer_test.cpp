@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rng.h"
+#include "envs/registry.h"
 #include "tests/envs/game/scenario_fixture.h"
 
 namespace ivrl::envs::game {
@@ -102,6 +104,66 @@ TEST(Renderer, RendersAnyResolution) {
         240.F);
   }
   EXPECT_THROW(Renderer(make_assets(), with_buffers(4, 4)), std::invalid_argument);
+}
+
+// Plays Defend the Center with random actions in two envs, one told to render only `window`, and checks that
+// every frame inside the window is the full render's, bit for bit, and that nothing outside is written.
+void expect_window_renders_exactly(const std::string& format, const PixelWindow& window) {
+  EnvConfig config;
+  config.name = "defend_the_center";
+  config.game.width = 320;
+  config.game.height = 240;
+  config.game.format = format;
+  const auto full = make_env_factory(config)(0);
+  const auto windowed = make_env_factory(config)(0);
+  windowed->set_read_window(window);
+  const EnvSpec& spec = full->spec();
+  const int channels = spec.obs_shape[0];
+  std::vector<std::uint8_t> a(spec.obs_bytes());
+  std::vector<std::uint8_t> b(spec.obs_bytes(), 0xAB);
+  full->reset(5, ObsSlot(a.data(), a.size()));
+  windowed->reset(5, ObsSlot(b.data(), b.size()));
+  Rng rng(3);
+  int differing = 0;
+  int written_outside = 0;
+  for (int step = 0; step < 150; ++step) {
+    const int action = static_cast<int>(rng.below(static_cast<std::uint32_t>(spec.num_actions)));
+    const StepResult ra = full->step(action, ObsSlot(a.data(), a.size()));
+    const StepResult rb = windowed->step(action, ObsSlot(b.data(), b.size()));
+    ASSERT_EQ(ra.reward, rb.reward);
+    for (int c = 0; c < channels; ++c) {
+      for (int y = 0; y < 240; ++y) {
+        for (int x = 0; x < 320; ++x) {
+          const std::size_t i =
+              (static_cast<std::size_t>(c) * 240 + static_cast<std::size_t>(y)) * 320 + static_cast<std::size_t>(x);
+          const bool inside =
+              x >= window.x && x < window.x + window.width && y >= window.y && y < window.y + window.height;
+          if (inside) differing += a[i] != b[i] ? 1 : 0;
+          if (!inside) written_outside += b[i] != 0xAB ? 1 : 0;
+        }
+      }
+    }
+    if (ra.done()) break;
+  }
+  EXPECT_EQ(differing, 0) << format;
+  EXPECT_EQ(written_outside, 0) << format;
+}
+
+TEST(Renderer, AWindowDrawsExactlyTheFullRendersPixelsAndNothingElse) {
+  // The paper's crop (3/32 of the width off each side, 1/12 of the height off the bottom), and a window
+  // that cuts walls, sprites and the weapon at its top and left edges.
+  for (const char* format : {"gray", "rgb"}) {
+    expect_window_renders_exactly(format, PixelWindow{30, 0, 260, 220});
+    expect_window_renders_exactly(format, PixelWindow{7, 103, 201, 131});
+  }
+}
+
+TEST(Renderer, AWindowMustBeANonEmptyPartOfTheFrame) {
+  Renderer renderer(make_assets(), with_buffers(160, 120));
+  EXPECT_THROW(renderer.set_window(0, 0, 161, 120), std::invalid_argument);
+  EXPECT_THROW(renderer.set_window(-1, 0, 10, 10), std::invalid_argument);
+  EXPECT_THROW(renderer.set_window(10, 10, 10, 20), std::invalid_argument);
+  EXPECT_NO_THROW(renderer.set_window(0, 0, 160, 120));
 }
 
 }  // namespace
