@@ -54,7 +54,7 @@ struct SweepFlags {
 };
 
 /// Where a cell stands before this session.
-enum class CellState { kNew, kPartial, kDone };
+enum class CellState { kNew, kPartial, kDone, kExported };
 
 struct Cell {
   SweepCell cell;
@@ -64,7 +64,17 @@ struct Cell {
 };
 
 const char* state_name(CellState s) {
-  return s == CellState::kDone ? "done" : s == CellState::kPartial ? "resume" : "new";
+  switch (s) {
+    case CellState::kDone:
+      return "done";
+    case CellState::kExported:
+      return "exported";
+    case CellState::kPartial:
+      return "resume";
+    case CellState::kNew:
+      break;
+  }
+  return "new";
 }
 
 int available_cores() {
@@ -148,16 +158,21 @@ std::vector<std::string> thread_sets(const SweepGrid& grid, const agents::TrainC
   return sets;
 }
 
-/// Every cell resolved and checked, with its state and command; throws on the first bad one.
+/// Every cell resolved and checked, with its state and command; throws on the first bad one. A cell that
+/// finished in `export_dir` (a run exported by an earlier sweep, maybe on another machine) is not run again.
 std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, const std::string& source, int share,
-                             const std::string& train) {
+                             const std::string& train, const std::string& export_dir) {
   std::vector<Cell> cells;
   for (const SweepCell& c : sweep_cells(grid)) {
     Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, {}};
     const agents::TrainConfig resolved = resolve_cell(grid, c, grid.sets, source);
     const std::optional<double> done = finished_steps(cell.run_dir);
+    const std::optional<double> exported =
+        export_dir.empty() ? std::nullopt : finished_steps((fs::path(export_dir) / c.dir).string());
     if (done && *done >= static_cast<double>(grid.steps)) {
       cell.state = CellState::kDone;
+    } else if (exported && *exported >= static_cast<double>(grid.steps)) {
+      cell.state = CellState::kExported;
     } else if (fs::exists(fs::path(cell.run_dir) / "config.yaml")) {
       cell.state = CellState::kPartial;
     }
@@ -348,13 +363,13 @@ int sweep(const SweepFlags& flags) {
   const int jobs = flags.jobs > 0 ? flags.jobs : std::max(1, cores / 2);
   const int share = std::max(1, cores / jobs);
   const std::string train = train_program();
-  std::vector<Cell> cells = plan_cells(grid, root, flags.grid, share, train);
+  std::vector<Cell> cells = plan_cells(grid, root, flags.grid, share, train, flags.export_dir);
   const auto count = [&](CellState s) {
     return std::count_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.state == s; });
   };
   fmt::print("ivrl-sweep {}: {} runs ({} done, {} to resume, {} new), {} at a time, {} of {} cores each\n", root,
-             cells.size(), count(CellState::kDone), count(CellState::kPartial), count(CellState::kNew), jobs, share,
-             cores);
+             cells.size(), count(CellState::kDone) + count(CellState::kExported), count(CellState::kPartial),
+             count(CellState::kNew), jobs, share, cores);
   if (flags.dry_run) {
     for (const Cell& cell : cells) fmt::print("{:<6} {}\n", state_name(cell.state), command_line(cell.argv));
     return kExitSuccess;
@@ -374,7 +389,7 @@ int sweep(const SweepFlags& flags) {
   std::vector<JobSpec> specs;
   std::vector<std::size_t> cell_of;
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (cells[i].state == CellState::kDone) continue;
+    if (cells[i].state == CellState::kDone || cells[i].state == CellState::kExported) continue;
     fs::create_directories(fs::path(cells[i].run_dir).parent_path());
     specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log"});
     cell_of.push_back(i);
@@ -383,7 +398,8 @@ int sweep(const SweepFlags& flags) {
   StopSignals::install();
   StatusBoard board(cells, grid.steps, root);
   JobPool pool(std::move(specs), jobs);
-  std::size_t done = static_cast<std::size_t>(count(CellState::kDone)), failed = 0, stopped = 0;
+  std::size_t done = static_cast<std::size_t>(count(CellState::kDone) + count(CellState::kExported));
+  std::size_t failed = 0, stopped = 0;
   std::vector<std::string> failures;
   std::vector<std::size_t> started;
   const auto counts = [&] {

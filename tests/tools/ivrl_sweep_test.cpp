@@ -97,6 +97,11 @@ TEST_F(IvrlSweep, RunsEveryCellInItsOwnRunDirectoryAndARerunSkipsThem) {
     }
     EXPECT_FALSE(fs::exists(dir_.file("export") + "/" + c + "/checkpoints")) << c;
   }
+  // On a fresh machine (a new root), runs finished in the export are not run again.
+  const CommandResult fresh = run(g + " --root " + dir_.file("fresh") + " --export " + dir_.file("export"));
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_NE(fresh.out.find("4 runs (4 done, 0 to resume, 0 new)"), std::string::npos) << fresh.out;
+  EXPECT_FALSE(fs::exists(dir_.file("fresh/cartpole"))) << fresh.out;
 
   // A larger budget continues every run to the new total.
   const CommandResult longer = run(grid(4000) + " --root " + root() + " --jobs 2");
