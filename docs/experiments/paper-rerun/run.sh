@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The paper re-run (issue 14): runs whatever of the grids has not finished (each finished run's small outputs
+# are exported to docs/results/runs/GRID/ENV/ALGO/seedS/ to be committed; runs already there are not run
+# again, on any machine), then regenerates docs/results/GRID/report.md and its figures from those outputs.
+#   docs/experiments/paper-rerun/run.sh [--report-only] [GRID...]    (GRID: tuned, paper; default both)
+# Run from anywhere after scripts/setup.sh release. Interrupt with Ctrl-C; rerun resumes.
+set -uo pipefail
+cd "$(dirname "$0")/../../.." || exit 2
+bin=${IVRL_BIN:-build/release/tools}
+root=${IVRL_RERUN_ROOT:-runs/paper-rerun}
+report_only=0
+grids=()
+for arg in "$@"; do
+  case $arg in
+    --report-only) report_only=1 ;;
+    tuned | paper) grids+=("$arg") ;;
+    *) echo "run.sh: unknown argument '$arg'; use --report-only and/or tuned, paper" >&2; exit 2 ;;
+  esac
+done
+[[ ${#grids[@]} -eq 0 ]] && grids=(tuned paper)
+status=0
+for grid in "${grids[@]}"; do
+  if [[ $report_only -eq 0 ]]; then
+    "$bin/ivrl-sweep" "docs/experiments/paper-rerun/$grid.yaml" --root "$root/$grid" \
+      --export "docs/results/runs/$grid" || status=$?
+    [[ $status -eq 130 ]] && exit 130
+  fi
+  if [[ -d docs/results/runs/$grid ]]; then
+    "$bin/ivrl-report" "docs/results/runs/$grid" --out "docs/results/$grid" || status=$?
+  fi
+done
+exit "$status"
