@@ -30,7 +30,6 @@ ChildExit exit_of(int status) {
 [[noreturn]] void exec_child(char* const* args, int log_fd, int report, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(127);  // the parent died before the request took hold
-  ::setpgid(0, 0);
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);

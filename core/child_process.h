@@ -1,8 +1,8 @@
 #pragma once
-// A child program run in the background: no shell, its own process group (a Ctrl-C reaches the parent,
-// which decides), standard input from /dev/null, standard output and error appended to a log file, and
-// SIGTERM sent to it should the parent die (SIGKILL included), so a killed sweep leaves no orphan training
-// in a run directory.
+// A child program run in the background: no shell, standard input from /dev/null, standard output and error
+// appended to a log file, and SIGTERM sent to it should the parent die (SIGKILL included), so a killed sweep
+// leaves no orphan training in a run directory. It stays in the parent's process group, so a terminal's
+// Ctrl-C reaches it as it reaches the parent, and Ctrl-Z / fg stop and continue both.
 
 #include <sys/types.h>
 

@@ -85,6 +85,17 @@ SweepGrid parse_sweep_grid(const std::string& text, const std::string& source) {
       throw ConfigError(fmt::format("{}: algos: '{}' is not an algorithm name", source, printable(algo)));
     }
   }
+  for (const std::string& assignment : grid.sets) {
+    const std::string key = assignment.substr(0, assignment.find('='));
+    for (const char* axis : {"algo", "env.name", "seed", "steps"}) {
+      if (key == axis) {
+        throw ConfigError(
+            fmt::format("{}: set: '{}' overrides what the grid itself sets; use algos, envs, seeds "
+                        "or steps",
+                        source, printable(assignment)));
+      }
+    }
+  }
   const std::size_t cells = grid.algos.size() * grid.envs.size() * grid.seeds.size();
   if (cells > kMaxSweepCells) {
     throw ConfigError(fmt::format("{}: the grid names {} runs; at most {} are allowed, split it into several grids",

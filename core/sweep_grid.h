@@ -37,7 +37,8 @@ inline constexpr std::size_t kMaxSweepCells = 10000;
 
 /// Parses grid YAML `text`; `source` names it in errors. Throws ConfigError (exit 2) naming the source and
 /// the key for an unknown key, a missing or empty list, a repeated entry, steps < 1, an env whose directory
-/// name would not be a plain name, two envs with the same directory name, or more than kMaxSweepCells cells.
+/// name would not be a plain name, two envs with the same directory name, a `set` of algo, env.name, seed or
+/// steps (the grid's own axes), or more than kMaxSweepCells cells.
 SweepGrid parse_sweep_grid(const std::string& text, const std::string& source);
 
 /// The grid's cells, env-major then algo then seed, in the grid's order.

@@ -64,6 +64,10 @@ TEST(SweepGrid, MalformedGridsAreRefusedNamingTheKey) {
             std::string::npos);
   EXPECT_NE(error_of("algos: [ppo]\nenvs: [\"a/..yaml\"]\nseeds: [1]\nsteps: 10\n").find("directory name '.'"),
             std::string::npos);
+  EXPECT_NE(error_of("algos: [ppo]\n" + ok_tail + "set: [\"seed=4\"]\n").find("'seed=4' overrides what the grid"),
+            std::string::npos);
+  EXPECT_NE(error_of("algos: [ppo]\n" + ok_tail + "set: [\"env.name=arena\"]\n").find("env.name=arena"),
+            std::string::npos);
   EXPECT_NE(error_of("algos: [ppo]\nenvs: [x/arena.yaml, y/arena.yaml]\nseeds: [1]\nsteps: 10\n")
                 .find("share the directory name 'arena'"),
             std::string::npos);
