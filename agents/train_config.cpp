@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <sstream>
+
 #include "core/config.h"
 #include "core/error.h"
 
@@ -95,6 +98,41 @@ void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema)
       throw ConfigError(fmt::format("{}: {} is {}; it would be ignored, so remove it", field.source, field.key, why));
     }
   }
+}
+
+namespace {
+
+// A config's settings as plain YAML lines (values only: no doc comments, so rewording a doc line changes
+// nothing), without the top-level keys in `ignored`.
+std::vector<std::string> comparable_lines(const std::string& yaml, const std::string& source,
+                                          const std::vector<std::string>& ignored) {
+  TrainConfig config;
+  ConfigSchema schema;
+  config.describe(schema);
+  load_yaml_string(yaml, source, schema);
+  std::vector<std::string> lines;
+  std::istringstream in(to_plain_yaml(schema));
+  for (std::string line; std::getline(in, line);) {
+    const bool skip = std::any_of(ignored.begin(), ignored.end(),
+                                  [&](const std::string& key) { return line.rfind(key + ":", 0) == 0; });
+    if (!skip) lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace
+
+std::optional<ConfigDifference> config_difference(const std::string& stored, const std::string& stored_source,
+                                                  const std::string& now, const std::string& now_source,
+                                                  const std::vector<std::string>& ignored) {
+  const std::vector<std::string> a = comparable_lines(stored, stored_source, ignored);
+  const std::vector<std::string> b = comparable_lines(now, now_source, ignored);
+  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
+    const std::string was = i < a.size() ? a[i] : "";
+    const std::string is = i < b.size() ? b[i] : "";
+    if (was != is) return ConfigDifference{was, is};
+  }
+  return std::nullopt;
 }
 
 }  // namespace ivrl::agents

@@ -3,6 +3,7 @@
 // algorithm family's settings (the resolved config.yaml). Torch-free.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,19 @@ struct TrainConfig {
 /// would ignore: dqn.* for an actor-critic, ac.* for the DQN family, env.game.* and env.frames.* on
 /// CartPole, env.cartpole.* on a scenario. A setting that silently does nothing is a mistake.
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema);
+
+/// The first setting in which two configs differ, as their plain YAML lines ("" past the end of one).
+struct ConfigDifference {
+  std::string stored;
+  std::string now;
+};
+
+/// Compares two TrainConfig YAML texts by value (doc comments ignored), leaving out the top-level keys in
+/// `ignored` (e.g. steps, which a resume may raise). Each text is loaded strictly; errors name `stored_source`
+/// or `now_source`. Nothing when they agree.
+std::optional<ConfigDifference> config_difference(const std::string& stored, const std::string& stored_source,
+                                                  const std::string& now, const std::string& now_source,
+                                                  const std::vector<std::string>& ignored);
 
 struct TrainResult {
   std::int64_t steps = 0;

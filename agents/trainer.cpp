@@ -33,35 +33,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A config's settings as plain YAML lines (values only: no doc comments, so rewording a doc line changes
-// nothing), without the top-level steps (the total may change between sessions).
-std::vector<std::string> comparable_lines(const std::string& yaml, const std::string& source) {
-  TrainConfig config;
-  ConfigSchema schema;
-  config.describe(schema);
-  load_yaml_string(yaml, source, schema);
-  std::vector<std::string> lines;
-  std::istringstream in(to_plain_yaml(schema));
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("steps:", 0) != 0) lines.push_back(line);
-  }
-  return lines;
-}
-
 // Throws UsageError naming the first setting in which `now` differs from the run's stored config.
 void check_same_config(const RunDir& run, const std::string& now) {
-  const std::vector<std::string> a =
-      comparable_lines(read_file(run.config_path(), kMaxConfigFileBytes), run.config_path());
-  const std::vector<std::string> b = comparable_lines(now, "the resolved config");
-  for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-    const std::string was = i < a.size() ? a[i] : "";
-    const std::string is = i < b.size() ? b[i] : "";
-    if (was != is) {
-      throw UsageError(
-          fmt::format("--run-dir {}: holds a run with another config (stored '{}', now '{}'); rerun "
-                      "with its settings to resume, or choose a new --run-dir",
-                      run.path(), was, is));
-    }
+  const std::optional<ConfigDifference> d = config_difference(read_file(run.config_path(), kMaxConfigFileBytes),
+                                                              run.config_path(), now, "the resolved config", {"steps"});
+  if (d) {
+    throw UsageError(
+        fmt::format("--run-dir {}: holds a run with another config (stored '{}', now '{}'); rerun "
+                    "with its settings to resume, or choose a new --run-dir",
+                    run.path(), d->stored, d->now));
   }
 }
 

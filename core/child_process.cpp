@@ -1,8 +1,10 @@
 #include "core/child_process.h"
 
 #include <fcntl.h>
+#include <linux/close_range.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,16 +35,16 @@ ChildExit exit_of(int status) {
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
-  ::signal(SIGINT, SIG_DFL);
-  ::signal(SIGTERM, SIG_DFL);
   ::signal(SIGPIPE, SIG_DFL);
-  const int null_fd = ::open("/dev/null", O_RDONLY);
+  const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);  // dup2 below clears close-on-exec on fd 0
   if (null_fd < 0 || ::dup2(null_fd, STDIN_FILENO) < 0 || ::dup2(log_fd, STDOUT_FILENO) < 0 ||
       ::dup2(log_fd, STDERR_FILENO) < 0) {
     const int e = errno;
     [[maybe_unused]] const ssize_t n = ::write(report, &e, sizeof(e));
     ::_exit(127);
   }
+  // Nothing this process holds beyond 0, 1 and 2 reaches the program (best effort: old kernels lack the flag).
+  ::close_range(3, ~0U, CLOSE_RANGE_CLOEXEC);
   ::execv(args[0], args);
   const int e = errno;
   [[maybe_unused]] const ssize_t n = ::write(report, &e, sizeof(e));
@@ -60,10 +62,22 @@ ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
+  int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (log_fd < 0) {
     const int e = errno;
     throw IoError(fmt::format("{}: cannot open the log: {}", log_path, std::strerror(e)), kExitFailure);
+  }
+  struct stat info {};
+  if (::fstat(log_fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(log_fd);
+    throw IoError(fmt::format("{}: the log is not a regular file; remove it", log_path), kExitFailure);
+  }
+  if (log_fd <= STDERR_FILENO) {  // this process runs with 0, 1 or 2 closed: keep the log clear of them
+    const int moved = ::fcntl(log_fd, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    ::close(log_fd);
+    if (moved < 0)
+      throw IoError(fmt::format("{}: cannot open the log: {}", log_path, std::strerror(errno)), kExitFailure);
+    log_fd = moved;
   }
   int report[2];
   if (::pipe2(report, O_CLOEXEC) != 0) {

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -35,14 +36,24 @@ void write_holder(int fd, const std::string& title) {
   }
 }
 
+bool is_regular(int fd) {
+  struct stat info {};
+  return ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
+}
+
 }  // namespace
 
 std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::string& title, const std::string& what,
                                            std::string* holder) {
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  // Non-blocking, so a FIFO planted at `path` is refused instead of hanging the open.
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd < 0) {
     const int e = errno;
     throw IoError(fmt::format("{}: cannot open the {}: {}", path, what, std::strerror(e)), exit_code_for_errno(e));
+  }
+  if (!is_regular(fd)) {
+    ::close(fd);
+    throw IoError(fmt::format("{}: the {} is not a regular file; remove it", path, what));
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int e = errno;
@@ -56,8 +67,12 @@ std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::s
 }
 
 bool LockFile::held_by_another(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd < 0) return false;
+  if (!is_regular(fd)) {
+    ::close(fd);
+    return false;
+  }
   const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);  // releases a lock this call took
   return held;

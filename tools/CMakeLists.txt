@@ -39,5 +39,5 @@ ivrl_set_warnings(ivrl-sweep)
 add_dependencies(ivrl-sweep ivrl-train)
 
 add_executable(ivrl-report ivrl_report.cpp)
-target_link_libraries(ivrl-report PRIVATE ivrl_agents CLI11::CLI11)
+target_link_libraries(ivrl-report PRIVATE ivrl_core CLI11::CLI11)
 ivrl_set_warnings(ivrl-report)

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "agents/train_config.h"
 #include "core/config.h"
 #include "core/csv_reader.h"
 #include "core/files.h"
+#include "core/memory.h"
 #include "core/progress.h"
 #include "core/score_statistics.h"
 #include "core/sweep_grid.h"
@@ -57,6 +57,9 @@ struct ReportOptions {
   int bootstrap = 10000;
   std::uint64_t seed = 0;
 };
+
+/// The most progress.csv bytes one report reads (the tables are kept in memory).
+constexpr std::uintmax_t kMaxProgressBytes = std::uintmax_t{2} << 30;
 
 /// The algorithms in the order the tables list them; others follow by name.
 int algo_rank(const std::string& algo) {
@@ -102,30 +105,75 @@ double last_value(const Run& run, const std::string& column) {
   return std::nan("");
 }
 
-/// Reads one run directory; nothing when it has not finished (then `unfinished` names it).
-std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
-  agents::TrainConfig config;
-  ConfigSchema schema;
-  config.describe(schema);
-  load_yaml_file((path / "config.yaml").string(), schema);
-  Run run{dir, read_csv_numbers((path / "progress.csv").string()), std::nan(""), {}};
-  if (run.progress.columns.empty() || run.progress.columns[0] != "env_steps") {
+/// What the report needs from a run's config.yaml, read leniently (keys other versions add or drop are
+/// ignored), so that committed outputs stay readable.
+struct RunIdentity {
+  std::string algo;
+  std::int64_t seed = -1;
+  std::int64_t steps = 0;
+};
+
+RunIdentity read_identity(const fs::path& path, const std::string& dir) {
+  const std::string file = (path / "config.yaml").string();
+  const YAML::Node yaml = parse_yaml_document(read_file(file, kMaxConfigFileBytes), file);
+  RunIdentity id;
+  try {
+    id.algo = yaml["algo"].as<std::string>();
+    id.seed = yaml["seed"].as<std::int64_t>();
+    id.steps = yaml["steps"].as<std::int64_t>();
+  } catch (const YAML::Exception&) {
+    throw UsageError(fmt::format("{}/config.yaml: needs algo, seed and steps", dir));
+  }
+  const std::string algo_dir = path.parent_path().filename().string();
+  if (id.algo != algo_dir || fmt::format("seed{}", id.seed) != path.filename().string()) {
+    throw UsageError(
+        fmt::format("{}/config.yaml: is algo {} seed {}, which is not where it lies; move it to "
+                    "ENV/{}/seed{}",
+                    dir, printable(id.algo), id.seed, printable(id.algo), id.seed));
+  }
+  return id;
+}
+
+/// Checks that env_steps, the first column, is finite and increasing (a damaged file is refused).
+void check_progress(const CsvTable& table, const std::string& dir) {
+  if (table.columns.empty() || table.columns[0] != "env_steps") {
     throw UsageError(fmt::format("{}/progress.csv: not a progress.csv (its first column is not env_steps)", dir));
   }
-  const fs::path eval = path / "eval.json";
-  const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
-  if (!fs::is_regular_file(eval)) {
-    *unfinished = fmt::format("{} ({} of {} steps)", dir, format_count(static_cast<std::int64_t>(last_step)),
-                              format_count(config.steps));
-    return std::nullopt;
-  }
-  const YAML::Node json = parse_yaml_document(read_file(eval.string(), 1 << 20), eval.string());
-  if (!json.IsMap()) throw UsageError(fmt::format("{}/eval.json: not a JSON object", dir));
-  for (const auto& item : json) {
-    double value = 0;
-    if (item.second.IsScalar() && YAML::convert<double>::decode(item.second, value)) {
-      run.eval[item.first.as<std::string>()] = value;
+  double last = -1;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const double steps = table.rows[i][0];
+    if (!std::isfinite(steps) || steps <= last || steps > 1e15) {
+      throw UsageError(fmt::format("{}/progress.csv:{}: env_steps is not increasing; the file is damaged", dir, i + 2));
     }
+    last = steps;
+  }
+}
+
+/// Reads one run directory; nothing when it has not finished: no eval.json, or one from fewer steps than the
+/// run's total (a run resumed to a larger total keeps its old eval.json until it ends); then `unfinished`
+/// names it.
+std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
+  const RunIdentity id = read_identity(path, dir);
+  Run run{dir, read_csv_numbers((path / "progress.csv").string()), std::nan(""), {}};
+  check_progress(run.progress, dir);
+  const fs::path eval = path / "eval.json";
+  std::error_code error;
+  if (fs::is_regular_file(eval, error)) {
+    const YAML::Node json = parse_yaml_document(read_file(eval.string(), 1 << 20), eval.string());
+    if (!json.IsMap()) throw UsageError(fmt::format("{}/eval.json: not a JSON object", dir));
+    for (const auto& item : json) {
+      double value = 0;
+      if (item.second.IsScalar() && YAML::convert<double>::decode(item.second, value)) {
+        run.eval[item.first.as<std::string>()] = value;
+      }
+    }
+  }
+  const auto steps = run.eval.find("steps");
+  if (steps == run.eval.end() || !(steps->second >= static_cast<double>(id.steps))) {
+    const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
+    *unfinished = fmt::format("{} ({} of {} steps)", dir, format_count(static_cast<std::int64_t>(last_step)),
+                              format_count(id.steps));
+    return std::nullopt;
   }
   run.train_score = last_value(run, "score_mean");
   return run;
@@ -138,6 +186,7 @@ Sweep read_sweep(const std::string& root) {
   }
   Sweep sweep;
   std::size_t seen = 0;
+  std::uintmax_t bytes = 0;  // of the progress files read: the tables are kept in memory
   for (const fs::path& env : subdirectories(root)) {
     for (const fs::path& algo : subdirectories(env)) {
       for (const fs::path& seed : subdirectories(algo)) {
@@ -147,6 +196,13 @@ Sweep read_sweep(const std::string& root) {
         }
         const std::string dir =
             fmt::format("{}/{}/{}", env.filename().string(), algo.filename().string(), seed.filename().string());
+        std::error_code error;
+        const std::uintmax_t size = fs::file_size(seed / "progress.csv", error);
+        bytes += error ? 0 : size;
+        if (bytes > kMaxProgressBytes) {
+          throw UsageError(fmt::format("{}: its progress.csv files exceed {} in all; report on a smaller sweep", root,
+                                       format_bytes(kMaxProgressBytes)));
+        }
         try {
           std::string unfinished;
           std::optional<Run> run = read_run(seed, dir, &unfinished);
@@ -156,7 +212,7 @@ Sweep read_sweep(const std::string& root) {
           }
           sweep.envs[env.filename().string()][algo.filename().string()].push_back(std::move(*run));
           ++sweep.finished;
-        } catch (const Error& e) {
+        } catch (const std::exception& e) {  // ivrl's errors and the filesystem's (a permission, say)
           sweep.skipped.push_back(fmt::format("{}: {}", dir, tools::one_line(e.what())));
           fmt::print(stderr, "ivrl-report: left out {}: {}\n", dir, tools::one_line(e.what()));
         }
@@ -205,7 +261,10 @@ class Report {
                            const std::string& name, const std::string& ylabel);
   std::string needs_figure(const std::string& env, const AlgoRuns& runs);
   std::string profile_figure();
-  std::string datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first, double scale) const;
+  std::optional<std::string> datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first,
+                                       double scale) const;
+  std::map<std::string, TaskScores> normalised_scores() const;
+  std::string aggregate_table() const;
 
   const Sweep& sweep_;
   const ReportOptions& options_;
@@ -319,11 +378,13 @@ std::string Report::improvement_table() const {
          md + "\n";
 }
 
-// steps, then per step the mean over the runs of `column` and the bootstrap 95% interval of that mean.
-std::string Report::datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first,
-                              double scale) const {
+// steps, then per step the mean over the runs of `column` and the bootstrap 95% interval of that mean;
+// nothing when no step has a finite value (no episode ended yet).
+std::optional<std::string> Report::datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first,
+                                             double scale) const {
   const std::string& column = runs.front().progress.columns[static_cast<std::size_t>(column_of_first)];
   std::string text = fmt::format("${} << EOD\n", name);
+  bool any = false;
   for (const auto& row : runs.front().progress.rows) {
     std::vector<double> values;
     for (const Run& r : runs) {
@@ -342,7 +403,9 @@ std::string Report::datablock(const std::string& name, const std::vector<Run>& r
         TaskScores{values}, [](const TaskScores& t) { return mean_of(flatten(t)); },
         BootstrapOptions{std::min(options_.bootstrap, 1000), 0.95, options_.seed});
     text += fmt::format("{} {} {} {}\n", static_cast<std::int64_t>(row[0]), e.value, e.low, e.high);
+    any = true;
   }
+  if (!any) return std::nullopt;
   return text + "EOD\n";
 }
 
@@ -357,7 +420,9 @@ std::string Report::curve_figure(const std::string& env, const AlgoRuns& runs, c
     const std::vector<Run>& list = runs.at(algo);
     const int col = list.front().progress.column(column);
     if (col < 0) continue;
-    script += datablock(fmt::format("d{}", index), list, col, scale);
+    const std::optional<std::string> data = datablock(fmt::format("d{}", index), list, col, scale);
+    if (!data) continue;  // no episode has ended in these runs
+    script += *data;
     plot +=
         fmt::format("{}$d{} using 1:3:4 with filledcurves lc {} notitle, $d{} using 1:2 with lines lw 2 lc {} title {}",
                     plot.empty() ? "" : ", ", index, index + 1, index, index + 1,
@@ -389,7 +454,10 @@ std::string Report::needs_figure(const std::string& env, const AlgoRuns& runs) {
     const std::vector<Run>& list = runs.at(algo);
     std::string plot;
     for (const std::string& name : needs_columns(list.front().progress)) {
-      script += datablock(fmt::format("d{}", index), list, list.front().progress.column(name), 1.0);
+      const std::optional<std::string> data =
+          datablock(fmt::format("d{}", index), list, list.front().progress.column(name), 1.0);
+      if (!data) continue;
+      script += *data;
       plot += fmt::format("{}$d{} using 1:2 with lines lw 2 title {}", plot.empty() ? "" : ", ", index,
                           tools::gnuplot_quoted(name.substr(6)));
       ++index;
@@ -407,8 +475,9 @@ std::string Report::needs_figure(const std::string& env, const AlgoRuns& runs) {
   return fmt::format("![needs weights on {}]({})\n\n", env, file);
 }
 
-std::string Report::profile_figure() {
-  // Greedy scores normalised per scenario between the worst (0) and the best (1) run of the sweep there.
+// Per algorithm, its greedy scores normalised per scenario between the worst (0) and the best (1) run of the
+// sweep there (scenarios where all runs score alike are left out).
+std::map<std::string, TaskScores> Report::normalised_scores() const {
   std::map<std::string, TaskScores> by_algo;
   for (const auto& [env, runs] : sweep_.envs) {
     std::vector<double> all;
@@ -428,6 +497,33 @@ std::string Report::profile_figure() {
       if (!normalised.empty()) by_algo[algo].push_back(std::move(normalised));
     }
   }
+  return by_algo;
+}
+
+std::string Report::aggregate_table() const {
+  if (sweep_.envs.size() < 2) return "";
+  const std::map<std::string, TaskScores> by_algo = normalised_scores();
+  std::vector<std::string> algos;
+  for (const auto& [algo, table] : by_algo) algos.push_back(algo);
+  std::stable_sort(algos.begin(), algos.end(),
+                   [](const std::string& a, const std::string& b) { return algo_rank(a) < algo_rank(b); });
+  std::string md;
+  for (const std::string& algo : algos) {
+    const TaskScores& table = by_algo.at(algo);
+    const Estimate e = stratified_bootstrap(
+        table, [](const TaskScores& t) { return interquartile_mean(flatten(t)); }, bootstrap());
+    md += fmt::format("| {} | {} | {} | {:.2f} | {:.2f} [{:.2f}, {:.2f}] |\n", algo, table.size(),
+                      flatten(table).size(), mean_of(flatten(table)), e.value, e.low, e.high);
+  }
+  if (md.empty()) return "";
+  return "### All scenarios\n\nGreedy scores normalised per scenario (0: the worst run of the sweep there, 1: the "
+         "best), the IQM over all runs and scenarios with a stratified-bootstrap 95% interval (runs resampled within "
+         "each scenario).\n\n| algo | scenarios | runs | mean | IQM [95% CI] |\n|---|---|---|---|---|\n" +
+         md + "\n";
+}
+
+std::string Report::profile_figure() {
+  const std::map<std::string, TaskScores> by_algo = normalised_scores();
   if (by_algo.empty()) return "";
   std::vector<double> taus;
   for (int i = 0; i <= 50; ++i) taus.push_back(i / 50.0);
@@ -470,6 +566,7 @@ std::string Report::markdown() {
       options_.bootstrap, options_.seed);
   md += "## Scores\n\n";
   for (const auto& [env, runs] : sweep_.envs) md += env_table(env, runs);
+  md += aggregate_table();
   md += improvement_table();
   md += needs_table();
   md += "## Figures\n\n";

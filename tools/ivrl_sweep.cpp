@@ -100,7 +100,8 @@ std::string train_program() {
 /// The steps eval.json records, when the run finished (ivrl-train writes eval.json last).
 std::optional<double> finished_steps(const std::string& run_dir) {
   const std::string path = (fs::path(run_dir) / "eval.json").string();
-  if (!fs::is_regular_file(path)) return std::nullopt;
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) return std::nullopt;
   try {
     const YAML::Node json = parse_yaml_document(read_file(path, 1 << 20), path);
     if (json.IsMap() && json["steps"] && json["steps"].IsScalar()) return json["steps"].as<double>();
@@ -158,6 +159,24 @@ std::vector<std::string> thread_sets(const SweepGrid& grid, const agents::TrainC
   return sets;
 }
 
+/// Throws UsageError when the run directory `dir` holds a run made with other settings than `resolved` (the
+/// threads aside, which the sweep chooses): rerunning a changed grid on the same root must not mix settings.
+void check_same_settings(const agents::TrainConfig& resolved, const std::string& dir, const std::string& fix) {
+  agents::TrainConfig copy = resolved;
+  ConfigSchema schema;
+  copy.describe(schema);
+  const std::string path = (fs::path(dir) / "config.yaml").string();
+  const std::optional<agents::ConfigDifference> d =
+      agents::config_difference(read_file(path, kMaxConfigFileBytes), path, to_yaml(schema), "the grid",
+                                {"steps", "torch_threads", "env_threads"});
+  if (d) {
+    throw UsageError(
+        fmt::format("{}: holds a run made with other settings than the grid's (stored '{}', grid '{}'); "
+                    "rerun the grid it was made with, or {}",
+                    dir, d->stored, d->now, fix));
+  }
+}
+
 /// Every cell resolved and checked, with its state and command; throws on the first bad one. A cell that
 /// finished in `export_dir` (a run exported by an earlier sweep, maybe on another machine) is not run again.
 std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, const std::string& source, int share,
@@ -176,14 +195,18 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
     } else if (fs::exists(fs::path(cell.run_dir) / "config.yaml")) {
       cell.state = CellState::kPartial;
     }
+    if (cell.state == CellState::kDone || cell.state == CellState::kPartial) {
+      check_same_settings(resolved, cell.run_dir, "choose another --root");
+    } else if (cell.state == CellState::kExported) {
+      check_same_settings(resolved, (fs::path(export_dir) / c.dir).string(), "choose another --export");
+    }
     std::vector<std::string> sets = thread_sets(grid, resolved, cell, share);
     sets.insert(sets.end(), grid.sets.begin(), grid.sets.end());
     resolve_cell(grid, c, sets, source);  // the threads are valid too
     cell.argv = {train,
                  "--algo",
                  c.algo,
-                 "--env",
-                 c.env,
+                 "--env=" + c.env,  // one argument, whatever the name starts with
                  "--steps",
                  std::to_string(grid.steps),
                  "--seed",
@@ -191,7 +214,7 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
                  "--run-dir",
                  cell.run_dir};
     if (!grid.preset.empty()) cell.argv.insert(cell.argv.end(), {"--preset", grid.preset});
-    for (const std::string& s : sets) cell.argv.insert(cell.argv.end(), {"--set", s});
+    for (const std::string& s : sets) cell.argv.push_back("--set=" + s);
     cells.push_back(std::move(cell));
   }
   return cells;
@@ -226,7 +249,8 @@ std::string last_log_line(const std::string& path) {
 /// "45,000/1,000,000 steps, 1,234 steps/s, score 5.20" from a running cell's progress.csv ("" before any row).
 std::string progress_of(const Cell& cell, std::int64_t total) {
   const std::string path = (fs::path(cell.run_dir) / "progress.csv").string();
-  if (!fs::is_regular_file(path)) return "starting";
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) return "starting";
   try {
     const CsvTable table = read_csv_numbers(path);
     if (table.rows.empty()) return "starting";
@@ -300,12 +324,18 @@ class StatusBoard {
 };
 
 /// Copies a finished run's small outputs (config.yaml, progress.csv, eval.json) to `export_root`/ENV/ALGO/seedS,
-/// each file atomically: what can be committed, and what ivrl-report reads.
-void export_cell(const Cell& cell, const std::string& export_root) {
-  const fs::path to = fs::path(export_root) / cell.cell.dir;
-  fs::create_directories(to);
-  for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
-    write_file_atomic((to / name).string(), read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
+/// each file atomically: what can be committed, and what ivrl-report reads. Returns the reason it could not
+/// ("" on success): a failed export is reported like a failed run and stops nothing.
+std::string export_cell(const Cell& cell, const std::string& export_root) {
+  try {
+    const fs::path to = fs::path(export_root) / cell.cell.dir;
+    fs::create_directories(to);
+    for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
+      write_file_atomic((to / name).string(), read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
+    }
+    return "";
+  } catch (const std::exception& e) {
+    return fmt::format("export to {} failed: {}", export_root, tools::one_line(e.what()));
   }
 }
 
@@ -381,9 +411,12 @@ int sweep(const SweepFlags& flags) {
   const LockFile lock = claim_root(root);
   write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);
   wait_for_busy_runs(cells);
+  std::vector<std::string> failures;
   if (!flags.export_dir.empty()) {
     for (const Cell& cell : cells) {
-      if (cell.state == CellState::kDone) export_cell(cell, flags.export_dir);
+      if (cell.state != CellState::kDone) continue;
+      const std::string why = export_cell(cell, flags.export_dir);
+      if (!why.empty()) failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));
     }
   }
   std::vector<JobSpec> specs;
@@ -399,19 +432,19 @@ int sweep(const SweepFlags& flags) {
   StatusBoard board(cells, grid.steps, root);
   JobPool pool(std::move(specs), jobs);
   std::size_t done = static_cast<std::size_t>(count(CellState::kDone) + count(CellState::kExported));
-  std::size_t failed = 0, stopped = 0;
-  std::vector<std::string> failures;
+  std::size_t failed = failures.size(), stopped = 0;
   std::vector<std::size_t> started;
   const auto counts = [&] {
     return fmt::format("{} runs: {} done, {} running, {} failed, {} waiting", cells.size(), done, pool.running().size(),
                        failed, pool.waiting());
   };
   while (!pool.finished()) {
+    const std::vector<JobEnd> ends = pool.step(0.5);
+    // After the step: a terminal's Ctrl-C reaches the runs too, and those that end at once are stopped runs.
     if (StopSignals::requested() && !pool.stopped()) {
       board.event("stopping: every run writes checkpoints/latest and exits");
       pool.stop(SIGTERM);
     }
-    const std::vector<JobEnd> ends = pool.step(0.5);
     for (const std::size_t j : pool.running()) {
       if (std::find(started.begin(), started.end(), j) == started.end()) {
         started.push_back(j);
@@ -421,11 +454,17 @@ int sweep(const SweepFlags& flags) {
     for (const JobEnd& end : ends) {
       const Cell& cell = cells[cell_of[end.index]];
       const std::optional<double> steps = finished_steps(cell.run_dir);
+      const bool interrupted = (end.exit.exited && end.exit.status == kExitInterrupted) ||
+                               (!end.exit.exited && (end.exit.signal == SIGINT || end.exit.signal == SIGTERM));
       if (end.ok() && steps && *steps >= static_cast<double>(grid.steps)) {
         ++done;
-        if (!flags.export_dir.empty()) export_cell(cell, flags.export_dir);
-        board.event(fmt::format("done  {}", cell.cell.dir));
-      } else if (pool.stopped() && end.exit.exited && end.exit.status == kExitInterrupted) {
+        const std::string why = flags.export_dir.empty() ? "" : export_cell(cell, flags.export_dir);
+        if (!why.empty()) {
+          ++failed;
+          failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));
+        }
+        board.event(fmt::format("done  {}{}", cell.cell.dir, why.empty() ? "" : " (" + why + ")"));
+      } else if (pool.stopped() && interrupted) {
         ++stopped;
         board.event(fmt::format("stopped {} (rerun to resume)", cell.cell.dir));
       } else {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -80,6 +81,9 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   EXPECT_NE(md.find("| cartpole | iv-ppo | 4 | health=0.30 kills=0.70 | kills | 4 of 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("arena/iv-ppo/seed2 (2,000 of 2,000 steps)"), std::string::npos) << md;  // unfinished
   EXPECT_NE(md.find("9 finished runs in 2 scenarios; 1 unfinished (left out)"), std::string::npos) << md;
+  // Across scenarios, normalised per scenario (cartpole: (s - 1) / 4; arena: s): iv-ppo {0.75, 0.5, 0.25, 1}
+  // and {1}: mean 0.70, IQM of 5 (cut 1 each side) (0.5 + 0.75 + 1) / 3 = 0.75.
+  EXPECT_NE(md.find("| iv-ppo | 2 | 5 | 0.70 | 0.75 ["), std::string::npos) << md;
   for (const char* png :
        {"score_cartpole.png", "innate_cartpole.png", "needs_cartpole.png", "score_arena.png", "profile.png"}) {
     const std::string data = slurp(out() + "/" + png);
@@ -92,16 +96,45 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   EXPECT_EQ(slurp(out() + "/report.md"), first);
 }
 
-TEST_F(IvrlReport, ADamagedRunIsNamedAndLeftOut) {
+TEST_F(IvrlReport, DamagedMisplacedAndStaleRunsAreNamedAndLeftOut) {
   add_run("cartpole", "ppo", 1, 1, 10);
   add_run("cartpole", "ppo", 2, 2, 20);
   write_text(root() + "/cartpole/ppo/seed2/progress.csv", "env_steps,score_mean\n1000,abc\n");
+  add_run("cartpole", "ppo", 3, 2, 20);
+  write_text(root() + "/cartpole/ppo/seed3/progress.csv", "env_steps,score_mean\n2000,1\n1000,2\n");
+  add_run("cartpole", "ppo", 4, 2, 20);
+  write_text(root() + "/cartpole/ppo/seed4/progress.csv", "env_steps,score_mean\nnan,1\n");
+  add_run("cartpole", "ppo", 5, 2, 20);
+  write_text(root() + "/cartpole/ppo/seed5/config.yaml", "algo: a2c\nseed: 5\nsteps: 2000\n");
+  // Resumed to a larger total: its eval.json is from 2,000 steps, so the run has not finished.
+  add_run("cartpole", "ppo", 6, 2, 20);
+  write_text(root() + "/cartpole/ppo/seed6/config.yaml", "algo: ppo\nseed: 6\nsteps: 4000\n");
   const CommandResult r = run(root() + " --out " + out());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("left out cartpole/ppo/seed2:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("left out cartpole/ppo/seed3: cartpole/ppo/seed3/progress.csv:3: env_steps is not increasing"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("left out cartpole/ppo/seed4:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("left out cartpole/ppo/seed5: cartpole/ppo/seed5/config.yaml: is algo a2c seed 5"),
+            std::string::npos)
+      << r.err;
   const std::string md = slurp(out() + "/report.md");
-  EXPECT_NE(md.find("1 finished runs in 1 scenarios; 1 damaged (left out)"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 finished runs in 1 scenarios; 1 unfinished (left out); 4 damaged (left out)"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("cartpole/ppo/seed6 (2,000 of 4,000 steps)"), std::string::npos) << md;
   EXPECT_NE(md.find("| ppo | 1 |"), std::string::npos) << md;
+}
+
+TEST_F(IvrlReport, AScenarioWithoutAnEndedTrainingEpisodeStillGetsItsTables) {
+  add_run("cartpole", "ppo", 1, 1, std::nan(""));
+  add_run("cartpole", "ppo", 2, 3, std::nan(""));
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| ppo | 2 | – | 2.00 · 2.00 [1.00, 3.00] |"), std::string::npos) << md;
+  EXPECT_FALSE(fs::exists(out() + "/score_cartpole.png"));  // nothing to draw
+  EXPECT_TRUE(fs::exists(out() + "/innate_cartpole.png"));
 }
 
 TEST_F(IvrlReport, BadInputIsOneLine) {

@@ -64,8 +64,8 @@ TEST_F(IvrlSweep, DryRunListsEveryRunWithItsCommandAndWritesNothing) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("4 runs (0 done, 0 to resume, 4 new), 2 at a time"), std::string::npos) << r.out;
   for (const char* c : kCells) EXPECT_NE(r.out.find("--run-dir " + cell(c)), std::string::npos) << c;
-  EXPECT_NE(r.out.find("--algo ppo --env cartpole --steps 3000 --seed 2"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("--set eval_episodes=2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--algo ppo --env=cartpole --steps 3000 --seed 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--set=eval_episodes=2"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(root()));
 }
 
@@ -108,6 +108,11 @@ TEST_F(IvrlSweep, RunsEveryCellInItsOwnRunDirectoryAndARerunSkipsThem) {
   ASSERT_EQ(longer.exit_code, 0) << longer.err;
   EXPECT_NE(longer.out.find("4 runs (0 done, 4 to resume, 0 new)"), std::string::npos) << longer.out;
   for (const char* c : kCells) expect_trained_to(c, 4000);
+
+  // The same root with other settings is refused before anything runs: a grid never mixes settings.
+  expect_bad_input(grid(5000, ", \"ac.lr=0.001\"") + " --root " + root(),
+                   "cartpole/a2c/seed1: holds a run made with other settings than the grid's");
+  expect_trained_to(kCells[0], 4000);
 }
 
 TEST_F(IvrlSweep, AFailingRunIsReportedAndTheOthersFinish) {
