@@ -3,7 +3,7 @@
 # machine (one run at a time, 2 threads): A2C family ~5.5 min per run, PPO family ~13.5 min, DQN family
 # ~15 min: ~20 hours for the 96 runs. docs/experiments/paper-rerun/run.sh runs what is missing and
 # regenerates docs/results/.
-algos: [dqn, iv-dqn, a2c, iv-a2c, ppo, iv-ppo, double-dqn, dueling-dqn]
+algos: [a2c, iv-a2c, ppo, iv-ppo, dqn, iv-dqn, double-dqn, dueling-dqn]  # cheapest first
 envs: [defend_the_center, defend_the_line, deadly_corridor, arena]
 seeds: [1, 2, 3]
 steps: 1000000
