@@ -6,9 +6,10 @@
 # replayed per transition collected), 3-step returns and a target copy every 8,000 agent steps (500 updates).
 # Measured (issue 13, docs/experiments/dqn-vector-envs/): 1,000-1,270 agent steps/s on 2 cores while learning
 # (DQN / Double / Dueling / IV-DQN 1,127 / 1,021 / 1,138 / 1,157: scripts/perf-guards.sh dqn). Epsilon decays
-# over the first 2% of the run (10k of 500k steps). DQN at 500k steps, greedy over 50 episodes: seed 1 16.08,
-# seed 2 12.16 (1-step returns and a copy every 2,000 steps: 11.94 and 5.06; the training score sagged after
-# 200k); the 3-seed results of all four are docs/experiments/dqn-vector-envs/results.md.
+# over the first 2% of the run (10k of 500k steps). At 500k steps, greedy over 50 episodes, seed means
+# (docs/experiments/dqn-vector-envs/nstep3-report/report.md): DQN 16.07 (3 seeds), Double 16.16 (3),
+# Dueling 15.73 (2), IV-DQN 15.39 (3). With 1-step returns and a copy every 2,000 steps DQN reached 11.94
+# and 5.06 (the training score sagged after 200k).
 # (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
 steps: 500000
 num_envs: 8
