@@ -8,7 +8,7 @@
 # (DQN / Double / Dueling / IV-DQN 1,127 / 1,021 / 1,138 / 1,157: scripts/perf-guards.sh dqn). Epsilon decays
 # over the first 2% of the run (10k of 500k steps). At 500k steps, greedy over 50 episodes, seed means
 # (docs/experiments/dqn-vector-envs/nstep3-report/report.md): DQN 16.07 (3 seeds), Double 16.16 (3),
-# Dueling 15.73 (2), IV-DQN 15.39 (3). With 1-step returns and a copy every 2,000 steps DQN reached 11.94
+# Dueling 14.85 (3), IV-DQN 15.39 (3). With 1-step returns and a copy every 2,000 steps DQN reached 11.94
 # and 5.06 (the training score sagged after 200k).
 # (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
 steps: 500000
