@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -13,14 +12,6 @@
 namespace ivrl {
 
 namespace {
-
-bool plain_name(const std::string& name) {
-  if (name.empty() || name == "." || name == ".." || name.size() > 100) return false;
-  return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-           c == '.';
-  });
-}
 
 template <class T>
 void check_list(const std::vector<T>& values, const std::string& key, const std::string& source) {
@@ -69,10 +60,10 @@ SweepGrid parse_sweep_grid(const std::string& text, const std::string& source) {
   std::set<std::string> dirs;
   for (const std::string& env : grid.envs) {
     const std::string dir = sweep_env_dir_name(env);
-    if (!plain_name(dir)) {
+    if (!is_safe_name(dir, 100)) {
       throw ConfigError(
           fmt::format("{}: envs: '{}' gives the directory name '{}'; name scenario files with letters, "
-                      "digits, '.', '_' and '-' only",
+                      "digits, '.', '_' and '-', starting with a letter or digit",
                       source, printable(env), printable(dir)));
     }
     if (!dirs.insert(dir).second) {
@@ -81,7 +72,7 @@ SweepGrid parse_sweep_grid(const std::string& text, const std::string& source) {
     }
   }
   for (const std::string& algo : grid.algos) {
-    if (!plain_name(algo)) {
+    if (!is_safe_name(algo, 100)) {
       throw ConfigError(fmt::format("{}: algos: '{}' is not an algorithm name", source, printable(algo)));
     }
   }
