@@ -392,6 +392,10 @@ void load_yaml_string(const std::string& text, const std::string& source, Config
   overlay(parse_yaml_document(text, source), source, schema);
 }
 
+void load_yaml_node(const YAML::Node& document, const std::string& source, ConfigSchema& schema) {
+  overlay(document, source, schema);
+}
+
 void load_yaml_file(const std::string& path, ConfigSchema& schema) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) {

@@ -12,6 +12,10 @@
 #include <variant>
 #include <vector>
 
+namespace YAML {
+class Node;
+}
+
 namespace ivrl {
 
 /// Pointer to the struct member a field reads and writes.
@@ -114,6 +118,9 @@ inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
 void load_yaml_file(const std::string& path, ConfigSchema& schema);
 /// Overlays YAML `text` onto `schema`; `source` names it in messages (e.g. a file name).
 void load_yaml_string(const std::string& text, const std::string& source, ConfigSchema& schema);
+/// Overlays an already parsed document (from parse_yaml_document) onto `schema`, for a file whose other keys
+/// its reader takes out first; messages name `source` and the node's line.
+void load_yaml_node(const YAML::Node& document, const std::string& source, ConfigSchema& schema);
 /// Applies one `dotted.key=value` override (value in YAML syntax). Throws ConfigError naming the override.
 void apply_override(ConfigSchema& schema, const std::string& assignment);
 /// Sets the field at `dotted_key` from YAML scalar text; `source` names where it came from (e.g. a flag).

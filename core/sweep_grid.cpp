@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "core/config.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "core/yaml_document.h"
 
 namespace ivrl {
 
@@ -30,6 +32,65 @@ void check_list(const std::vector<T>& values, const std::string& key, const std:
   }
 }
 
+// Refuses an override of the grid's own axes; `key` names where it was listed ("set", "variants: NAME").
+void check_not_an_axis(const std::vector<std::string>& sets, const std::string& key, const std::string& source) {
+  for (const std::string& assignment : sets) {
+    const std::string field = assignment.substr(0, assignment.find('='));
+    for (const char* axis : {"algo", "env.name", "seed", "steps"}) {
+      if (field == axis) {
+        throw ConfigError(
+            fmt::format("{}: {}: '{}' overrides what the grid itself sets; use algos, envs, seeds "
+                        "or steps",
+                        source, key, printable(assignment)));
+      }
+    }
+  }
+}
+
+// The variants mapping NAME: [key=value, ...] (a name with nothing after it has no overrides).
+std::vector<SweepVariant> parse_variants(const YAML::Node& node, const std::string& source) {
+  const std::string where = fmt::format("{}:{}", source, node.Mark().line + 1);
+  if (!node.IsMap() || node.size() == 0) {
+    throw ConfigError(
+        fmt::format("{}: 'variants' must map names to override lists, e.g. variants: {{base: [], "
+                    "lr3e-4: [\"ac.lr=0.0003\"]}}",
+                    where));
+  }
+  if (node.size() > kMaxSweepVariants) {
+    throw ConfigError(fmt::format("{}: 'variants' names {} variants; at most {} are allowed, split the grid", where,
+                                  node.size(), kMaxSweepVariants));
+  }
+  std::vector<SweepVariant> variants;
+  for (const auto& pair : node) {
+    SweepVariant variant{pair.first.Scalar(), {}};
+    const std::string at = fmt::format("{}:{}", source, pair.first.Mark().line + 1);
+    if (!is_safe_name(variant.name, 64)) {
+      throw ConfigError(
+          fmt::format("{}: variants: '{}' is not a plain name; use letters, digits, '.', '_' and '-', "
+                      "starting with a letter or digit",
+                      at, printable(variant.name)));
+    }
+    const YAML::Node& list = pair.second;
+    if (!list.IsNull() && !list.IsSequence()) {
+      throw ConfigError(fmt::format("{}: variants: {}: give a list of key=value overrides, e.g. [\"ac.lr=0.0003\"]", at,
+                                    variant.name));
+    }
+    if (list.size() > 256) {
+      throw ConfigError(fmt::format("{}: variants: {}: {} overrides; at most 256", at, variant.name, list.size()));
+    }
+    for (const auto& item : list) {
+      if (!item.IsScalar()) {
+        throw ConfigError(
+            fmt::format("{}: variants: {}: every override is one \"key=value\" string", at, variant.name));
+      }
+      variant.sets.push_back(item.Scalar());
+    }
+    check_not_an_axis(variant.sets, "variants: " + variant.name, source);
+    variants.push_back(std::move(variant));
+  }
+  return variants;
+}
+
 }  // namespace
 
 void SweepGrid::describe(ConfigSchema& schema) {
@@ -50,7 +111,15 @@ SweepGrid parse_sweep_grid(const std::string& text, const std::string& source) {
   SweepGrid grid;
   ConfigSchema schema;
   grid.describe(schema);
-  load_yaml_string(text, source, schema);
+  YAML::Node document = parse_yaml_document(text, source);
+  if (document.IsMap()) {
+    const YAML::Node& read = document;  // reading through a const node adds no key
+    if (read["variants"]) {
+      grid.variants = parse_variants(read["variants"], source);
+      document.remove("variants");
+    }
+  }
+  load_yaml_node(document, source, schema);
   check_list(grid.algos, "algos", source);
   check_list(grid.envs, "envs", source);
   check_list(grid.seeds, "seeds", source);
@@ -76,18 +145,9 @@ SweepGrid parse_sweep_grid(const std::string& text, const std::string& source) {
       throw ConfigError(fmt::format("{}: algos: '{}' is not an algorithm name", source, printable(algo)));
     }
   }
-  for (const std::string& assignment : grid.sets) {
-    const std::string key = assignment.substr(0, assignment.find('='));
-    for (const char* axis : {"algo", "env.name", "seed", "steps"}) {
-      if (key == axis) {
-        throw ConfigError(
-            fmt::format("{}: set: '{}' overrides what the grid itself sets; use algos, envs, seeds "
-                        "or steps",
-                        source, printable(assignment)));
-      }
-    }
-  }
-  const std::size_t cells = grid.algos.size() * grid.envs.size() * grid.seeds.size();
+  check_not_an_axis(grid.sets, "set", source);
+  const std::size_t cells =
+      grid.algos.size() * grid.envs.size() * grid.seeds.size() * std::max<std::size_t>(1, grid.variants.size());
   if (cells > kMaxSweepCells) {
     throw ConfigError(fmt::format("{}: the grid names {} runs; at most {} are allowed, split it into several grids",
                                   source, cells, kMaxSweepCells));
@@ -96,15 +156,27 @@ SweepGrid parse_sweep_grid(const std::string& text, const std::string& source) {
 }
 
 std::vector<SweepCell> sweep_cells(const SweepGrid& grid) {
+  std::vector<SweepVariant> variants = grid.variants;
+  if (variants.empty()) variants.push_back(SweepVariant{});  // no axis: one unnamed variant without overrides
   std::vector<SweepCell> cells;
   for (const std::string& env : grid.envs) {
     for (const std::string& algo : grid.algos) {
-      for (const std::int64_t seed : grid.seeds) {
-        cells.push_back(SweepCell{algo, env, seed, fmt::format("{}/{}/seed{}", sweep_env_dir_name(env), algo, seed)});
+      for (const SweepVariant& variant : variants) {
+        std::vector<std::string> sets = grid.sets;
+        sets.insert(sets.end(), variant.sets.begin(), variant.sets.end());
+        const std::string group = variant.name.empty() ? algo : algo + "@" + variant.name;
+        for (const std::int64_t seed : grid.seeds) {
+          cells.push_back(SweepCell{algo, env, seed, variant.name, sets,
+                                    fmt::format("{}/{}/seed{}", sweep_env_dir_name(env), group, seed)});
+        }
       }
     }
   }
   return cells;
+}
+
+std::string sweep_algo_of(const std::string& dir_name) {
+  return dir_name.substr(0, dir_name.find('@'));
 }
 
 }  // namespace ivrl

@@ -1,10 +1,10 @@
-// ivrl-report SWEEP_ROOT --out DIR: the results of a sweep (ivrl-sweep's ROOT/ENV/ALGO/seedS run directories)
-// as DIR/report.md with PNG figures. Per (env, algo): the final scenario score (the last progress row's
-// last-100-episode mean) and the greedy evaluation (eval.json), kills, episode length, health and ammo; across
-// seeds the mean, the interquartile mean and its stratified-bootstrap 95% interval (core/score_statistics.h,
-// the rliable recipe), and the probability that each IV algorithm improves on its baseline. Figures (gnuplot):
-// score vs agent steps with 95% bands per scenario, the paper's 100 x innate return, the needs weights, and a
-// performance profile. Unfinished runs are listed and left out; a damaged run is named and left out.
+// ivrl-report SWEEP_ROOT --out DIR: the results of a sweep (ivrl-sweep's ROOT/ENV/ALGO[@VARIANT]/seedS run
+// directories) as DIR/report.md with PNG figures. Per (env, algo or algo@variant): the final scenario score (the last
+// progress row's last-100-episode mean) and the greedy evaluation (eval.json), kills, episode length, health and ammo;
+// across seeds the mean, the interquartile mean and its stratified-bootstrap 95% interval (core/score_statistics.h, the
+// rliable recipe), and the probability that each IV algorithm improves on its baseline (of the same variant). Figures
+// (gnuplot): score vs agent steps with 95% bands per scenario, the paper's 100 x innate return, the needs weights, and
+// a performance profile. Unfinished runs are listed and left out; a damaged run is named and left out.
 
 #include <fmt/format.h>
 
@@ -61,9 +61,10 @@ struct ReportOptions {
 /// The most progress.csv bytes one report reads (the tables are kept in memory).
 constexpr std::uintmax_t kMaxProgressBytes = std::uintmax_t{2} << 30;
 
-/// The algorithms in the order the tables list them; others follow by name.
-int algo_rank(const std::string& algo) {
+/// The algorithms in the order the tables list them (a group ALGO@VARIANT by its algorithm); others follow.
+int algo_rank(const std::string& group) {
   static const char* const kOrder[] = {"dqn", "double-dqn", "dueling-dqn", "iv-dqn", "a2c", "iv-a2c", "ppo", "iv-ppo"};
+  const std::string algo = sweep_algo_of(group);
   for (int i = 0; i < 8; ++i) {
     if (algo == kOrder[i]) return i;
   }
@@ -125,10 +126,10 @@ RunIdentity read_identity(const fs::path& path, const std::string& dir) {
     throw UsageError(fmt::format("{}/config.yaml: needs algo, seed and steps", dir));
   }
   const std::string algo_dir = path.parent_path().filename().string();
-  if (id.algo != algo_dir || fmt::format("seed{}", id.seed) != path.filename().string()) {
+  if (id.algo != sweep_algo_of(algo_dir) || fmt::format("seed{}", id.seed) != path.filename().string()) {
     throw UsageError(
         fmt::format("{}/config.yaml: is algo {} seed {}, which is not where it lies; move it to "
-                    "ENV/{}/seed{}",
+                    "ENV/{}[@VARIANT]/seed{}",
                     dir, printable(id.algo), id.seed, printable(id.algo), id.seed));
   }
   return id;
@@ -344,9 +345,15 @@ std::string Report::needs_table() const {
 }
 
 std::string Report::improvement_table() const {
-  static const std::pair<const char*, const char*> kPairs[] = {{"iv-dqn", "dqn"}, {"iv-a2c", "a2c"}, {"iv-ppo", "ppo"}};
+  AlgoRuns iv_groups;  // every IV group of any scenario (IV-ALGO[@VARIANT]), each paired with ALGO[@VARIANT]
+  for (const auto& [env, runs] : sweep_.envs) {
+    for (const auto& [group, list] : runs) {
+      if (group.rfind("iv-", 0) == 0) iv_groups[group];
+    }
+  }
   std::string md;
-  for (const auto& [iv, base] : kPairs) {
+  for (const std::string& iv : ordered_algos(iv_groups)) {
+    const std::string base = iv.substr(3);
     TaskScores x, y;
     std::vector<std::string> envs;
     for (const auto& [env, runs] : sweep_.envs) {

@@ -1,5 +1,5 @@
 // ivrl-sweep GRID.yaml [--root DIR] [--jobs N] [--export DIR] [--dry-run]: runs a grid of ordinary ivrl-train runs (one
-// run directory ROOT/ENV/ALGO/seedS per cell, core/sweep_grid.h), at most N at a time, each a separate
+// run directory ROOT/ENV/ALGO[@VARIANT]/seedS per cell, core/sweep_grid.h), at most N at a time, each a separate
 // process. Every cell is resolved and checked before anything is written. The cores are split between the
 // jobs: a job's torch and env threads are capped at cores / N (a cell resumed keeps the threads it started
 // with, so its config still matches). Rerunning the same command resumes unfinished runs and skips finished
@@ -136,11 +136,11 @@ agents::TrainConfig resolve_cell(const SweepGrid& grid, const SweepCell& cell, c
 }
 
 /// The threads a cell runs with: those it started with when it resumes, else the preset's capped at `share`,
-/// unless the grid sets them.
-std::vector<std::string> thread_sets(const SweepGrid& grid, const agents::TrainConfig& resolved, const Cell& cell,
-                                     int share) {
+/// unless the grid (or the cell's variant) sets them.
+std::vector<std::string> thread_sets(const agents::TrainConfig& resolved, const Cell& cell, int share) {
+  const std::vector<std::string>& grid_sets = cell.cell.sets;
   const auto user_sets = [&](const std::string& key) {
-    return std::any_of(grid.sets.begin(), grid.sets.end(),
+    return std::any_of(grid_sets.begin(), grid_sets.end(),
                        [&](const std::string& s) { return s.rfind(key + "=", 0) == 0; });
   };
   int torch_threads = std::min(resolved.torch_threads, share);
@@ -184,7 +184,7 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
   std::vector<Cell> cells;
   for (const SweepCell& c : sweep_cells(grid)) {
     Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, {}};
-    const agents::TrainConfig resolved = resolve_cell(grid, c, grid.sets, source);
+    const agents::TrainConfig resolved = resolve_cell(grid, c, c.sets, source);
     const std::optional<double> done = finished_steps(cell.run_dir);
     const std::optional<double> exported =
         export_dir.empty() ? std::nullopt : finished_steps((fs::path(export_dir) / c.dir).string());
@@ -200,8 +200,8 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
     } else if (cell.state == CellState::kExported) {
       check_same_settings(resolved, (fs::path(export_dir) / c.dir).string(), "choose another --export");
     }
-    std::vector<std::string> sets = thread_sets(grid, resolved, cell, share);
-    sets.insert(sets.end(), grid.sets.begin(), grid.sets.end());
+    std::vector<std::string> sets = thread_sets(resolved, cell, share);
+    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
     resolve_cell(grid, c, sets, source);  // the threads are valid too
     cell.argv = {train,
                  "--algo",
@@ -225,7 +225,7 @@ std::string command_line(const std::vector<std::string>& argv) {
   std::string line;
   for (const std::string& a : argv) {
     const bool plain = !a.empty() && std::all_of(a.begin(), a.end(), [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("._-/=+,:").find(c) != std::string::npos;
+      return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("._-/=+,:@").find(c) != std::string::npos;
     });
     line += (line.empty() ? "" : " ") + (plain ? a : "'" + printable(a) + "'");
   }

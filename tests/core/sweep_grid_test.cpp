@@ -73,6 +73,68 @@ TEST(SweepGrid, MalformedGridsAreRefusedNamingTheKey) {
             std::string::npos);
 }
 
+TEST(SweepGrid, VariantsAreAnAxisWithTheirOwnDirectoryAndOverridesAfterTheGrids) {
+  const SweepGrid grid = parse_sweep_grid(
+      "algos: [a2c, iv-a2c]\nenvs: [cartpole]\nseeds: [1, 2]\nsteps: 100\nset: [\"ac.lr=0.001\"]\n"
+      "variants:\n  base:\n  lr3e-4: [\"ac.lr=0.0003\", \"ac.ent_coef=0.02\"]\n",
+      "grid.yaml");
+  ASSERT_EQ(grid.variants.size(), 2u);
+  EXPECT_EQ(grid.variants[0].name, "base");
+  EXPECT_TRUE(grid.variants[0].sets.empty());
+  EXPECT_EQ(grid.variants[1].name, "lr3e-4");
+  const std::vector<SweepCell> cells = sweep_cells(grid);
+  ASSERT_EQ(cells.size(), 8u);
+  const char* dirs[] = {"cartpole/a2c@base/seed1",      "cartpole/a2c@base/seed2",     "cartpole/a2c@lr3e-4/seed1",
+                        "cartpole/a2c@lr3e-4/seed2",    "cartpole/iv-a2c@base/seed1",  "cartpole/iv-a2c@base/seed2",
+                        "cartpole/iv-a2c@lr3e-4/seed1", "cartpole/iv-a2c@lr3e-4/seed2"};
+  for (std::size_t i = 0; i < cells.size(); ++i) EXPECT_EQ(cells[i].dir, dirs[i]) << i;
+  EXPECT_EQ(cells[0].variant, "base");
+  EXPECT_EQ(cells[0].sets, std::vector<std::string>{"ac.lr=0.001"});
+  const std::vector<std::string> overridden{"ac.lr=0.001", "ac.lr=0.0003", "ac.ent_coef=0.02"};
+  EXPECT_EQ(cells[7].sets, overridden);  // the variant's come last, so they win
+  EXPECT_EQ(cells[7].algo, "iv-a2c");
+  EXPECT_EQ(sweep_algo_of("iv-a2c@lr3e-4"), "iv-a2c");
+  EXPECT_EQ(sweep_algo_of("iv-a2c"), "iv-a2c");
+}
+
+TEST(SweepGrid, WithoutVariantsACellCarriesTheGridsOverrides) {
+  const SweepGrid grid =
+      parse_sweep_grid("algos: [dqn]\nenvs: [cartpole]\nseeds: [0]\nsteps: 1\nset: [\"log_interval=5\"]\n", "g");
+  const std::vector<SweepCell> cells = sweep_cells(grid);
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].dir, "cartpole/dqn/seed0");
+  EXPECT_TRUE(cells[0].variant.empty());
+  EXPECT_EQ(cells[0].sets, std::vector<std::string>{"log_interval=5"});
+}
+
+TEST(SweepGrid, MalformedVariantsAreRefusedNamingTheLine) {
+  const std::string head = "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 10\n";
+  EXPECT_NE(error_of(head + "variants: [a, b]\n").find("grid.yaml:5: 'variants' must map names"), std::string::npos);
+  EXPECT_NE(error_of(head + "variants: {}\n").find("'variants' must map names"), std::string::npos);
+  EXPECT_NE(error_of(head + "variants:\n  \"../x\": []\n").find("grid.yaml:6: variants: '../x' is not a plain name"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "variants:\n  \"a@b\": []\n").find("not a plain name"), std::string::npos);
+  EXPECT_NE(error_of(head + "variants:\n  a: ac.lr=1\n").find("variants: a: give a list"), std::string::npos);
+  EXPECT_NE(error_of(head + "variants:\n  a: [[x]]\n").find("one \"key=value\" string"), std::string::npos);
+  EXPECT_NE(error_of(head + "variants:\n  a: [\"seed=2\"]\n").find("variants: a: 'seed=2' overrides what the grid"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "variants:\n  a: []\n  a: []\n").find("a"), std::string::npos);
+  std::string many = head + "variants:\n";
+  for (int v = 0; v < 65; ++v) many += "  v" + std::to_string(v) + ": []\n";
+  EXPECT_NE(error_of(many).find("65 variants; at most 64"), std::string::npos);
+  // The keys after the variants are still checked, with their own lines.
+  EXPECT_NE(error_of(head + "variants:\n  a: []\nsed: 1\n").find("grid.yaml:7: unknown key 'sed'"), std::string::npos);
+}
+
+TEST(SweepGrid, VariantsCountTowardsTheLimitOnRuns) {
+  std::string seeds = "[0";
+  for (int s = 1; s < 1000; ++s) seeds += ", " + std::to_string(s);
+  seeds += "]";
+  std::string grid =
+      "algos: [ppo]\nenvs: [a, b, c, d, e, f]\nseeds: " + seeds + "\nsteps: 10\nvariants: {x: [], y: []}\n";
+  EXPECT_NE(error_of(grid).find("12000 runs"), std::string::npos);
+}
+
 TEST(SweepGrid, AGridOfMoreThanTenThousandRunsIsRefused) {
   std::string seeds = "[0";
   for (int s = 1; s < 1000; ++s) seeds += ", " + std::to_string(s);

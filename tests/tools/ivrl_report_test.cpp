@@ -25,10 +25,12 @@ class IvrlReport : public ToolTest {
   std::string root() const { return dir_.file("sweep"); }
   std::string out() const { return dir_.file("report"); }
 
-  // A finished run ENV/ALGO/seedS whose greedy score is `greedy` and last training score `train`.
-  void add_run(const std::string& env, const std::string& algo, int seed, double greedy, double train,
+  // A finished run ENV/GROUP/seedS (GROUP: ALGO or ALGO@VARIANT) whose greedy score is `greedy` and last
+  // training score `train`.
+  void add_run(const std::string& env, const std::string& group, int seed, double greedy, double train,
                bool finished = true) {
-    const std::string dir = fmt::format("{}/{}/{}/seed{}", root(), env, algo, seed);
+    const std::string dir = fmt::format("{}/{}/{}/seed{}", root(), env, group, seed);
+    const std::string algo = group.substr(0, group.find('@'));
     fs::create_directories(dir);
     write_text(dir + "/.ivrl-run", "");
     write_text(dir + "/config.yaml",
@@ -94,6 +96,30 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   const std::string first = md;
   ASSERT_EQ(run(root() + " --out " + out() + " --bootstrap 20000").exit_code, 0);
   EXPECT_EQ(slurp(out() + "/report.md"), first);
+}
+
+TEST_F(IvrlReport, VariantsAreTheirOwnGroupsAndEachIvVariantMeetsItsOwnBaseline) {
+  add_run("cartpole", "ppo@a", 1, 1, 0);
+  add_run("cartpole", "ppo@a", 2, 2, 0);
+  add_run("cartpole", "iv-ppo@a", 1, 3, 0);
+  add_run("cartpole", "iv-ppo@a", 2, 4, 0);
+  add_run("cartpole", "ppo@b", 1, 5, 0);
+  add_run("cartpole", "iv-ppo@b", 1, 0, 0);
+  add_run("cartpole", "iv-ppo@c", 1, 9, 0);  // no baseline of its variant: no pair
+  add_run("cartpole", "a2c@a", 3, 7, 0);
+  write_text(root() + "/cartpole/a2c@a/seed3/config.yaml", "algo: ppo\nenv: {name: cartpole}\nsteps: 2000\nseed: 3\n");
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| ppo@a | 2 | 0.00 · 0.00 [0.00, 0.00] | 1.50 · 1.50 [1.00, 2.00] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| iv-ppo@b | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| iv-ppo@a vs ppo@a | cartpole | 1.00 [1.00, 1.00] | 2 × 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| iv-ppo@b vs ppo@b | cartpole | 0.00 [0.00, 0.00] | 1 × 1 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("iv-ppo@c vs"), std::string::npos) << md;
+  EXPECT_EQ(md.find("vs ppo |"), std::string::npos) << md;  // no pairing across variants
+  EXPECT_NE(r.err.find("cartpole/a2c@a/seed3/config.yaml: is algo ppo seed 3, which is not where it lies"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(IvrlReport, DamagedMisplacedAndStaleRunsAreNamedAndLeftOut) {

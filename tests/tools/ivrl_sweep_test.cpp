@@ -69,6 +69,27 @@ TEST_F(IvrlSweep, DryRunListsEveryRunWithItsCommandAndWritesNothing) {
   EXPECT_FALSE(fs::exists(root()));
 }
 
+TEST_F(IvrlSweep, VariantsGetTheirOwnRunDirectoriesAndTheirOverridesLast) {
+  const std::string path = dir_.file("variants.yaml");
+  write_text(path,
+             "algos: [a2c]\nenvs: [cartpole]\nseeds: [1]\nsteps: 3000\nset: [\"ac.lr=0.001\"]\n"
+             "variants:\n  base: []\n  slow: [\"ac.lr=0.0001\", \"ac.ent_coef=0.05\"]\n");
+  const CommandResult r = run(path + " --root " + root() + " --dry-run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 runs (0 done, 0 to resume, 2 new)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--run-dir " + cell("cartpole/a2c@base/seed1") + " --set=torch_threads="), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("--set=ac.lr=0.001\n"), std::string::npos) << r.out;  // base: the grid's set only
+  EXPECT_NE(r.out.find("--run-dir " + cell("cartpole/a2c@slow/seed1")), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--set=ac.lr=0.001 --set=ac.lr=0.0001 --set=ac.ent_coef=0.05"), std::string::npos) << r.out;
+  // A variant's override is resolved before anything runs: a bad one is one line naming the run.
+  write_text(path, "algos: [a2c]\nenvs: [cartpole]\nseeds: [1]\nsteps: 3000\nvariants:\n  bad: [\"ac.lr=-1\"]\n");
+  const CommandResult bad = run(path + " --root " + root());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("run cartpole/a2c@bad/seed1"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(root()));
+}
+
 TEST_F(IvrlSweep, RunsEveryCellInItsOwnRunDirectoryAndARerunSkipsThem) {
   const std::string g = grid(3000);
   const CommandResult r = run(g + " --root " + root() + " --jobs 2");
