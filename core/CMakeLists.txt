@@ -6,7 +6,9 @@ add_library(ivrl_core STATIC
   csv_reader.cpp
   csv_writer.cpp
   error.cpp
+  exit_status.cpp
   files.cpp
+  json_reader.cpp
   json_writer.cpp
   memory.cpp
   progress.cpp

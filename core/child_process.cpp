@@ -20,14 +20,6 @@ namespace ivrl {
 
 namespace {
 
-ChildExit exit_of(int status) {
-  ChildExit e;
-  e.exited = WIFEXITED(status);
-  e.status = e.exited ? WEXITSTATUS(status) : 0;
-  e.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-  return e;
-}
-
 // In the forked child: only async-signal-safe calls. Reports a failed exec's errno through `report`.
 [[noreturn]] void exec_child(char* const* args, int log_fd, int report, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
@@ -52,10 +44,6 @@ ChildExit exit_of(int status) {
 }
 
 }  // namespace
-
-std::string ChildExit::describe() const {
-  return exited ? fmt::format("exit {}", status) : fmt::format("signal {}", signal);
-}
 
 ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std::string& log_path) {
   if (argv.empty()) throw IoError("ChildProcess: no program", kExitFailure);
@@ -131,7 +119,7 @@ ChildProcess::~ChildProcess() {
   }
 }
 
-std::optional<ChildExit> ChildProcess::poll() {
+std::optional<ExitStatus> ChildProcess::poll() {
   if (pid_ <= 0) return std::nullopt;
   int status = 0;
   pid_t got;
@@ -139,16 +127,16 @@ std::optional<ChildExit> ChildProcess::poll() {
   }
   if (got != pid_) return std::nullopt;
   pid_ = -1;
-  return exit_of(status);
+  return exit_status_of(status);
 }
 
-ChildExit ChildProcess::wait() {
-  if (pid_ <= 0) return ChildExit{};
+ExitStatus ChildProcess::wait() {
+  if (pid_ <= 0) return ExitStatus{};
   int status = 0;
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
-  return exit_of(status);
+  return exit_status_of(status);
 }
 
 void ChildProcess::signal(int sig) const {

@@ -10,17 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace ivrl {
+#include "core/exit_status.h"
 
-/// How a child ended.
-struct ChildExit {
-  bool exited = false;  ///< it exited (rather than being killed by a signal)
-  int status = 0;       ///< its exit status when it exited
-  int signal = 0;       ///< the signal that killed it otherwise
-  bool ok() const { return exited && status == 0; }
-  /// "exit 2", "signal 9".
-  std::string describe() const;
-};
+namespace ivrl {
 
 class ChildProcess {
  public:
@@ -38,9 +30,9 @@ class ChildProcess {
 
   pid_t pid() const { return pid_; }
   /// How it ended, once it has (without waiting; reported once); nothing while it runs.
-  std::optional<ChildExit> poll();
-  /// Waits until it ends (a default ChildExit when it was already reported).
-  ChildExit wait();
+  std::optional<ExitStatus> poll();
+  /// Waits until it ends (a default ExitStatus when it was already reported).
+  ExitStatus wait();
   /// Sends `sig` to it while it runs.
   void signal(int sig) const;
 

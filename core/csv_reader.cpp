@@ -19,6 +19,12 @@ int CsvTable::column(std::string_view name) const {
   return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
 }
 
+const std::vector<double>* CsvTable::row_at_or_before(double key) const {
+  const auto after = std::upper_bound(rows.begin(), rows.end(), key,
+                                      [](double k, const std::vector<double>& row) { return k < row[0]; });
+  return after == rows.begin() ? nullptr : &*(after - 1);
+}
+
 namespace {
 
 std::vector<std::string_view> split_fields(std::string_view line) {

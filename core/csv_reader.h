@@ -18,6 +18,9 @@ struct CsvTable {
 
   /// The index of `name` among the columns, or -1.
   int column(std::string_view name) const;
+  /// The last row whose first column is at most `key`, or nullptr when none is (rows in order of the first
+  /// column, as progress.csv's env_steps are).
+  const std::vector<double>* row_at_or_before(double key) const;
 };
 
 /// Parses `text` as a numeric CSV table; `source` names it in errors. Throws Error (exit 2)

@@ -29,7 +29,7 @@ std::vector<JobEnd> JobPool::step(double seconds) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
     for (auto it = running_.begin(); it != running_.end();) {
-      if (const std::optional<ChildExit> exit = it->child.poll()) {
+      if (const std::optional<ExitStatus> exit = it->child.poll()) {
         ended.push_back(JobEnd{it->index, *exit, ""});
         it = running_.erase(it);
       } else {

@@ -21,7 +21,7 @@ struct JobSpec {
 /// A job that ended (or could not start: then `start_error` says why and `exit` is a default).
 struct JobEnd {
   std::size_t index = 0;  ///< its place in the list
-  ChildExit exit;
+  ExitStatus exit;
   std::string start_error;
   bool ok() const { return start_error.empty() && exit.ok(); }
 };

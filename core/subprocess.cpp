@@ -151,9 +151,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::string_view
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  result.exited = WIFEXITED(status);
-  result.exit_status = result.exited ? WEXITSTATUS(status) : 0;
-  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  result.exit = exit_status_of(status);
   return result;
 }
 

@@ -8,16 +8,16 @@
 #include <string_view>
 #include <vector>
 
+#include "core/exit_status.h"
+
 namespace ivrl {
 
 /// How a program ended and what it wrote.
 struct ProcessResult {
-  bool exited = false;  ///< it exited (rather than being killed by a signal)
-  int exit_status = 0;  ///< its exit status when it exited
-  int signal = 0;       ///< the signal that killed it otherwise
-  std::string out;      ///< its standard output (at most the cap)
-  std::string err;      ///< its standard error (at most the cap)
-  bool ok() const { return exited && exit_status == 0; }
+  ExitStatus exit;
+  std::string out;  ///< its standard output (at most the cap)
+  std::string err;  ///< its standard error (at most the cap)
+  bool ok() const { return exit.ok(); }
 };
 
 /// Runs `argv` (argv[0] looked up on PATH, no shell) with `input` on its standard input and collects its

@@ -41,10 +41,7 @@ inline void render_gnuplot_png(const std::string& script, const std::string& out
     // gnuplot echoes the failing line, then "line N: reason"; keep the reason.
     const std::size_t line = reason.find("line ");
     if (line != std::string::npos) reason = reason.substr(line);
-    throw Error(fmt::format("gnuplot failed ({}): {}",
-                            gnuplot.exited ? fmt::format("exit {}", gnuplot.exit_status)
-                                           : fmt::format("signal {}", gnuplot.signal),
-                            reason.substr(0, reason.find('\n'))),
+    throw Error(fmt::format("gnuplot failed ({}): {}", gnuplot.exit.describe(), reason.substr(0, reason.find('\n'))),
                 kExitFailure);
   }
   write_file_atomic(out, gnuplot.out);

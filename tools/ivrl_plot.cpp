@@ -38,12 +38,8 @@ struct Curve {
 
   /// The value of `col` in the last row at or before `steps` (the first row if none).
   double at(std::int64_t steps, int col) const {
-    // Rows are in step order.
-    const auto& rows = table.rows;
-    const auto after = std::upper_bound(rows.begin(), rows.end(), static_cast<double>(steps),
-                                        [](double s, const std::vector<double>& row) { return s < row[0]; });
-    const auto& row = after == rows.begin() ? rows.front() : *(after - 1);
-    return row[static_cast<std::size_t>(col)];
+    const std::vector<double>* row = table.row_at_or_before(static_cast<double>(steps));
+    return (row ? *row : table.rows.front())[static_cast<std::size_t>(col)];
   }
 };
 

@@ -19,6 +19,7 @@
 #include "core/config.h"
 #include "core/csv_reader.h"
 #include "core/files.h"
+#include "core/json_reader.h"
 #include "core/memory.h"
 #include "core/progress.h"
 #include "core/score_statistics.h"
@@ -159,16 +160,7 @@ std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::s
   check_progress(run.progress, dir);
   const fs::path eval = path / "eval.json";
   std::error_code error;
-  if (fs::is_regular_file(eval, error)) {
-    const YAML::Node json = parse_yaml_document(read_file(eval.string(), 1 << 20), eval.string());
-    if (!json.IsMap()) throw UsageError(fmt::format("{}/eval.json: not a JSON object", dir));
-    for (const auto& item : json) {
-      double value = 0;
-      if (item.second.IsScalar() && YAML::convert<double>::decode(item.second, value)) {
-        run.eval[item.first.as<std::string>()] = value;
-      }
-    }
-  }
+  if (fs::is_regular_file(eval, error)) run.eval = read_json_numbers(eval.string());
   const auto steps = run.eval.find("steps");
   if (steps == run.eval.end() || !(steps->second >= static_cast<double>(id.steps))) {
     const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
@@ -397,12 +389,9 @@ std::optional<std::string> Report::datablock(const std::string& name, const std:
     for (const Run& r : runs) {
       const int col = r.progress.column(column);
       if (col < 0) continue;
-      // The last row of this run at or before the first run's step.
-      const auto& rows = r.progress.rows;
-      const auto after = std::upper_bound(rows.begin(), rows.end(), row[0],
-                                          [](double s, const std::vector<double>& x) { return s < x[0]; });
-      if (after == rows.begin()) continue;
-      const double v = scale * (*(after - 1))[static_cast<std::size_t>(col)];
+      const std::vector<double>* at = r.progress.row_at_or_before(row[0]);  // at or before the first run's step
+      if (at == nullptr) continue;
+      const double v = scale * (*at)[static_cast<std::size_t>(col)];
       if (std::isfinite(v)) values.push_back(v);
     }
     if (values.empty()) continue;

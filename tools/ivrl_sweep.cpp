@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <string>
 #include <thread>
@@ -28,6 +29,7 @@
 #include "core/csv_reader.h"
 #include "core/files.h"
 #include "core/job_pool.h"
+#include "core/json_reader.h"
 #include "core/lock_file.h"
 #include "core/progress.h"
 #include "core/run_dir.h"
@@ -103,9 +105,9 @@ std::optional<double> finished_steps(const std::string& run_dir) {
   std::error_code error;
   if (!fs::is_regular_file(path, error)) return std::nullopt;
   try {
-    const YAML::Node json = parse_yaml_document(read_file(path, 1 << 20), path);
-    if (json.IsMap() && json["steps"] && json["steps"].IsScalar()) return json["steps"].as<double>();
-  } catch (const std::exception&) {
+    const std::map<std::string, double> eval = read_json_numbers(path);
+    if (const auto steps = eval.find("steps"); steps != eval.end()) return steps->second;
+  } catch (const Error&) {
   }
   return std::nullopt;  // damaged: the run is redone from its checkpoint
 }
@@ -498,7 +500,8 @@ int main(int argc, char** argv) {
   return ivrl::tools::run_tool("ivrl-sweep", [&] {
     CLI::App app("ivrl-sweep: a grid of ordinary ivrl-train runs, N at a time (rerun resumes)", "ivrl-sweep");
     SweepFlags flags;
-    app.add_option("grid", flags.grid, "the grid YAML: algos, envs, seeds, steps, optional preset and set")->required();
+    app.add_option("grid", flags.grid, "the grid YAML: algos, envs, seeds, steps, optional preset, set and variants")
+        ->required();
     app.add_option("--root", flags.root, "the sweep root (default runs/sweeps/GRID-NAME); one run dir per cell");
     app.add_option("--jobs", flags.jobs, "runs at a time (default: half the cores, at least 1)")
         ->check(CLI::Range(1, 256));

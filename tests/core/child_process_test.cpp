@@ -20,7 +20,7 @@ namespace {
 using ivrl::testing::ScratchDir;
 using ivrl::testing::slurp;
 
-ChildExit wait_for(ChildProcess& child) {
+ExitStatus wait_for(ChildProcess& child) {
   for (int i = 0; i < 500; ++i) {
     if (const auto exit = child.poll()) return *exit;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -35,7 +35,7 @@ TEST(ChildProcess, RunsWithoutAShellAppendsItsOutputAndReportsItsExitStatus) {
   ivrl::testing::write_text(log, "before\n");
   ChildProcess child =
       ChildProcess::start({"/bin/sh", "-c", "echo out; echo err >&2; read x || echo no-input; exit 3", "$HOME"}, log);
-  const ChildExit exit = wait_for(child);
+  const ExitStatus exit = wait_for(child);
   EXPECT_TRUE(exit.exited);
   EXPECT_EQ(exit.status, 3);
   EXPECT_FALSE(exit.ok());
@@ -60,7 +60,7 @@ TEST(ChildProcess, ASignalEndsItAndTheDestructorStopsOneStillRunning) {
   ScratchDir scratch;
   ChildProcess child = ChildProcess::start({"/bin/sleep", "30"}, scratch.file("log"));
   child.signal(SIGTERM);
-  const ChildExit exit = wait_for(child);
+  const ExitStatus exit = wait_for(child);
   EXPECT_FALSE(exit.exited);
   EXPECT_EQ(exit.signal, SIGTERM);
   EXPECT_EQ(exit.describe(), "signal 15");

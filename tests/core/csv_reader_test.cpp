@@ -34,6 +34,16 @@ TEST(CsvReader, ReadsNumbersNanAndInfWithRowOffsets) {
   EXPECT_EQ(parse_csv_numbers("a,b\n1,2", "p.csv").rows.size(), 1U);  // no final newline
 }
 
+TEST(CsvReader, TheRowAtOrBeforeAKeyIsTheLastWhoseFirstColumnIsNotAbove) {
+  const CsvTable table = parse_csv_numbers("env_steps,score\n1000,1\n2000,2\n3000,3\n", "p.csv");
+  EXPECT_EQ(table.row_at_or_before(999), nullptr);
+  EXPECT_EQ(table.row_at_or_before(1000), &table.rows[0]);
+  EXPECT_EQ(table.row_at_or_before(2999.5), &table.rows[1]);
+  EXPECT_EQ(table.row_at_or_before(3000), &table.rows[2]);
+  EXPECT_EQ(table.row_at_or_before(1e12), &table.rows[2]);
+  EXPECT_EQ(parse_csv_numbers("a\n", "p.csv").row_at_or_before(0), nullptr);  // no rows
+}
+
 TEST(CsvReader, MalformedFilesNameTheLineAndField) {
   EXPECT_EQ(parse_error(""), "p.csv: is empty; it has no header line");
   EXPECT_EQ(parse_error("a,,b\n"), "p.csv:1: the header has an empty or unprintable column name; is it a CSV file?");

@@ -166,7 +166,7 @@ TEST_F(IvrlSweep, ASweepKilledWithSigkillResumesWhenRerun) {
     ASSERT_TRUE(fs::exists(latest)) << slurp(log);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     sweep.signal(SIGKILL);
-    const ChildExit exit = sweep.wait();
+    const ExitStatus exit = sweep.wait();
     EXPECT_EQ(exit.signal, SIGKILL);
   }
   EXPECT_FALSE(fs::exists(cell(kCells[0]) + "/eval.json"));

@@ -1,0 +1,25 @@
+#include "core/json_reader.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/yaml_document.h"
+
+namespace ivrl {
+
+std::map<std::string, double> read_json_numbers(const std::string& path) {
+  const YAML::Node json = parse_yaml_document(read_file(path, kMaxJsonFileBytes), path);  // JSON is YAML
+  if (!json.IsMap()) throw ConfigError(fmt::format("{}: not a JSON object; the file is damaged", path));
+  std::map<std::string, double> numbers;
+  for (const auto& item : json) {
+    double value = 0;
+    const bool quoted = item.second.Tag() == "!";  // "1" is a string in JSON, not a number
+    if (item.second.IsScalar() && !quoted && YAML::convert<double>::decode(item.second, value)) {
+      numbers[item.first.Scalar()] = value;
+    }
+  }
+  return numbers;
+}
+
+}  // namespace ivrl
