@@ -64,6 +64,10 @@ class Env {
   /// outside it may hold anything from then on: a renderer may skip them. The pixels inside stay exactly as
   /// they would be. The default ignores the hint.
   virtual void set_read_window(const PixelWindow& window) { static_cast<void>(window); }
+  /// Tells an RGB pixel env that its caller reads only the gray of each observation (envs/gray.h of the R, G
+  /// and B planes). An env that returns true writes from then on that gray into the first plane and may leave
+  /// the other planes as they were; the default returns false and changes nothing.
+  virtual bool set_read_gray() { return false; }
 };
 
 /// The float view of a vector observation slot.

@@ -8,6 +8,7 @@
 
 #include "core/config.h"
 #include "core/error.h"
+#include "envs/gray.h"
 
 namespace ivrl::envs {
 
@@ -50,6 +51,7 @@ FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipeli
   }
   inner_->set_read_window(PixelWindow{crop_x_, crop_y_, crop_w_, crop_h_});  // the rest is never read
   out_channels_ = (config.gray || in_channels_ == 1) ? 1 : 3;
+  inner_gray_ = in_channels_ == 3 && out_channels_ == 1 && inner_->set_read_gray();  // only the gray is read
   frame_bytes_ = static_cast<std::size_t>(out_channels_) * static_cast<std::size_t>(config.height) *
                  static_cast<std::size_t>(config.width);
   spec_ = in;
@@ -57,7 +59,7 @@ FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipeli
   spec_.frame_stack = config.stack;
   const std::size_t in_plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
   raw_.resize(in.obs_bytes());
-  if (in_channels_ == 3 && out_channels_ == 1) gray_.resize(in_plane);
+  if (in_channels_ == 3 && out_channels_ == 1 && !inner_gray_) gray_.resize(in_plane);
   if (crop_w_ >= config.width && crop_h_ >= config.height) {
     shrink_ = std::make_unique<AreaResizer>(crop_w_, crop_h_, config.width, config.height);
   }
@@ -84,12 +86,12 @@ void FramePipelineEnv::process_into(std::size_t slot) {
   }
   const std::size_t plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
   if (out_channels_ == 1) {
-    // Gray straight from the planar channels over the crop only, with OpenCV's own RGB2GRAY fixed point
-    // (BT.601 weights in 15 bits, rounded, as OpenCV 4.6's 8-bit path), so the result is cv::cvtColor's to
-    // the bit (a test compares them).
-    constexpr std::uint32_t kR = 9798;
-    constexpr std::uint32_t kG = 19235;
-    constexpr std::uint32_t kB = 3735;
+    // Gray straight from the planar channels over the crop only, cv::cvtColor's to the bit (a test compares
+    // them); an inner env that makes the gray itself (Env::set_read_gray) has it in its first plane already.
+    if (inner_gray_) {
+      resize_plane(raw_.data(), dst);
+      return;
+    }
     for (int y = crop_y_; y < crop_y_ + crop_h_; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(in_width_);
       const std::uint8_t* r = raw_.data() + row;
@@ -97,7 +99,7 @@ void FramePipelineEnv::process_into(std::size_t slot) {
       const std::uint8_t* b = g + plane;
       std::uint8_t* out = gray_.data() + row;
       for (int x = crop_x_; x < crop_x_ + crop_w_; ++x) {
-        out[x] = static_cast<std::uint8_t>((kR * r[x] + kG * g[x] + kB * b[x] + (1U << 14U)) >> 15U);
+        out[x] = gray_of_rgb(r[x], g[x], b[x]);
       }
     }
     resize_plane(gray_.data(), dst);

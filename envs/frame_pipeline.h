@@ -68,6 +68,7 @@ class FramePipelineEnv final : public Env {
   std::size_t frame_bytes_;              ///< bytes of one processed frame
   std::vector<std::uint8_t> raw_;        ///< the inner env's frame
   std::vector<std::uint8_t> gray_;       ///< gray conversion of an RGB frame
+  bool inner_gray_ = false;              ///< the inner env writes the gray of its RGB frame into plane 0
   std::unique_ptr<AreaResizer> shrink_;  ///< the crop to the output size, when that shrinks both sides
   std::vector<std::uint8_t> stack_;      ///< `stack` processed frames, ring order
   std::size_t newest_ = 0;               ///< ring index of the newest frame

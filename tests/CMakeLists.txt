@@ -20,6 +20,7 @@ ivrl_add_test(core_yaml_document_test SOURCES core/yaml_document_test.cpp LIBS i
 ivrl_add_test(envs_cartpole_test SOURCES envs/cartpole_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_lure_test SOURCES envs/lure_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_area_resize_test SOURCES envs/area_resize_test.cpp LIBS ivrl_envs opencv_imgproc)
+ivrl_add_test(envs_gray_test SOURCES envs/gray_test.cpp LIBS ivrl_envs opencv_imgproc)
 ivrl_add_test(envs_frame_pipeline_test SOURCES envs/frame_pipeline_test.cpp LIBS ivrl_envs opencv_imgproc)
 ivrl_add_test(envs_registry_test SOURCES envs/registry_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_throughput_test SOURCES envs/throughput_test.cpp LIBS ivrl_envs)

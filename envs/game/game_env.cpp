@@ -90,6 +90,12 @@ void GameEnv::set_read_window(const PixelWindow& window) {
   renderer_.set_window(window.x, window.y, window.x + window.width, window.y + window.height);
 }
 
+bool GameEnv::set_read_gray() {
+  if (renderer_.channels() != 3) return false;
+  renderer_.set_gray_of_rgb();
+  return true;
+}
+
 StepResult GameEnv::step(int action, ObsSlot obs) {
   const TicInput& input = inputs_[static_cast<std::size_t>(action)];
   const double reward_before = game_.scenario_reward();

@@ -40,6 +40,7 @@ class GameEnv final : public Env {
   StepResult step(int action, ObsSlot obs) override;
   /// Renders only `window` from now on (Renderer::set_window).
   void set_read_window(const PixelWindow& window) override;
+  bool set_read_gray() override;
 
   const Game& game() const { return game_; }
   Game& mutable_game() { return game_; }

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "envs/gray.h"
+
 namespace ivrl::envs::game {
 
 namespace {
@@ -25,15 +27,40 @@ bool clip(Vec2& a, Vec2& b, F f) {
   return true;
 }
 
+// The draws are templated on what they write: Channels 1 (the textures' gray), 3 (planar RGB), or
+// kGrayOfRgb (one plane: the gray of the shaded RGB pixel, as an RGB render followed by cv::cvtColor).
+constexpr int kGrayOfRgb = 0;
+using ShadeLut = std::array<std::uint8_t, 256>;
+
+template <int Channels>
+constexpr int kPlanes = Channels == kGrayOfRgb ? 1 : Channels;
+
 // The plane of channel c of an image.
 const std::vector<std::uint8_t>& plane(const Image& image, int channels, int c) {
   if (channels == 1) return image.gray;
   return c == 0 ? image.red : (c == 1 ? image.green : image.blue);
 }
 
-std::uint8_t flat_channel(const Rgb& color, int channels, int c) {
-  if (channels == 1) return luma(color.r, color.g, color.b);
-  return c == 0 ? color.r : (c == 1 ? color.g : color.b);
+// The value plane c gets from texel t of `image` shaded by `lut`.
+template <int Channels>
+std::uint8_t shaded_texel(const Image& image, std::size_t t, int c, const ShadeLut& lut) {
+  if constexpr (Channels == kGrayOfRgb) {
+    return gray_of_rgb(lut[image.red[t]], lut[image.green[t]], lut[image.blue[t]]);
+  } else {
+    return lut[plane(image, Channels, c)[t]];
+  }
+}
+
+// The value plane c gets from a flat of `color` shaded by `lut`.
+template <int Channels>
+std::uint8_t shaded_flat(const Rgb& color, int c, const ShadeLut& lut) {
+  if constexpr (Channels == kGrayOfRgb) {
+    return gray_of_rgb(lut[color.r], lut[color.g], lut[color.b]);
+  } else if constexpr (Channels == 1) {
+    return lut[luma(color.r, color.g, color.b)];
+  } else {
+    return lut[c == 0 ? color.r : (c == 1 ? color.g : color.b)];
+  }
 }
 }  // namespace
 
@@ -64,6 +91,11 @@ Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& op
   if (options.labels) labels_.resize(pixels_);
 }
 
+void Renderer::set_gray_of_rgb() {
+  if (channels() != 3) throw std::logic_error("Renderer::set_gray_of_rgb: the renderer draws GRAY8, not RGB");
+  gray_of_rgb_ = true;
+}
+
 void Renderer::set_window(int x0, int y0, int x1, int y1) {
   if (x0 < 0 || y0 < 0 || x1 > options_.width || y1 > options_.height || x0 >= x1 || y0 >= y1) {
     throw std::invalid_argument("Renderer::set_window: the window must be a non-empty part of the frame");
@@ -89,7 +121,9 @@ void Renderer::render(const Game& game, std::uint8_t* out) {
   camera.eye_z = game.map().surfaces().floor_height + kEyeHeight;
   project_walls(game, camera);
   collect_sprites(game, camera);
-  if (channels() == 3) {
+  if (gray_of_rgb_) {
+    draw<kGrayOfRgb>(game, camera, out);
+  } else if (channels() == 3) {
     draw<3>(game, camera, out);
   } else {
     draw<1>(game, camera, out);
@@ -171,8 +205,8 @@ void Renderer::draw_flats(const Game& game, const Camera& camera, std::uint8_t* 
     const double dist = height * focal_ / std::abs(offset);
     const auto& lut = shade_[static_cast<std::size_t>(shade_level(dist, surfaces.light))];
     const std::size_t row = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x0_);
-    for (int c = 0; c < Channels; ++c) {
-      const std::uint8_t value = lut[flat_channel(is_floor ? floor : ceiling, Channels, c)];
+    for (int c = 0; c < kPlanes<Channels>; ++c) {
+      const std::uint8_t value = shaded_flat<Channels>(is_floor ? floor : ceiling, c, lut);
       std::memset(out + static_cast<std::size_t>(c) * pixels_ + row, value, span);
     }
     if (options_.depth) std::fill_n(depth_.begin() + static_cast<std::ptrdiff_t>(row), span, static_cast<float>(dist));
@@ -218,14 +252,28 @@ void Renderer::draw_walls(const Game& game, const Camera& camera, std::uint8_t* 
                          static_cast<std::uint32_t>(y0 - wall_y0) * v_step;
     const std::size_t column_base = static_cast<std::size_t>(u) * static_cast<std::size_t>(texture.height);
     const auto v_mask = static_cast<std::uint32_t>(texture.height - 1);
-    for (int c = 0; c < Channels; ++c) {
-      const std::uint8_t* texels = plane(texture, Channels, c).data() + column_base;
-      std::uint8_t* dst = out + static_cast<std::size_t>(c) * pixels_ + static_cast<std::size_t>(y0) * width + col;
+    if constexpr (Channels == kGrayOfRgb) {
+      const std::uint8_t* red = texture.red.data() + column_base;
+      const std::uint8_t* green = texture.green.data() + column_base;
+      const std::uint8_t* blue = texture.blue.data() + column_base;
+      std::uint8_t* dst = out + static_cast<std::size_t>(y0) * width + col;
       std::uint32_t v = v_start;
       for (int y = y0; y < y1; ++y) {
-        *dst = lut[texels[(v >> 16U) & v_mask]];
+        const std::uint32_t t = (v >> 16U) & v_mask;
+        *dst = gray_of_rgb(lut[red[t]], lut[green[t]], lut[blue[t]]);
         dst += width;
         v += v_step;
+      }
+    } else {
+      for (int c = 0; c < Channels; ++c) {
+        const std::uint8_t* texels = plane(texture, Channels, c).data() + column_base;
+        std::uint8_t* dst = out + static_cast<std::size_t>(c) * pixels_ + static_cast<std::size_t>(y0) * width + col;
+        std::uint32_t v = v_start;
+        for (int y = y0; y < y1; ++y) {
+          *dst = lut[texels[(v >> 16U) & v_mask]];
+          dst += width;
+          v += v_step;
+        }
       }
     }
     if (options_.depth) {
@@ -319,9 +367,9 @@ void Renderer::draw_sprite(const SpriteDraw& draw, const Camera& camera, std::ui
       const int v = std::min(image.height - 1, static_cast<int>((y + 0.5 - top) * v_step));
       if (image.alpha[base + static_cast<std::size_t>(v)] == 0) continue;
       const std::size_t pixel = static_cast<std::size_t>(y) * width + col;
-      for (int c = 0; c < Channels; ++c) {
+      for (int c = 0; c < kPlanes<Channels>; ++c) {
         out[static_cast<std::size_t>(c) * pixels_ + pixel] =
-            lut[plane(image, Channels, c)[base + static_cast<std::size_t>(v)]];
+            shaded_texel<Channels>(image, base + static_cast<std::size_t>(v), c, lut);
       }
       if (options_.depth) depth_[pixel] = static_cast<float>(draw.depth);
       if (options_.labels) labels_[pixel] = draw.label;
@@ -358,8 +406,12 @@ void Renderer::draw_weapon(const Game& game, std::uint8_t* out) {
         const std::size_t texel = base + static_cast<std::size_t>(std::min(img.height - 1, (y - by) * img.height / bh));
         if (img.alpha[texel] == 0) continue;
         const std::size_t pixel = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
-        for (int c = 0; c < Channels; ++c)
-          out[static_cast<std::size_t>(c) * pixels_ + pixel] = plane(img, Channels, c)[texel];
+        if constexpr (Channels == kGrayOfRgb) {
+          out[pixel] = gray_of_rgb(img.red[texel], img.green[texel], img.blue[texel]);
+        } else {
+          for (int c = 0; c < Channels; ++c)
+            out[static_cast<std::size_t>(c) * pixels_ + pixel] = plane(img, Channels, c)[texel];
+        }
       }
     }
   };

@@ -45,6 +45,10 @@ class Renderer {
   /// those pixels are exactly what a full render gives, the others are left as they were. Throws
   /// std::invalid_argument for an empty window or one outside the frame.
   void set_window(int x0, int y0, int x1, int y1);
+  /// From now on an RGB renderer writes into the first plane only, the gray (envs/gray.h) of each pixel a
+  /// render would give; the other two planes are left as they were. Throws std::logic_error for GRAY8 (whose
+  /// gray is the textures' own, not the gray of the shaded RGB).
+  void set_gray_of_rgb();
   /// Per-pixel distance [H, W] (row-major), when RenderOptions::depth.
   const std::vector<float>& depth() const { return depth_; }
   /// Per-pixel object label [H, W], when RenderOptions::labels.
@@ -86,6 +90,7 @@ class Renderer {
   int y0_ = 0;
   int x1_;
   int y1_;
+  bool gray_of_rgb_ = false;  ///< set_gray_of_rgb()
   std::size_t pixels_;
   double focal_;
   double inverse_focal_;

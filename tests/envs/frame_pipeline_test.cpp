@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "envs/cartpole.h"
+#include "envs/registry.h"
 
 namespace ivrl::envs {
 namespace {
@@ -179,6 +180,55 @@ TEST(FramePipeline, RgbGrayIsOpenCvsCvtColorBitForBitUnderACrop) {
       ASSERT_EQ(obs[static_cast<std::size_t>(y * 36 + x)], expected.at<std::uint8_t>(y, x)) << y << "," << x;
     }
   }
+}
+
+// Forwards to an env but passes on none of the hints: the pipeline then reads the whole RGB frame and makes
+// the gray itself.
+class Unhinted final : public Env {
+ public:
+  explicit Unhinted(std::unique_ptr<Env> inner) : inner_(std::move(inner)) {}
+  const EnvSpec& spec() const override { return inner_->spec(); }
+  void reset(std::uint64_t seed, ObsSlot obs) override { inner_->reset(seed, obs); }
+  StepResult step(int action, ObsSlot obs) override { return inner_->step(action, obs); }
+
+ private:
+  std::unique_ptr<Env> inner_;
+};
+
+TEST(FramePipeline, AGameThatDrawsTheGrayItselfGivesTheSameObservationsBitForBit) {
+  EnvConfig game;
+  game.name = "defend_the_center";
+  game.game.width = 320;
+  game.game.height = 240;
+  game.game.format = "rgb";
+  FramePipelineConfig c = config(84, 84, 4);
+  c.crop.left = 0.09375;  // the paper's crop
+  c.crop.right = 0.09375;
+  c.crop.bottom = 0.0833333;
+  FramePipelineEnv hinted(make_env_factory(game)(0), c);
+  FramePipelineEnv plain(std::make_unique<Unhinted>(make_env_factory(game)(0)), c);
+  const std::size_t bytes = hinted.spec().obs_bytes();
+  std::vector<std::uint8_t> a(bytes);
+  std::vector<std::uint8_t> b(bytes);
+  hinted.reset(21, ObsSlot(a.data(), bytes));
+  plain.reset(21, ObsSlot(b.data(), bytes));
+  ASSERT_EQ(a, b);
+  Rng rng(8);
+  int episodes = 0;
+  for (int step = 0; step < 600; ++step) {
+    const int action = static_cast<int>(rng.below(static_cast<std::uint32_t>(hinted.spec().num_actions)));
+    const StepResult ra = hinted.step(action, ObsSlot(a.data(), bytes));
+    const StepResult rb = plain.step(action, ObsSlot(b.data(), bytes));
+    ASSERT_EQ(ra.reward, rb.reward) << step;
+    ASSERT_EQ(a, b) << step;
+    if (ra.done()) {
+      ++episodes;
+      hinted.reset(100 + static_cast<std::uint64_t>(step), ObsSlot(a.data(), bytes));
+      plain.reset(100 + static_cast<std::uint64_t>(step), ObsSlot(b.data(), bytes));
+      ASSERT_EQ(a, b) << step;
+    }
+  }
+  EXPECT_GE(episodes, 2);
 }
 
 TEST(FramePipeline, RgbCanStayColour) {

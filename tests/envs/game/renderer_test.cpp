@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
+#include "envs/gray.h"
 #include "envs/registry.h"
 #include "tests/envs/game/scenario_fixture.h"
 
@@ -156,6 +157,63 @@ TEST(Renderer, AWindowDrawsExactlyTheFullRendersPixelsAndNothingElse) {
     expect_window_renders_exactly(format, PixelWindow{30, 0, 260, 220});
     expect_window_renders_exactly(format, PixelWindow{7, 103, 201, 131});
   }
+}
+
+// Plays Defend the Center at RGB in two envs, one told that only the gray is read (and, when `window` is
+// given, only that window), and checks that its first plane is the gray of the full RGB render, bit for bit,
+// inside the window, and that nothing else is written.
+void expect_gray_of_rgb_exactly(const PixelWindow& window) {
+  EnvConfig config;
+  config.name = "defend_the_center";
+  config.game.width = 320;
+  config.game.height = 240;
+  config.game.format = "rgb";
+  const auto full = make_env_factory(config)(0);
+  const auto gray = make_env_factory(config)(0);
+  ASSERT_TRUE(gray->set_read_gray());
+  gray->set_read_window(window);
+  const EnvSpec& spec = full->spec();
+  std::vector<std::uint8_t> a(spec.obs_bytes());
+  std::vector<std::uint8_t> b(spec.obs_bytes(), 0xAB);
+  full->reset(9, ObsSlot(a.data(), a.size()));
+  gray->reset(9, ObsSlot(b.data(), b.size()));
+  const std::size_t plane = 320 * 240;
+  Rng rng(4);
+  int differing = 0;
+  int written_outside = 0;
+  int frames = 0;
+  for (int step = 0; step < 200; ++step, ++frames) {
+    const int action = static_cast<int>(rng.below(static_cast<std::uint32_t>(spec.num_actions)));
+    const StepResult ra = full->step(action, ObsSlot(a.data(), a.size()));
+    const StepResult rb = gray->step(action, ObsSlot(b.data(), b.size()));
+    ASSERT_EQ(ra.reward, rb.reward);
+    for (std::size_t i = 0; i < plane; ++i) {
+      const int x = static_cast<int>(i % 320);
+      const int y = static_cast<int>(i / 320);
+      const bool inside = x >= window.x && x < window.x + window.width && y >= window.y && y < window.y + window.height;
+      if (inside) differing += b[i] != gray_of_rgb(a[i], a[plane + i], a[2 * plane + i]) ? 1 : 0;
+      if (!inside) written_outside += b[i] != 0xAB ? 1 : 0;
+      written_outside += (b[plane + i] != 0xAB ? 1 : 0) + (b[2 * plane + i] != 0xAB ? 1 : 0);
+    }
+    if (ra.done()) break;
+  }
+  EXPECT_GT(frames, 50);
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(written_outside, 0);
+}
+
+TEST(Renderer, GrayOfRgbIsTheGrayOfTheRgbRenderBitForBit) {
+  expect_gray_of_rgb_exactly(PixelWindow{0, 0, 320, 240});
+  expect_gray_of_rgb_exactly(PixelWindow{30, 0, 260, 220});  // the paper's crop
+}
+
+TEST(Renderer, OnlyAnRgbRendererDrawsTheGrayOfRgb) {
+  Renderer renderer(make_assets(), with_buffers(160, 120));
+  EXPECT_THROW(renderer.set_gray_of_rgb(), std::logic_error);
+  EnvConfig config;
+  config.name = "defend_the_center";
+  config.game.format = "gray";
+  EXPECT_FALSE(make_env_factory(config)(0)->set_read_gray());
 }
 
 TEST(Renderer, AWindowMustBeANonEmptyPartOfTheFrame) {
