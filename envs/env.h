@@ -24,6 +24,7 @@ struct EpisodeStats {
   float final_health = 0;  ///< HEALTH at the end (game envs)
   float final_ammo = 0;    ///< AMMO2 at the end (game envs)
   bool died = false;       ///< the episode ended in the player's death
+  bool goal = false;       ///< it ended at the scenario's goal (an item that ends it: Deadly Corridor's vest)
 };
 
 /// Outcome of one agent step.

@@ -13,6 +13,7 @@ std::vector<MetricSummary> EpisodeLog::summarize() const {
       {"final_health", [](const EpisodeStats& e) { return static_cast<double>(e.final_health); }},
       {"final_ammo", [](const EpisodeStats& e) { return static_cast<double>(e.final_ammo); }},
       {"died", [](const EpisodeStats& e) { return e.died ? 1.0 : 0.0; }},
+      {"goal", [](const EpisodeStats& e) { return e.goal ? 1.0 : 0.0; }},
   };
   std::vector<MetricSummary> out;
   for (const auto& [name, value] : metrics) {

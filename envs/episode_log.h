@@ -10,7 +10,7 @@
 namespace ivrl::envs {
 
 struct MetricSummary {
-  std::string name;  ///< score, episode_tics, kills, final_health, final_ammo, died
+  std::string name;  ///< score, episode_tics, kills, final_health, final_ammo, died, goal (0/1)
   double mean = 0;
   double std = 0;  ///< population standard deviation
 };

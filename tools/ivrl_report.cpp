@@ -1,10 +1,11 @@
 // ivrl-report SWEEP_ROOT --out DIR: the results of a sweep (ivrl-sweep's ROOT/ENV/ALGO[@VARIANT]/seedS run
 // directories) as DIR/report.md with PNG figures. Per (env, algo or algo@variant): the final scenario score (the last
-// progress row's last-100-episode mean) and the greedy evaluation (eval.json), kills, episode length, health and ammo;
-// across seeds the mean, the interquartile mean and its stratified-bootstrap 95% interval (core/score_statistics.h, the
-// rliable recipe), and the probability that each IV algorithm improves on its baseline (of the same variant). Figures
-// (gnuplot): score vs agent steps with 95% bands per scenario, the paper's 100 x innate return, the needs weights, and
-// a performance profile. Unfinished runs are listed and left out; a damaged run is named and left out.
+// progress row's last-100-episode mean) and the greedy evaluation (eval.json), kills, episode length, health, ammo and
+// the share of episodes that reached the goal; across seeds the mean, the interquartile mean and its
+// stratified-bootstrap 95% interval (core/score_statistics.h, the rliable recipe), and the probability that each IV
+// algorithm improves on its baseline (of the same variant). Figures (gnuplot): score vs agent steps with 95% bands per
+// scenario, the paper's 100 x innate return, the needs weights, and a performance profile. Unfinished runs are listed
+// and left out; a damaged run is named and left out.
 
 #include <fmt/format.h>
 
@@ -276,18 +277,20 @@ std::string Report::env_table(const std::string& env, const AlgoRuns& runs) cons
   std::string md = fmt::format("### {}\n\n", env);
   md +=
       "| algo | runs | score, last 100 episodes: mean · IQM [95% CI] | greedy score: mean · IQM [95% CI] | kills | "
-      "episode tics | final health | final ammo |\n|---|---|---|---|---|---|---|---|\n";
+      "episode tics | final health | final ammo | goal reached |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& algo : ordered_algos(runs)) {
     const std::vector<Run>& list = runs.at(algo);
     const auto mean_eval = [&](const char* name) {
       const std::vector<double> v = values_of(list, [&](const Run& r) { return eval_metric(r, name); });
       return v.empty() ? std::string("–") : fmt::format("{:.1f}", mean_of(v));
     };
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", algo, list.size(),
+    const std::vector<double> goal = values_of(list, [](const Run& r) { return eval_metric(r, "goal_mean"); });
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", algo, list.size(),
                       summary(values_of(list, [](const Run& r) { return r.train_score; })),
                       summary(values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); })),
                       mean_eval("kills_mean"), mean_eval("episode_tics_mean"), mean_eval("final_health_mean"),
-                      mean_eval("final_ammo_mean"));
+                      mean_eval("final_ammo_mean"),
+                      goal.empty() ? std::string("–") : fmt::format("{:.0f}%", 100 * mean_of(goal)));
   }
   return md + "\n";
 }

@@ -1,5 +1,5 @@
 // ivrl-rollout: plays episodes of an env with a random or scripted policy and reports the contract's
-// statistics (score, episode_tics, kills, final_health, final_ammo, died: mean and std), optionally as JSON
+// statistics (score, episode_tics, kills, final_health, final_ammo, died, goal: mean and std), optionally as JSON
 // and as an MP4 of what the agent sees.
 
 #include <fmt/format.h>

@@ -135,6 +135,7 @@ StepResult GameEnv::step(int action, ObsSlot obs) {
     stats.final_health = static_cast<float>(player.health);
     stats.final_ammo = static_cast<float>(player.ammo);
     stats.died = player.dead;
+    stats.goal = game_.goal_reached();
   }
   renderer_.render(game_, obs.data());
   return result;

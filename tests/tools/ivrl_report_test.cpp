@@ -122,6 +122,22 @@ TEST_F(IvrlReport, VariantsAreTheirOwnGroupsAndEachIvVariantMeetsItsOwnBaseline)
       << r.err;
 }
 
+TEST_F(IvrlReport, TheGoalColumnIsTheMeanShareOfGreedyEpisodesThatReachedTheGoal) {
+  add_run("deadly_corridor", "ppo", 1, 900, 0);
+  add_run("deadly_corridor", "ppo", 2, 1100, 0);
+  add_run("deadly_corridor", "a2c", 1, 50, 0);  // an eval.json of before the goal metric: no value
+  for (const auto& [seed, goal] : {std::pair{1, "0.7"}, std::pair{2, "0.2"}}) {
+    write_text(fmt::format("{}/deadly_corridor/ppo/seed{}/eval.json", root(), seed),
+               fmt::format("{{\"steps\": 2000, \"score_mean\": 1000, \"goal_mean\": {}, \"episodes\": 10}}", goal));
+  }
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| final ammo | goal reached |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| – | 45% |"), std::string::npos) << md;   // ppo: (0.7 + 0.2) / 2
+  EXPECT_NE(md.find("| 12.0 | – |"), std::string::npos) << md;  // a2c
+}
+
 TEST_F(IvrlReport, DamagedMisplacedAndStaleRunsAreNamedAndLeftOut) {
   add_run("cartpole", "ppo", 1, 1, 10);
   add_run("cartpole", "ppo", 2, 2, 20);

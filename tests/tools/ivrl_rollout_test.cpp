@@ -24,12 +24,13 @@ TEST_F(IvrlRollout, WritesEveryContractKey) {
       run("--env defend_the_center --policy random --episodes 5 --seed 1 --json " + dir_.file("r.json"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const std::string json = slurp(dir_.file("r.json"));
-  for (const char* metric : {"score", "episode_tics", "kills", "final_health", "final_ammo", "died"}) {
+  for (const char* metric : {"score", "episode_tics", "kills", "final_health", "final_ammo", "died", "goal"}) {
     EXPECT_NE(json.find(std::string("\"") + metric + "_mean\": "), std::string::npos) << metric << "\n" << json;
     EXPECT_NE(json.find(std::string("\"") + metric + "_std\": "), std::string::npos) << metric;
   }
   EXPECT_NE(json.find("\"episodes\": 5"), std::string::npos) << json;
   EXPECT_NE(json.find("\"died_mean\": 1,"), std::string::npos) << json;  // death is inevitable in DTC
+  EXPECT_NE(json.find("\"goal_mean\": 0,"), std::string::npos) << json;  // and it has no goal
 }
 
 TEST_F(IvrlRollout, SameSeedSameResult) {

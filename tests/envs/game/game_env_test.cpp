@@ -86,6 +86,7 @@ TEST(GameEnv, DeathGivesThePenaltyAndEpisodeStats) {
   EXPECT_FLOAT_EQ(result.utilities[0], -1.F / 400);
   EXPECT_NEAR(health_total, -1.0, 1e-5);  // all 100 health lost, /100
   EXPECT_TRUE(result.episode.died);
+  EXPECT_FALSE(result.episode.goal);
   EXPECT_EQ(result.episode.final_health, 0.F);
   EXPECT_EQ(result.episode.health_lost, 100.F);
   EXPECT_EQ(result.episode.length_steps, steps);

@@ -265,6 +265,7 @@ TEST(DeadlyCorridor, TheVestGivesAThousandAndEndsTheEpisode) {
   for (int s = 0; s < 10 && !result.done(); ++s) result = corridor.env->step(forward, corridor.slot());
   ASSERT_TRUE(result.terminated);
   EXPECT_FALSE(result.episode.died);
+  EXPECT_TRUE(result.episode.goal);
   EXPECT_GT(result.reward, 1000);  // +1000 plus this step's progress
   EXPECT_LT(result.reward, 1020);
   EXPECT_TRUE(game.goal_reached());
