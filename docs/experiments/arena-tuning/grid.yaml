@@ -1,5 +1,6 @@
 # Tuning the A2C family on the Arena (issue 14): the Defend the Center preset's A2C stays at a random
-# policy's score there for its first 300k steps (3.56 vs random 3.84). One seed per candidate at the default
+# policy's score there (3.6-4.0 at 300k-720k steps vs random 3.84), its policy entropy still ln 128 = 4.85:
+# uniform over the 128 actions. One seed per candidate at the default
 # budget, greedy over 50 episodes; the base candidate is the tuned grid's own cell (tuned.yaml).
 #   build/release/tools/ivrl-sweep docs/experiments/arena-tuning/grid.yaml --root runs/arena-tuning \
 #     --export docs/experiments/arena-tuning/runs
@@ -10,6 +11,6 @@ seeds: [1]
 steps: 1000000
 set: ["eval_episodes=50"]
 variants:
-  ent0.05: ["ac.ent_coef=0.05"]        # more exploration over 128 actions
+  ent0.001: ["ac.ent_coef=0.001"]      # less pull towards the uniform policy
   nsteps20: ["ac.n_steps=20"]          # longer returns: a kill is often more than 5 steps after the aim
   gamma0.995: ["ac.gamma=0.995"]       # a longer horizon (episodes run up to 1,050 agent steps)
