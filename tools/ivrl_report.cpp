@@ -249,6 +249,7 @@ class Report {
   /// "mean · IQM [low, high]" of `values` over seeds, or "–".
   std::string summary(const std::vector<double>& values) const;
   std::string env_table(const std::string& env, const AlgoRuns& runs) const;
+  std::string headline_table() const;
   std::string improvement_table() const;
   std::string needs_table() const;
   std::string curve_figure(const std::string& env, const AlgoRuns& runs, const std::string& column, double scale,
@@ -291,6 +292,34 @@ std::string Report::env_table(const std::string& env, const AlgoRuns& runs) cons
                       mean_eval("kills_mean"), mean_eval("episode_tics_mean"), mean_eval("final_health_mean"),
                       mean_eval("final_ammo_mean"),
                       goal.empty() ? std::string("–") : fmt::format("{:.0f}%", 100 * mean_of(goal)));
+  }
+  return md + "\n";
+}
+
+std::string Report::headline_table() const {
+  AlgoRuns groups;  // every group of any scenario
+  for (const auto& [env, runs] : sweep_.envs) {
+    for (const auto& [group, list] : runs) groups[group];
+  }
+  std::string md =
+      "## Headline: greedy score by scenario\n\nThe mean over seeds of the final greedy evaluation "
+      "(runs in brackets).\n\n| algo |";
+  std::string rule = "|---|";
+  for (const auto& [env, runs] : sweep_.envs) {
+    md += fmt::format(" {} |", env);
+    rule += "---|";
+  }
+  md += "\n" + rule + "\n";
+  for (const std::string& group : ordered_algos(groups)) {
+    md += fmt::format("| {} |", group);
+    for (const auto& [env, runs] : sweep_.envs) {
+      const auto it = runs.find(group);
+      const std::vector<double> v =
+          it == runs.end() ? std::vector<double>{}
+                           : values_of(it->second, [](const Run& r) { return eval_metric(r, "score_mean"); });
+      md += v.empty() ? std::string(" – |") : fmt::format(" {:.2f} ({}) |", mean_of(v), v.size());
+    }
+    md += "\n";
   }
   return md + "\n";
 }
@@ -563,6 +592,7 @@ std::string Report::markdown() {
       "{} stratified-bootstrap resamples (seed {}; Agarwal et al. 2021). Kills, episode tics, health "
       "and ammo are the greedy evaluation's, averaged over seeds.\n\n",
       options_.bootstrap, options_.seed);
+  md += headline_table();
   md += "## Scores\n\n";
   for (const auto& [env, runs] : sweep_.envs) md += env_table(env, runs);
   md += aggregate_table();

@@ -76,6 +76,10 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
       << md;
   EXPECT_NE(md.find("| iv-ppo | 4 | 1.00 · 1.00 [1.00, 1.00] | 3.50 · 3.50 [2.00, 5.00] | 4.5 |"), std::string::npos)
       << md;
+  EXPECT_NE(md.find("| algo | arena | cartpole |\n|---|---|---|\n| ppo | 0.00 (1) | 2.00 (3) |\n"
+                    "| iv-ppo | 1.00 (1) | 3.50 (4) |\n"),
+            std::string::npos)
+      << md;  // the headline table
   EXPECT_NE(md.find("| iv-ppo vs ppo | cartpole | 0.83 ["), std::string::npos) << md;
   EXPECT_NE(md.find("| iv-ppo vs ppo | arena | 1.00 [1.00, 1.00] | 1 × 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| iv-ppo vs ppo | all 2 scenarios | 0.92 ["), std::string::npos) << md;
