@@ -15,6 +15,9 @@ namespace ivrl {
 
 namespace {
 
+/// The most key=value overrides a grid's `set` or one variant may list.
+constexpr std::size_t kMaxOverrides = 256;
+
 template <class T>
 void check_list(const std::vector<T>& values, const std::string& key, const std::string& source) {
   if (values.empty()) {
@@ -75,8 +78,9 @@ std::vector<SweepVariant> parse_variants(const YAML::Node& node, const std::stri
       throw ConfigError(fmt::format("{}: variants: {}: give a list of key=value overrides, e.g. [\"ac.lr=0.0003\"]", at,
                                     variant.name));
     }
-    if (list.size() > 256) {
-      throw ConfigError(fmt::format("{}: variants: {}: {} overrides; at most 256", at, variant.name, list.size()));
+    if (list.size() > kMaxOverrides) {
+      throw ConfigError(
+          fmt::format("{}: variants: {}: {} overrides; at most {}", at, variant.name, list.size(), kMaxOverrides));
     }
     for (const auto& item : list) {
       if (!item.IsScalar()) {
@@ -99,7 +103,7 @@ void SweepGrid::describe(ConfigSchema& schema) {
   schema.add("seeds", &seeds, "run seeds").min(0).max_items(1000);
   schema.add("steps", &steps, "agent steps of every run").min(1);
   schema.add("preset", &preset, "ivrl-train --preset for every run (empty: tuned)");
-  schema.add("set", &sets, "key=value overrides for every run, applied last").max_items(256);
+  schema.add("set", &sets, "key=value overrides for every run, applied last").max_items(kMaxOverrides);
 }
 
 std::string sweep_env_dir_name(const std::string& env) {

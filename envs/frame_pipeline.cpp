@@ -80,18 +80,14 @@ void FramePipelineEnv::resize_plane(const std::uint8_t* plane, std::uint8_t* out
 
 void FramePipelineEnv::process_into(std::size_t slot) {
   std::uint8_t* dst = stack_.data() + slot * frame_bytes_;
-  if (in_channels_ == 1) {
+  if (in_channels_ == 1 || inner_gray_) {  // a gray frame, or an RGB env's own gray in its first plane
     resize_plane(raw_.data(), dst);
     return;
   }
   const std::size_t plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
   if (out_channels_ == 1) {
     // Gray straight from the planar channels over the crop only, cv::cvtColor's to the bit (a test compares
-    // them); an inner env that makes the gray itself (Env::set_read_gray) has it in its first plane already.
-    if (inner_gray_) {
-      resize_plane(raw_.data(), dst);
-      return;
-    }
+    // them).
     for (int y = crop_y_; y < crop_y_ + crop_h_; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(in_width_);
       const std::uint8_t* r = raw_.data() + row;

@@ -236,6 +236,11 @@ double eval_metric(const Run& r, const std::string& name) {
   return it == r.eval.end() ? std::nan("") : it->second;
 }
 
+/// eval.json's `name` of every run of a group that has it.
+std::vector<double> eval_values(const std::vector<Run>& runs, const std::string& name) {
+  return values_of(runs, [&](const Run& r) { return eval_metric(r, name); });
+}
+
 class Report {
  public:
   Report(const Sweep& sweep, const ReportOptions& options) : sweep_(sweep), options_(options) {}
@@ -250,6 +255,8 @@ class Report {
   std::string summary(const std::vector<double>& values) const;
   std::string env_table(const std::string& env, const AlgoRuns& runs) const;
   std::string headline_table() const;
+  /// Every group (ALGO or ALGO@VARIANT) of any scenario, in table order; only the IV ones when `iv_only`.
+  std::vector<std::string> group_names(bool iv_only) const;
   std::string improvement_table() const;
   std::string needs_table() const;
   std::string curve_figure(const std::string& env, const AlgoRuns& runs, const std::string& column, double scale,
@@ -282,25 +289,30 @@ std::string Report::env_table(const std::string& env, const AlgoRuns& runs) cons
   for (const std::string& algo : ordered_algos(runs)) {
     const std::vector<Run>& list = runs.at(algo);
     const auto mean_eval = [&](const char* name) {
-      const std::vector<double> v = values_of(list, [&](const Run& r) { return eval_metric(r, name); });
+      const std::vector<double> v = eval_values(list, name);
       return v.empty() ? std::string("–") : fmt::format("{:.1f}", mean_of(v));
     };
-    const std::vector<double> goal = values_of(list, [](const Run& r) { return eval_metric(r, "goal_mean"); });
+    const std::vector<double> goal = eval_values(list, "goal_mean");
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", algo, list.size(),
                       summary(values_of(list, [](const Run& r) { return r.train_score; })),
-                      summary(values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); })),
-                      mean_eval("kills_mean"), mean_eval("episode_tics_mean"), mean_eval("final_health_mean"),
-                      mean_eval("final_ammo_mean"),
+                      summary(eval_values(list, "score_mean")), mean_eval("kills_mean"), mean_eval("episode_tics_mean"),
+                      mean_eval("final_health_mean"), mean_eval("final_ammo_mean"),
                       goal.empty() ? std::string("–") : fmt::format("{:.0f}%", 100 * mean_of(goal)));
   }
   return md + "\n";
 }
 
-std::string Report::headline_table() const {
-  AlgoRuns groups;  // every group of any scenario
+std::vector<std::string> Report::group_names(bool iv_only) const {
+  AlgoRuns groups;
   for (const auto& [env, runs] : sweep_.envs) {
-    for (const auto& [group, list] : runs) groups[group];
+    for (const auto& [group, list] : runs) {
+      if (!iv_only || group.rfind("iv-", 0) == 0) groups[group];
+    }
   }
+  return ordered_algos(groups);
+}
+
+std::string Report::headline_table() const {
   std::string md =
       "## Headline: greedy score by scenario\n\nThe mean over seeds of the final greedy evaluation "
       "(runs in brackets).\n\n| algo |";
@@ -310,13 +322,11 @@ std::string Report::headline_table() const {
     rule += "---|";
   }
   md += "\n" + rule + "\n";
-  for (const std::string& group : ordered_algos(groups)) {
+  for (const std::string& group : group_names(false)) {
     md += fmt::format("| {} |", group);
     for (const auto& [env, runs] : sweep_.envs) {
       const auto it = runs.find(group);
-      const std::vector<double> v =
-          it == runs.end() ? std::vector<double>{}
-                           : values_of(it->second, [](const Run& r) { return eval_metric(r, "score_mean"); });
+      const std::vector<double> v = it == runs.end() ? std::vector<double>{} : eval_values(it->second, "score_mean");
       md += v.empty() ? std::string(" – |") : fmt::format(" {:.2f} ({}) |", mean_of(v), v.size());
     }
     md += "\n";
@@ -369,21 +379,15 @@ std::string Report::needs_table() const {
 }
 
 std::string Report::improvement_table() const {
-  AlgoRuns iv_groups;  // every IV group of any scenario (IV-ALGO[@VARIANT]), each paired with ALGO[@VARIANT]
-  for (const auto& [env, runs] : sweep_.envs) {
-    for (const auto& [group, list] : runs) {
-      if (group.rfind("iv-", 0) == 0) iv_groups[group];
-    }
-  }
   std::string md;
-  for (const std::string& iv : ordered_algos(iv_groups)) {
+  for (const std::string& iv : group_names(true)) {  // IV-ALGO[@VARIANT] against ALGO[@VARIANT]
     const std::string base = iv.substr(3);
     TaskScores x, y;
     std::vector<std::string> envs;
     for (const auto& [env, runs] : sweep_.envs) {
       if (runs.count(iv) == 0 || runs.count(base) == 0) continue;
-      std::vector<double> a = values_of(runs.at(iv), [](const Run& r) { return eval_metric(r, "score_mean"); });
-      std::vector<double> b = values_of(runs.at(base), [](const Run& r) { return eval_metric(r, "score_mean"); });
+      std::vector<double> a = eval_values(runs.at(iv), "score_mean");
+      std::vector<double> b = eval_values(runs.at(base), "score_mean");
       if (a.empty() || b.empty()) continue;
       x.push_back(std::move(a));
       y.push_back(std::move(b));
@@ -510,8 +514,7 @@ std::map<std::string, TaskScores> Report::normalised_scores() const {
   for (const auto& [env, runs] : sweep_.envs) {
     std::vector<double> all;
     for (const auto& [algo, list] : runs) {
-      for (const double v : values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); }))
-        all.push_back(v);
+      for (const double v : eval_values(list, "score_mean")) all.push_back(v);
     }
     if (all.size() < 2) continue;
     const double lo = *std::min_element(all.begin(), all.end());
@@ -519,7 +522,7 @@ std::map<std::string, TaskScores> Report::normalised_scores() const {
     if (!(hi > lo)) continue;
     for (const auto& [algo, list] : runs) {
       std::vector<double> normalised;
-      for (const double v : values_of(list, [](const Run& r) { return eval_metric(r, "score_mean"); })) {
+      for (const double v : eval_values(list, "score_mean")) {
         normalised.push_back((v - lo) / (hi - lo));
       }
       if (!normalised.empty()) by_algo[algo].push_back(std::move(normalised));

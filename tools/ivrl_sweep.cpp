@@ -107,7 +107,7 @@ std::optional<double> finished_steps(const std::string& run_dir) {
   try {
     const std::map<std::string, double> eval = read_json_numbers(path);
     if (const auto steps = eval.find("steps"); steps != eval.end()) return steps->second;
-  } catch (const Error&) {
+  } catch (const std::exception&) {  // ivrl's errors and the filesystem's
   }
   return std::nullopt;  // damaged: the run is redone from its checkpoint
 }
