@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,17 @@ JobSpec shell(const std::string& script, const std::string& log) {
   return JobSpec{{"/bin/sh", "-c", script}, log};
 }
 
-// Runs the pool to its end, checking the limit at every step; returns every end, in the order they came.
-std::vector<JobEnd> drain(JobPool& pool, std::size_t limit) {
+// Runs the pool to its end, checking the limit at every step; returns every end, in the order they came,
+// and appends to `started` (when given) each job index the first time the pool reports it running.
+std::vector<JobEnd> drain(JobPool& pool, std::size_t limit, std::vector<std::size_t>* started = nullptr) {
   std::vector<JobEnd> all;
   for (int i = 0; i < 2000 && !pool.finished(); ++i) {
     for (JobEnd& e : pool.step(0.05)) all.push_back(std::move(e));
     EXPECT_LE(pool.running().size(), limit);
+    if (started == nullptr) continue;
+    for (std::size_t index : pool.running()) {
+      if (std::find(started->begin(), started->end(), index) == started->end()) started->push_back(index);
+    }
   }
   EXPECT_TRUE(pool.finished());
   return all;
@@ -44,9 +50,16 @@ TEST(JobPool, RunsAtMostNAtATimeInListOrderAndAFailureStopsNothing) {
                          scratch.file("log-" + std::to_string(i))));
   }
   JobPool pool(std::move(jobs), 2);
-  const std::vector<JobEnd> ends = drain(pool, 2);
+  std::vector<std::size_t> started;
+  const std::vector<JobEnd> ends = drain(pool, 2, &started);
   ASSERT_EQ(ends.size(), 5u);
-  EXPECT_EQ(slurp(order), "start 0\nstart 1\nstart 2\nstart 3\nstart 4\n");
+  // The pool starts them in list order; two started together may reach their first line in either order.
+  EXPECT_EQ(started, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  std::istringstream text(slurp(order));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(text, line);) lines.push_back(line);
+  std::sort(lines.begin(), lines.end());
+  EXPECT_EQ(lines, (std::vector<std::string>{"start 0", "start 1", "start 2", "start 3", "start 4"}));
   for (const JobEnd& e : ends) {
     EXPECT_EQ(e.ok(), e.index != 1) << e.index;
     if (e.index == 1) {
