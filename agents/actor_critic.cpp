@@ -11,6 +11,7 @@
 #include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "networks/chunked_gradients.h"
 
 namespace ivrl::agents {
 
@@ -43,6 +44,12 @@ void AcConfig::describe(ConfigSchema& schema) {
   schema.add("clip_range", &clip_range, "PPO: probability-ratio clip").greater_than(0).max(1);
   schema.add("clip_range_vf", &clip_range_vf, "PPO: value clip around the old values (0: none)").min(0);
   schema.add("normalize_advantage", &normalize_advantage, "PPO: normalise advantages per minibatch");
+  schema
+      .add("update_chunks", &update_chunks,
+           "each update batch's gradient as this many chunks' on the torch threads, one thread each, summed in "
+           "order: faster on few cores, and the same bits for any torch_threads (1: one pass on torch's threads)")
+      .min(1)
+      .max(4096);
   schema.add("trunk", &trunk, "one encoder shared by the heads, or one per head").choices({"shared", "separate"});
   schema.add("cnn", &cnn, "pixel encoder").choices(networks::cnn_names());
   schema.add("trunk_fc", &trunk_fc, "a fully connected layer closing each trunk (0: none)").min(0).max(65536);
@@ -62,6 +69,16 @@ struct ActorCriticAgent::Batch {
   torch::Tensor advantages;  ///< [B, V]
   torch::Tensor returns;     ///< [B, V]
   torch::Tensor weights;     ///< [B, K] the needs weights acted with (IV variants; undefined for the baselines)
+
+  Batch slice(std::int64_t begin, std::int64_t end) const {
+    return Batch{obs.slice(0, begin, end),
+                 actions.slice(0, begin, end),
+                 log_probs.slice(0, begin, end),
+                 values.slice(0, begin, end),
+                 advantages.slice(0, begin, end),
+                 returns.slice(0, begin, end),
+                 weights.defined() ? weights.slice(0, begin, end) : torch::Tensor()};
+  }
 
   Batch select(const torch::Tensor& index) const {
     return Batch{obs.index_select(0, index),
@@ -197,66 +214,90 @@ void ActorCriticAgent::set_learning_rates(double scale) {
   for (std::size_t i = 0; i < groups.size(); ++i) groups[i].options().set_lr(base_lrs_[i] * scale);
 }
 
-AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
-  const networks::ActorCriticOutput out = forward(batch.obs);
+ActorCriticAgent::LossTerms ActorCriticAgent::loss_terms(const Batch& part, const torch::Tensor& advantage,
+                                                         bool clipped, std::int64_t batch_size) {
+  const auto mean = [&](const torch::Tensor& t) { return t.sum() / static_cast<double>(batch_size); };
+  const networks::ActorCriticOutput out = forward(part.obs);
   const torch::Tensor log_p_all = torch::log_softmax(out.logits, 1);
-  const torch::Tensor log_p = log_p_all.gather(1, batch.actions.unsqueeze(1)).squeeze(1);
-  const torch::Tensor entropy = -(log_p_all.exp() * log_p_all).sum(1).mean();
-
-  // The scalar advantage: w·A with the weights the agent acted with (PPO's epochs move the needs head, and
-  // the surrogate must score the actions by the reward they were taken for), or the baseline's one advantage.
-  torch::Tensor advantage = config_.innate ? (batch.weights * batch.advantages).sum(1) : batch.advantages.squeeze(1);
-  if (clipped && config_.normalize_advantage && advantage.size(0) > 1) {
-    advantage = (advantage - advantage.mean()) / (advantage.std() + 1e-8);
-  }
+  const torch::Tensor log_p = log_p_all.gather(1, part.actions.unsqueeze(1)).squeeze(1);
+  const torch::Tensor entropy = mean(-(log_p_all.exp() * log_p_all).sum(1));
 
   torch::Tensor policy_loss;
   torch::Tensor ratio;
   if (clipped) {
-    ratio = torch::exp(log_p - batch.log_probs);
+    ratio = torch::exp(log_p - part.log_probs);
     const torch::Tensor clipped_ratio = torch::clamp(ratio, 1.0 - config_.clip_range, 1.0 + config_.clip_range);
-    policy_loss = -torch::min(ratio * advantage, clipped_ratio * advantage).mean();
+    policy_loss = -mean(torch::min(ratio * advantage, clipped_ratio * advantage));
   } else if (prob_objective_) {
-    policy_loss = -(advantage * log_p.exp()).mean();
+    policy_loss = -mean(advantage * log_p.exp());
   } else {
-    policy_loss = -(advantage * log_p).mean();
+    policy_loss = -mean(advantage * log_p);
   }
 
-  torch::Tensor value_error = (out.values - batch.returns).pow(2);
+  torch::Tensor value_error = (out.values - part.returns).pow(2);
   if (clipped && config_.clip_range_vf > 0) {
     const torch::Tensor clipped_values =
-        batch.values + torch::clamp(out.values - batch.values, -config_.clip_range_vf, config_.clip_range_vf);
-    value_error = torch::max(value_error, (clipped_values - batch.returns).pow(2));
+        part.values + torch::clamp(out.values - part.values, -config_.clip_range_vf, config_.clip_range_vf);
+    value_error = torch::max(value_error, (clipped_values - part.returns).pow(2));
   }
-  const torch::Tensor value_loss = value_error.sum(1).mean();
+  const torch::Tensor value_loss = mean(value_error.sum(1));
 
   // The bonus on the batch's mean entropy, or on its sum (the reference A2C's form, B times stronger).
-  const double entropy_scale = entropy_sum_ ? static_cast<double>(batch.obs.size(0)) : 1.0;
-  torch::Tensor loss = policy_loss - config_.ent_coef * entropy_scale * entropy + config_.vf_coef * value_loss;
-  torch::Tensor needs_loss;
+  const double entropy_scale = entropy_sum_ ? static_cast<double>(batch_size) : 1.0;
+  LossTerms terms;
+  terms.loss = policy_loss - config_.ent_coef * entropy_scale * entropy + config_.vf_coef * value_loss;
   if (config_.innate) {
     // The needs gradient: −π(a|s)·A_k per utility, through w only.
-    needs_loss = -(log_p.exp().detach() * (out.weights * batch.advantages).sum(1)).mean();
-    loss = loss + config_.needs_coef * needs_loss;
+    const torch::Tensor needs_loss = -mean(log_p.exp().detach() * (out.weights * part.advantages).sum(1));
+    terms.loss = terms.loss + config_.needs_coef * needs_loss;
+    terms.needs = needs_loss.detach();
   }
+  terms.policy = policy_loss.detach();
+  terms.value = value_loss.detach();
+  terms.entropy = entropy.detach();
+  if (clipped) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor log_ratio = log_p.detach() - part.log_probs;
+    terms.approx_kl = mean((log_ratio.exp() - 1) - log_ratio);
+    terms.clip_fraction = mean(((ratio.detach() - 1).abs() > config_.clip_range).to(torch::kFloat32));
+  }
+  return terms;
+}
 
-  optimizer_->zero_grad();
-  loss.backward();
+AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
+  // The scalar advantage: w·A with the weights the agent acted with (PPO's epochs move the needs head, and
+  // the surrogate must score the actions by the reward they were taken for), or the baseline's one advantage;
+  // normalised over the whole minibatch before it is split into chunks.
+  torch::Tensor advantage = config_.innate ? (batch.weights * batch.advantages).sum(1) : batch.advantages.squeeze(1);
+  if (clipped && config_.normalize_advantage && advantage.size(0) > 1) {
+    advantage = (advantage - advantage.mean()) / (advantage.std() + 1e-8);
+  }
+  const std::int64_t size = batch.obs.size(0);
+  const int chunks = static_cast<int>(std::min<std::int64_t>(config_.update_chunks, size));
+  std::vector<LossTerms> terms(static_cast<std::size_t>(chunks));
+  networks::compute_chunked_gradients(network().parameters(), chunks, [&](int c) {
+    const std::int64_t begin = size * c / chunks;
+    const std::int64_t end = size * (c + 1) / chunks;
+    LossTerms& part = terms[static_cast<std::size_t>(c)];
+    part = loss_terms(batch.slice(begin, end), advantage.slice(0, begin, end), clipped, size);
+    return part.loss;
+  });
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
   optimizer_->step();
 
   AcMetrics metrics;
-  metrics.loss = loss.item<double>();
-  metrics.policy_loss = policy_loss.item<double>();
-  metrics.value_loss = value_loss.item<double>();
-  metrics.needs_loss = needs_loss.defined() ? needs_loss.item<double>() : 0.0;
-  metrics.entropy = entropy.item<double>();
-  if (clipped) {
-    torch::NoGradGuard no_grad;
-    const torch::Tensor log_ratio = log_p.detach() - batch.log_probs;
-    metrics.approx_kl = ((log_ratio.exp() - 1) - log_ratio).mean().item<double>();
-    metrics.clip_fraction = ((ratio.detach() - 1).abs() > config_.clip_range).to(torch::kFloat32).mean().item<double>();
-  }
+  const auto total = [&](torch::Tensor LossTerms::*term) {
+    double sum = 0;
+    for (const LossTerms& part : terms) sum += (part.*term).defined() ? (part.*term).item<double>() : 0.0;
+    return sum;
+  };
+  metrics.loss = total(&LossTerms::loss);
+  metrics.policy_loss = total(&LossTerms::policy);
+  metrics.value_loss = total(&LossTerms::value);
+  metrics.needs_loss = total(&LossTerms::needs);
+  metrics.entropy = total(&LossTerms::entropy);
+  metrics.approx_kl = total(&LossTerms::approx_kl);
+  metrics.clip_fraction = total(&LossTerms::clip_fraction);
   return metrics;
 }
 

@@ -87,7 +87,21 @@ class ActorCriticAgent {
 
  private:
   struct Batch;
+  /// One chunk's losses, each a sum over its samples divided by the whole update batch's size (so that the
+  /// chunks' terms add up to the batch's means); all but `loss` detached, undefined where they do not apply.
+  struct LossTerms {
+    torch::Tensor loss;
+    torch::Tensor policy;
+    torch::Tensor value;
+    torch::Tensor needs;
+    torch::Tensor entropy;
+    torch::Tensor approx_kl;
+    torch::Tensor clip_fraction;
+  };
   networks::ActorCriticOutput forward(const torch::Tensor& obs);
+  /// The losses of `part` of an update batch of `batch_size` samples, with its (normalised) advantages.
+  LossTerms loss_terms(const Batch& part, const torch::Tensor& advantage, bool clipped, std::int64_t batch_size);
+  /// One gradient step on `batch` (its gradient in config.update_chunks chunks); the batch's mean losses.
   AcMetrics step(const Batch& batch, bool clipped);
   void set_learning_rates(double scale);
 

@@ -36,6 +36,7 @@ struct AcConfig {
   double clip_range = 0.2;                          ///< PPO: ratio clip ε
   double clip_range_vf = 0;                         ///< PPO: value clip around the old values (0: none)
   bool normalize_advantage = true;                  ///< PPO: advantages normalised per minibatch
+  int update_chunks = 1;                            ///< an update batch's gradient in chunks, one torch thread each
   std::string trunk = "shared";                     ///< shared (one encoder) or separate (one per head)
   std::string cnn = "nature";                       ///< pixel encoder: nature or light
   std::int64_t trunk_fc = 0;                        ///< a Linear + ReLU closing each trunk (0: none)

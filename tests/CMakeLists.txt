@@ -72,6 +72,7 @@ ivrl_add_test(agents_train_config_test SOURCES agents/train_config_test.cpp LIBS
 ivrl_add_test(agents_run_memory_test SOURCES agents/run_memory_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_rollout_buffer_test TORCH SOURCES agents/rollout_buffer_test.cpp LIBS ivrl_agents)
 ivrl_add_test(networks_actor_critic_test TORCH SOURCES networks/actor_critic_test.cpp LIBS ivrl_networks)
+ivrl_add_test(networks_chunked_gradients_test TORCH SOURCES networks/chunked_gradients_test.cpp LIBS ivrl_networks)
 ivrl_add_test(agents_actor_critic_test TORCH SOURCES agents/actor_critic_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_actor_critic_learning_test TORCH SOURCES agents/actor_critic_learning_test.cpp
               LIBS ivrl_agents ivrl_presets)

@@ -129,6 +129,35 @@ TEST(ActorCriticAgent, PpoReportsKlAndClipFractionAndFollowsTheAdvantage) {
   for (const int a : agent.act(buffer.obs().flatten(0, 1), true).actions) EXPECT_EQ(a, 0);
 }
 
+// The parameters after an IV-PPO update whose gradients are taken in `chunks` chunks on `threads` torch threads.
+std::vector<torch::Tensor> parameters_after_update(int chunks, int threads) {
+  torch::set_num_threads(threads);
+  const envs::CartPole cartpole;
+  AcConfig c = config("ppo", true);
+  c.epochs = 2;
+  c.minibatches = 2;
+  c.update_chunks = chunks;
+  ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
+  agent.update(rollout({1.F, 0.F, 2.F}, 1), 0.0);
+  std::vector<torch::Tensor> params;
+  for (const torch::Tensor& p : agent.network().parameters()) params.push_back(p.detach().clone());
+  return params;
+}
+
+TEST(ActorCriticAgent, UpdateChunksGiveTheSameParametersForAnyTorchThreadCount) {
+  const int before = torch::get_num_threads();
+  const std::vector<torch::Tensor> one_thread = parameters_after_update(4, 1);
+  const std::vector<torch::Tensor> two_threads = parameters_after_update(4, 2);
+  const std::vector<torch::Tensor> one_pass = parameters_after_update(1, 2);
+  torch::set_num_threads(before);
+  ASSERT_EQ(one_thread.size(), two_threads.size());
+  for (std::size_t p = 0; p < one_thread.size(); ++p) {
+    EXPECT_TRUE(torch::equal(one_thread[p], two_threads[p])) << "parameter " << p;
+    // The chunks' gradients add up to the one pass's, to rounding.
+    EXPECT_TRUE(torch::allclose(one_thread[p], one_pass[p], 1e-4, 1e-6)) << "parameter " << p;
+  }
+}
+
 TEST(ActorCriticAgent, AnnealingScalesTheLearningRate) {
   const envs::CartPole cartpole;
   AcConfig c = config("a2c", false);

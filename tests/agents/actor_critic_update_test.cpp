@@ -81,22 +81,27 @@ TEST(ActorCriticUpdate, A2cLossesWithTheLogProbAndTheProbObjectives) {
   // A = [1 − 0.5, 2 − 0.5] = [0.5, 1.5]; V = 0.2 against R = [1, 2].
   const RolloutBuffer buffer = rollout({0.F, 0.F}, {{0.5F}, {0.5F}}, {{1.F}, {2.F}});
   for (const std::string objective : {"log_prob", "prob"}) {
-    AcConfig c = config("a2c", false);
-    c.actor_objective = objective;
-    c.ent_coef = 0.01;
-    c.vf_coef = 0.5;
-    ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
-    set_biases(agent.network(), {{"policy", kLogits}, {"value", {0.2F}}});
-    const AcMetrics m = agent.update(buffer, 0.0);
-    const double policy = objective == "log_prob" ? -(0.5 * kLnQuarter + 1.5 * kLnThreeQuarters) / 2  // 0.562335
-                                                  : -(0.5 * 0.25 + 1.5 * 0.75) / 2;                   // −0.625
-    const double entropy = -(0.25 * kLnQuarter + 0.75 * kLnThreeQuarters);
-    const double value = (0.8 * 0.8 + 1.8 * 1.8) / 2;  // 1.94
-    EXPECT_NEAR(m.policy_loss, policy, 1e-5) << objective;
-    EXPECT_NEAR(m.entropy, entropy, 1e-5);
-    EXPECT_NEAR(m.value_loss, value, 1e-5);
-    EXPECT_NEAR(m.loss, policy - 0.01 * entropy + 0.5 * value, 1e-5);
-    EXPECT_DOUBLE_EQ(m.needs_loss, 0.0);
+    SCOPED_TRACE(objective);
+    for (int chunks : {1, 2}) {
+      SCOPED_TRACE(chunks);
+      AcConfig c = config("a2c", false);
+      c.update_chunks = chunks;
+      c.actor_objective = objective;
+      c.ent_coef = 0.01;
+      c.vf_coef = 0.5;
+      ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
+      set_biases(agent.network(), {{"policy", kLogits}, {"value", {0.2F}}});
+      const AcMetrics m = agent.update(buffer, 0.0);
+      const double policy = objective == "log_prob" ? -(0.5 * kLnQuarter + 1.5 * kLnThreeQuarters) / 2  // 0.562335
+                                                    : -(0.5 * 0.25 + 1.5 * 0.75) / 2;                   // −0.625
+      const double entropy = -(0.25 * kLnQuarter + 0.75 * kLnThreeQuarters);
+      const double value = (0.8 * 0.8 + 1.8 * 1.8) / 2;  // 1.94
+      EXPECT_NEAR(m.policy_loss, policy, 1e-5) << objective;
+      EXPECT_NEAR(m.entropy, entropy, 1e-5);
+      EXPECT_NEAR(m.value_loss, value, 1e-5);
+      EXPECT_NEAR(m.loss, policy - 0.01 * entropy + 0.5 * value, 1e-5);
+      EXPECT_DOUBLE_EQ(m.needs_loss, 0.0);
+    }
   }
 }
 
@@ -106,20 +111,24 @@ TEST(ActorCriticUpdate, PpoClipsTheRatioAndTheValueAndNormalisesAdvantages) {
   // and min(1.5·0.7071, 1.2·0.7071): policy loss −(−1.1 + 1.2)·0.7071/2 = −0.0353553.
   const RolloutBuffer buffer =
       rollout({static_cast<float>(std::log(0.25 / 1.1)), std::log(0.5F)}, {{0.5F}, {0.5F}}, {{1.F}, {2.F}});
-  AcConfig c = config("ppo", false);
-  c.clip_range = 0.2;
-  c.clip_range_vf = 0.1;
-  c.vf_coef = 1.0;
-  ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
-  set_biases(agent.network(), {{"policy", kLogits}, {"value", {0.8F}}});
-  const AcMetrics m = agent.update(buffer, 0.0);
-  EXPECT_NEAR(m.policy_loss, -0.1 * std::sqrt(0.5) / 2, 1e-5);
-  EXPECT_NEAR(m.clip_fraction, 0.5, 1e-9);
-  EXPECT_NEAR(m.approx_kl, ((0.1 - std::log(1.1)) + (0.5 - std::log(1.5))) / 2, 1e-5);  // 0.0496124
-  // V = 0.8 moves more than 0.1 from the stored 0.5: clipped to 0.6; the loss takes the larger error per
-  // sample: max((0.8 − 1)², (0.6 − 1)²) = 0.16 and max((0.8 − 2)², (0.6 − 2)²) = 1.96.
-  EXPECT_NEAR(m.value_loss, (0.16 + 1.96) / 2, 1e-5);
-  EXPECT_NEAR(m.loss, m.policy_loss + m.value_loss, 1e-5);
+  for (int chunks : {1, 2}) {  // 2: one sample per chunk, the batch statistics still over both
+    SCOPED_TRACE(chunks);
+    AcConfig c = config("ppo", false);
+    c.update_chunks = chunks;
+    c.clip_range = 0.2;
+    c.clip_range_vf = 0.1;
+    c.vf_coef = 1.0;
+    ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
+    set_biases(agent.network(), {{"policy", kLogits}, {"value", {0.8F}}});
+    const AcMetrics m = agent.update(buffer, 0.0);
+    EXPECT_NEAR(m.policy_loss, -0.1 * std::sqrt(0.5) / 2, 1e-5);
+    EXPECT_NEAR(m.clip_fraction, 0.5, 1e-9);
+    EXPECT_NEAR(m.approx_kl, ((0.1 - std::log(1.1)) + (0.5 - std::log(1.5))) / 2, 1e-5);  // 0.0496124
+    // V = 0.8 moves more than 0.1 from the stored 0.5: clipped to 0.6; the loss takes the larger error per
+    // sample: max((0.8 − 1)², (0.6 − 1)²) = 0.16 and max((0.8 − 2)², (0.6 − 2)²) = 1.96.
+    EXPECT_NEAR(m.value_loss, (0.16 + 1.96) / 2, 1e-5);
+    EXPECT_NEAR(m.loss, m.policy_loss + m.value_loss, 1e-5);
+  }
 }
 
 TEST(ActorCriticUpdate, IvA2cWeighsTheAdvantagesAndTrainsTheNeeds) {
@@ -128,19 +137,23 @@ TEST(ActorCriticUpdate, IvA2cWeighsTheAdvantagesAndTrainsTheNeeds) {
   // −mean(π(a)·(w_now·A)) = −(0.25·1.25 + 0.75·0.5)/2 = −0.34375. V = [0.1, 0.2, 0.3] against R = r.
   const RolloutBuffer buffer = rollout({0.F, 0.F}, {{0.F, 0.F, 0.F}, {0.F, 0.F, 0.F}},
                                        {{1.F, 0.F, 2.F}, {0.F, 2.F, 0.F}}, {{.5F, .25F, .25F}, {.5F, .25F, .25F}});
-  AcConfig c = config("a2c", true);
-  c.vf_coef = 0.5;
-  c.needs_coef = 2.0;
-  ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
-  set_biases(agent.network(),
-             {{"policy", kLogits}, {"value", {0.1F, 0.2F, 0.3F}}, {"needs", {0.F, 0.F, std::log(2.F)}}});
-  const AcMetrics m = agent.update(buffer, 0.0);
-  const double policy = -(1.0 * kLnQuarter + 0.5 * kLnThreeQuarters) / 2;  // 0.765068
-  const double value = ((0.81 + 0.04 + 2.89) + (0.01 + 3.24 + 0.09)) / 2;  // 3.54
-  EXPECT_NEAR(m.policy_loss, policy, 1e-5);
-  EXPECT_NEAR(m.needs_loss, -0.34375, 1e-5);
-  EXPECT_NEAR(m.value_loss, value, 1e-5);
-  EXPECT_NEAR(m.loss, policy + 0.5 * value + 2.0 * -0.34375, 1e-5);
+  for (int chunks : {1, 2}) {  // 2: one sample per chunk, the batch statistics still over both
+    SCOPED_TRACE(chunks);
+    AcConfig c = config("a2c", true);
+    c.update_chunks = chunks;
+    c.vf_coef = 0.5;
+    c.needs_coef = 2.0;
+    ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
+    set_biases(agent.network(),
+               {{"policy", kLogits}, {"value", {0.1F, 0.2F, 0.3F}}, {"needs", {0.F, 0.F, std::log(2.F)}}});
+    const AcMetrics m = agent.update(buffer, 0.0);
+    const double policy = -(1.0 * kLnQuarter + 0.5 * kLnThreeQuarters) / 2;  // 0.765068
+    const double value = ((0.81 + 0.04 + 2.89) + (0.01 + 3.24 + 0.09)) / 2;  // 3.54
+    EXPECT_NEAR(m.policy_loss, policy, 1e-5);
+    EXPECT_NEAR(m.needs_loss, -0.34375, 1e-5);
+    EXPECT_NEAR(m.value_loss, value, 1e-5);
+    EXPECT_NEAR(m.loss, policy + 0.5 * value + 2.0 * -0.34375, 1e-5);
+  }
 }
 
 TEST(ActorCriticUpdate, IvPpoUsesTheActingWeightsInsideTheClippedSurrogate) {
@@ -149,14 +162,19 @@ TEST(ActorCriticUpdate, IvPpoUsesTheActingWeightsInsideTheClippedSurrogate) {
   const RolloutBuffer buffer = rollout({static_cast<float>(kLnQuarter), static_cast<float>(kLnThreeQuarters)},
                                        {{0.F, 0.F, 0.F}, {0.F, 0.F, 0.F}}, {{1.F, 0.F, 2.F}, {0.F, 2.F, 0.F}},
                                        {{.5F, .25F, .25F}, {.5F, .25F, .25F}});
-  AcConfig c = config("ppo", true);
-  c.normalize_advantage = false;
-  ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
-  set_biases(agent.network(), {{"policy", kLogits}, {"value", {0.F, 0.F, 0.F}}, {"needs", {0.F, 0.F, std::log(2.F)}}});
-  const AcMetrics m = agent.update(buffer, 0.0);
-  EXPECT_NEAR(m.policy_loss, -0.75, 1e-5);
-  EXPECT_NEAR(m.needs_loss, -0.34375, 1e-5);
-  EXPECT_NEAR(m.clip_fraction, 0.0, 1e-9);
+  for (int chunks : {1, 2}) {  // 2: one sample per chunk, the batch statistics still over both
+    SCOPED_TRACE(chunks);
+    AcConfig c = config("ppo", true);
+    c.update_chunks = chunks;
+    c.normalize_advantage = false;
+    ActorCriticAgent agent(envs::CartPole().spec(), c, torch::kCPU, 1);
+    set_biases(agent.network(),
+               {{"policy", kLogits}, {"value", {0.F, 0.F, 0.F}}, {"needs", {0.F, 0.F, std::log(2.F)}}});
+    const AcMetrics m = agent.update(buffer, 0.0);
+    EXPECT_NEAR(m.policy_loss, -0.75, 1e-5);
+    EXPECT_NEAR(m.needs_loss, -0.34375, 1e-5);
+    EXPECT_NEAR(m.clip_fraction, 0.0, 1e-9);
+  }
 }
 
 }  // namespace

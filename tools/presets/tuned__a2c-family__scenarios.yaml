@@ -8,6 +8,9 @@
 # >= 50%, random 105 and 0%), Arena 4.34 (target >= 19.2, 5x random 3.84: missed by 4.4x). On the Arena the
 # policy stays uniform over the 128 actions (entropy ln 128 throughout); ent_coef 0.001 reached 3.48 and
 # n_steps 20 6.48 (docs/experiments/arena-tuning/).
+# update_chunks 2: each update's gradient as two chunks on the two torch threads, summed in order (the same
+# math; on 2 cores PPO 1,081-1,256 -> 1,507-1,538 agent steps/s, A2C 2,616-3,244 -> 3,072-3,594;
+# ivrl-bench train --algo ALGO --env defend_the_center --set ac.update_chunks=1|2, interleaved).
 steps: 500000
 num_envs: 16
 torch_threads: 2
@@ -16,6 +19,7 @@ env:
   game: {width: 160, height: 120, format: gray, frame_skip: 4}
   frames: {enabled: true, width: 84, height: 84, stack: 4}
 ac:
+  update_chunks: 2
   n_steps: 5
   gamma: 0.99
   gae_lambda: 1.0
