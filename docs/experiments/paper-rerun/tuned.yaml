@@ -2,7 +2,10 @@
 # the default budget of 1M agent steps per run, greedy evaluation over 50 episodes. Budget on this 2-core
 # machine (one run at a time, 2 threads): A2C family ~5.5 min per run, PPO family ~13.5 min, DQN family
 # ~15 min: ~20 hours for the 96 runs. docs/experiments/paper-rerun/run.sh runs what is missing and
-# regenerates docs/results/.
+# regenerates docs/results/. The cells exported so far ran on the build of commit cba4053, whose tuned
+# actor-critic presets had no update_chunks (1); from 728cd24 they use 2 (the same math, other rounding), so
+# a cell started on the old build resumes only there (its stored config differs): finish it with that build
+# (IVRL_BIN=DIR run.sh tuned) or remove its run directory to start it again.
 algos: [a2c, iv-a2c, ppo, iv-ppo, dqn, iv-dqn, double-dqn, dueling-dqn]  # cheapest first
 envs: [defend_the_center, defend_the_line, deadly_corridor, arena]
 seeds: [1, 2, 3]
