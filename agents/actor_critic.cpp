@@ -70,24 +70,22 @@ struct ActorCriticAgent::Batch {
   torch::Tensor returns;     ///< [B, V]
   torch::Tensor weights;     ///< [B, K] the needs weights acted with (IV variants; undefined for the baselines)
 
-  Batch slice(std::int64_t begin, std::int64_t end) const {
-    return Batch{obs.slice(0, begin, end),
-                 actions.slice(0, begin, end),
-                 log_probs.slice(0, begin, end),
-                 values.slice(0, begin, end),
-                 advantages.slice(0, begin, end),
-                 returns.slice(0, begin, end),
-                 weights.defined() ? weights.slice(0, begin, end) : torch::Tensor()};
+  /// The batch with `f` applied to each tensor (the baselines' undefined weights stay undefined).
+  template <typename F>
+  Batch map(F f) const {
+    return Batch{f(obs),
+                 f(actions),
+                 f(log_probs),
+                 f(values),
+                 f(advantages),
+                 f(returns),
+                 weights.defined() ? f(weights) : torch::Tensor()};
   }
-
+  Batch slice(std::int64_t begin, std::int64_t end) const {
+    return map([&](const torch::Tensor& t) { return t.slice(0, begin, end); });
+  }
   Batch select(const torch::Tensor& index) const {
-    return Batch{obs.index_select(0, index),
-                 actions.index_select(0, index),
-                 log_probs.index_select(0, index),
-                 values.index_select(0, index),
-                 advantages.index_select(0, index),
-                 returns.index_select(0, index),
-                 weights.defined() ? weights.index_select(0, index) : torch::Tensor()};
+    return map([&](const torch::Tensor& t) { return t.index_select(0, index); });
   }
 };
 
@@ -274,15 +272,16 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
   }
   const std::int64_t size = batch.obs.size(0);
   const int chunks = static_cast<int>(std::min<std::int64_t>(config_.update_chunks, size));
+  const std::vector<torch::Tensor> params = network().parameters();
   std::vector<LossTerms> terms(static_cast<std::size_t>(chunks));
-  networks::compute_chunked_gradients(network().parameters(), chunks, [&](int c) {
+  networks::compute_chunked_gradients(params, chunks, [&](int c) {
     const std::int64_t begin = size * c / chunks;
     const std::int64_t end = size * (c + 1) / chunks;
     LossTerms& part = terms[static_cast<std::size_t>(c)];
     part = loss_terms(batch.slice(begin, end), advantage.slice(0, begin, end), clipped, size);
     return part.loss;
   });
-  if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
+  if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(params, config_.max_grad_norm);
   optimizer_->step();
 
   AcMetrics metrics;

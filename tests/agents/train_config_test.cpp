@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "core/config.h"
 #include "core/error.h"
 
@@ -60,19 +63,28 @@ TEST(TrainConfig, SwitchesTheAlgoImpliesAreRefusedWhenTheUserSetsThem) {
   EXPECT_EQ(settings_error("dqn", "dqn:\n  lr: 0.001\n"), "");
 }
 
-// dqn.trunk_fc (issue 13): a negative, huge or non-numeric width is refused at load, naming the key.
-TEST(TrainConfig, TrunkFcOutOfRangeOrMalformedIsRefused) {
-  for (const std::string value : {"-1", "65537", "wide", "''"}) {
-    TrainConfig config;
-    ConfigSchema schema;
-    config.describe(schema);
-    try {
-      load_yaml_string("dqn:\n  trunk_fc: " + value + "\n", "user.yaml", schema);
-      ADD_FAILURE() << value << " was accepted";
-    } catch (const ConfigError& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("trunk_fc"), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+// dqn.trunk_fc and ac.update_chunks (issue 13): out of range or non-numeric is refused at load, naming the key.
+TEST(TrainConfig, TrunkFcAndUpdateChunksOutOfRangeOrMalformedAreRefused) {
+  struct Case {
+    std::string section;
+    std::string key;
+    std::vector<std::string> values;
+  };
+  const std::vector<Case> cases = {{"dqn", "trunk_fc", {"-1", "65537", "wide", "''"}},
+                                   {"ac", "update_chunks", {"0", "4097", "two", "''"}}};
+  for (const auto& [section, key, values] : cases) {
+    for (const std::string& value : values) {
+      TrainConfig config;
+      ConfigSchema schema;
+      config.describe(schema);
+      try {
+        load_yaml_string(section + ":\n  " + key + ": " + value + "\n", "user.yaml", schema);
+        ADD_FAILURE() << section << "." << key << ": " << value << " was accepted";
+      } catch (const ConfigError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find(key), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+      }
     }
   }
 }
