@@ -3,9 +3,14 @@
 include(embed_scenarios)
 set(IVRL_SCENARIO_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/arena.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/basic.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/deadly_corridor.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_center.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/defend_the_line.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/health_gathering.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/health_gathering_supreme.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/my_way_home.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/take_cover.yaml
 )
 ivrl_embed_texts(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp HEADER envs/game/builtin_scenarios.h
                  NAMESPACE ivrl::envs::game FUNCTION builtin_scenarios FILES ${IVRL_SCENARIO_FILES})

@@ -43,6 +43,8 @@ ivrl_add_test(envs_game_player_test SOURCES envs/game/player_test.cpp LIBS ivrl_
 ivrl_add_test(envs_game_renderer_test SOURCES envs/game/renderer_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_scenario_rules_test SOURCES envs/game/scenario_rules_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_scenario_test SOURCES envs/game/scenario_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_spawners_test SOURCES envs/game/spawners_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_standard_scenarios_test SOURCES envs/game/standard_scenarios_test.cpp LIBS ivrl_envs)
 target_compile_definitions(envs_game_scenario_test PRIVATE IVRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 ivrl_add_test(tools_ivrl_rollout_test SOURCES tools/ivrl_rollout_test.cpp)

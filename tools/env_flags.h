@@ -21,8 +21,7 @@ struct EnvFlags {
   /// Registers the flags on `app`; `with_buttons` adds --buttons.
   void add_to(CLI::App& app, bool with_buttons) {
     app.add_option("--env", env,
-                   "environment: cartpole, lure, defend_the_center, defend_the_line, deadly_corridor, arena, or a "
-                   "scenario .yaml")
+                   fmt::format("environment: {}, or a scenario .yaml", fmt::join(envs::builtin_env_names(), ", ")))
         ->required();
     app.add_option("--frame-skip", frame_skip, "tics per agent step (game envs; default 4)");
     app.add_option("--resolution", resolution, "render resolution WxH (game envs; default 160x120)");

@@ -12,6 +12,7 @@
 #include "agents/train_config.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "envs/registry.h"
 #include "tools/cli.h"
 #include "tools/presets.h"
 
@@ -27,9 +28,7 @@ struct TrainFlags {
   void add_to(CLI::App& app, const std::string& steps_doc, bool required = true) {
     app.add_option("--algo", algo, "dqn, double-dqn, dueling-dqn, iv-dqn, a2c, ppo, iv-a2c, iv-ppo")
         ->required(required);
-    app.add_option("--env", env,
-                   "cartpole, lure, defend_the_center, defend_the_line, deadly_corridor, arena, or a "
-                   "scenario .yaml")
+    app.add_option("--env", env, fmt::format("{}, or a scenario .yaml", fmt::join(envs::builtin_env_names(), ", ")))
         ->required(required);
     app.add_option("--preset", preset, "shipped settings for (algo, env): tuned (default) or paper");
     app.add_option("--config", config, "YAML overlaid on the preset");

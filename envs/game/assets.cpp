@@ -162,6 +162,17 @@ Sprite monster_sprite(MonsterKind kind) {
     case MonsterKind::kHellKnight:
       sprite.image = humanoid(w, h, {200, 180, 150}, {120, 100, 80}, {210, 190, 160}, {60, 160, 60});
       break;
+    case MonsterKind::kCacodemon: {
+      Image image = blank(w, h, true);
+      ellipse(image, w / 2.0, h / 2.0, w * 0.48, h * 0.46, {190, 30, 30});   // round red body
+      ellipse(image, w / 2.0, h * 0.35, w * 0.14, h * 0.12, {60, 200, 60});  // one green eye
+      ellipse(image, w / 2.0, h * 0.35, w * 0.06, h * 0.06, {20, 60, 160});  // its pupil
+      ellipse(image, w / 2.0, h * 0.68, w * 0.28, h * 0.12, {70, 0, 10});    // the mouth
+      rect(image, static_cast<int>(w * 0.3), static_cast<int>(h * 0.6), static_cast<int>(w * 0.7),
+           static_cast<int>(h * 0.63), {245, 245, 235});  // teeth
+      sprite.image = std::move(image);
+      break;
+    }
   }
   return sprite;
 }
@@ -212,19 +223,24 @@ std::array<Sprite, kNumItemKinds> make_item_sprites() {
   }
   armor.bright = true;
   items[static_cast<std::size_t>(ItemKind::kGreenArmor)] = std::move(armor);
+  Sprite poison = sized(10, 16);  // a dark vial with a purple liquid
+  rect(poison.image, 3, 0, 7, 4, {90, 90, 90});
+  ellipse(poison.image, 5, 10, 5, 6, {130, 30, 160});
+  items[static_cast<std::size_t>(ItemKind::kPoison)] = std::move(poison);
   return items;
 }
 
 }  // namespace
 
 const std::vector<std::string>& wall_texture_names() {
-  static const std::vector<std::string> kNames = {"brick", "stone", "metal", "wood", "tech"};
+  static const std::vector<std::string> kNames = {"brick", "stone", "metal", "wood",  "tech",
+                                                  "crate", "door",  "panel", "slime", "silver"};
   return kNames;
 }
 
 const std::vector<std::string>& flat_texture_names() {
-  static const std::vector<std::string> kNames = {"gray_floor", "brown_floor", "green_floor", "dark_ceiling",
-                                                  "light_ceiling"};
+  static const std::vector<std::string> kNames = {"gray_floor",   "brown_floor",   "green_floor",
+                                                  "dark_ceiling", "light_ceiling", "nukage"};
   return kNames;
 }
 
@@ -270,6 +286,22 @@ std::shared_ptr<const Assets> make_assets() {
              const bool light = (v % 32 > 12 && v % 32 < 18) && (u % 16 > 4 && u % 16 < 12);
              return light ? 2.2 : (u % 16 == 0 || v % 32 == 0) ? 0.5 : 1.0;
            }));
+  // Five more, so that every room of my_way_home has its own colour as in ViZDoom's WAD.
+  add_wall("crate", texture({150, 120, 70}, 6, 0.2, [](int u, int v) {
+             return (u % 32 < 3 || v % 32 < 3 || (u % 32) == (v % 32)) ? 0.55 : 1.0;  // boards and a brace
+           }));
+  add_wall("door", texture({110, 100, 95}, 7, 0.1, [](int u, int v) {
+             return (u == 31 || u == 32) ? 0.35 : (v % 16 == 0) ? 0.7 : 1.0;  // two leaves, ribbed
+           }));
+  add_wall("panel", texture({60, 70, 140}, 8, 0.15, [](int u, int v) {
+             return (u % 16 > 3 && u % 16 < 12 && v % 16 > 3 && v % 16 < 12) ? 1.6 : 0.8;  // lit squares
+           }));
+  add_wall("slime", texture({50, 150, 60}, 9, 0.3, [](int u, int v) {
+             return 0.75 + 0.25 * std::sin(v * 0.4 + std::sin(u * 0.3) * 2.0);  // falling streaks
+           }));
+  add_wall("silver", texture({170, 170, 175}, 10, 0.05, [](int u, int v) {
+             return (u % 64 < 2 || v % 16 < 1) ? 0.6 : 1.0 + 0.1 * ((u + v) % 8) / 8.0;
+           }));
   auto add_flat = [&](const char* name, Rgb color) {
     assets->flat_names.emplace_back(name);
     assets->flats.push_back(color);
@@ -279,6 +311,7 @@ std::shared_ptr<const Assets> make_assets() {
   add_flat("green_floor", {60, 85, 60});
   add_flat("dark_ceiling", {50, 50, 55});
   add_flat("light_ceiling", {120, 120, 125});
+  add_flat("nukage", {70, 140, 45});
   if (assets->wall_names != wall_texture_names() || assets->flat_names != flat_texture_names()) {
     throw std::logic_error("make_assets: texture names out of sync with wall_texture_names()/flat_texture_names()");
   }
@@ -286,6 +319,7 @@ std::shared_ptr<const Assets> make_assets() {
     assets->monsters[static_cast<std::size_t>(k)] = monster_sprite(static_cast<MonsterKind>(k));
   assets->fireball = ball_sprite({250, 120, 20}, {255, 240, 120}, 16);
   assets->knight_ball = ball_sprite({60, 230, 60}, {220, 255, 200}, 18);
+  assets->caco_ball = ball_sprite({200, 40, 200}, {255, 170, 255}, 16);
   assets->puff = ball_sprite({200, 200, 200}, {255, 255, 255}, 8);
   assets->blood = ball_sprite({170, 0, 0}, {230, 40, 40}, 8);
   assets->blood.bright = false;

@@ -57,6 +57,7 @@ struct Assets {
   std::array<Sprite, kNumMonsterKinds> monsters;
   Sprite fireball;                          ///< imp projectile
   Sprite knight_ball;                       ///< hell knight projectile
+  Sprite caco_ball;                         ///< cacodemon projectile
   Sprite puff;                              ///< bullet hitting a wall
   Sprite blood;                             ///< bullet hitting a thing
   std::array<Sprite, kNumItemKinds> items;  ///< pickups, by ItemKind

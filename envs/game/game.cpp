@@ -7,7 +7,7 @@ namespace ivrl::envs::game {
 
 namespace {
 // Projectile slots reserved at reset, so that a tic never allocates.
-constexpr std::size_t kMaxProjectiles = 64;
+constexpr std::size_t kMaxProjectiles = 256;
 }  // namespace
 
 Vec2 move_direction(int movedir) {
@@ -18,11 +18,18 @@ Vec2 move_direction(int movedir) {
 }
 
 Game::Game(std::shared_ptr<const Scenario> scenario) : scenario_(std::move(scenario)) {
-  const std::size_t dynamic =
+  std::size_t dynamic =
       scenario_->random_spawns.enabled ? static_cast<std::size_t>(scenario_->random_spawns.max_monsters) : 0;
+  // Twice a spawner's cap: its dead stay for kDeathTics before their entries are reused.
+  for (const MonsterSpawner& spawner : scenario_->monster_spawners)
+    dynamic += 2 * static_cast<std::size_t>(spawner.max_alive);
   monsters_.reserve(scenario_->monsters.size() + dynamic);
   monsters_.resize(scenario_->monsters.size());
   projectiles_.reserve(kMaxProjectiles);
+  std::size_t spawned_items = 0;
+  for (const ItemSpawner& spawner : scenario_->item_spawners)
+    spawned_items += static_cast<std::size_t>(spawner.max_present);
+  items_.reserve(scenario_->items.size() + spawned_items);
   items_.resize(scenario_->items.size());
 }
 
@@ -72,19 +79,27 @@ void Game::reset(std::uint64_t seed) {
   goal_reached_ = false;
   projectiles_.clear();
   monsters_.resize(scenario_->monsters.size());  // drop random spawns (capacity stays reserved)
+  items_.resize(scenario_->items.size());        // drop spawned items
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const ItemSpawn& spawn = scenario_->items[i];
-    items_[i] = Item{spawn.kind, spawn.position, true, 0};
+    items_[i] = Item{spawn.kind, spawn.position, true, 0, item_class(spawn.kind).health, -1};
   }
   if (start.random_start) {
     Vec2 spot;
     if (find_free_spot(player_.radius, 0, &spot)) player_.pos = spot;
     player_.angle = rng_.uniform(-kPi, kPi);
   }
+  if (!start.starts.empty()) {
+    player_.pos = start.starts[rng_.below(static_cast<std::uint32_t>(start.starts.size()))];
+  }
+  if (start.random_angle) player_.angle = rng_.uniform(-kPi, kPi);
   effects_.fill(Effect{});
   for (std::size_t slot = 0; slot < monsters_.size(); ++slot) {
     monsters_[slot] = Monster{};
     spawn_monster(static_cast<int>(slot), false);
+  }
+  for (int s = 0; s < static_cast<int>(scenario_->item_spawners.size()); ++s) {
+    for (int k = 0; k < scenario_->item_spawners[static_cast<std::size_t>(s)].initial; ++k) spawn_item(s);
   }
   const TicInput idle;
   for (int t = 0; t < scenario_->episode_start_time && !episode_over(); ++t) tick(idle);
@@ -94,6 +109,7 @@ void Game::tick(const TicInput& input) {
   if (episode_over()) return;
   const Vec2 before = player_.pos;
   player_think(input);
+  update_floor_damage();
   update_progress_reward(before);
   for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
     if (monsters_[static_cast<std::size_t>(i)].present) monster_think(i);
@@ -101,6 +117,8 @@ void Game::tick(const TicInput& input) {
   move_projectiles();
   update_respawns();
   update_random_spawns();
+  update_monster_spawners();
+  update_item_spawners();
   update_ammo_regen();
   update_visuals();
   ++tic_;
@@ -119,26 +137,107 @@ GameVariables Game::variables() const {
   return v;
 }
 
+void Game::place_monster(Monster& m, const MonsterSpawn& spawn) {
+  m = Monster{};
+  m.kind = spawn.kind;
+  m.pos = spawn.position;
+  if (spawn.in_box) {
+    m.pos = {rng_.uniform(spawn.position.x, spawn.box_high.x), rng_.uniform(spawn.position.y, spawn.box_high.y)};
+  }
+  m.angle = spawn.angle;
+  m.health = spawn.health;
+  m.speed = spawn.speed;
+  m.passive = spawn.passive;
+  m.ends_episode = spawn.ends_episode;
+  m.reaction_time = scenario_->skill >= 5 ? 0 : 8;
+  m.present = true;
+  m.lives = 1;
+  m.state = MonsterState::kIdle;
+  m.tics = 10;  // a spawned thing's first state runs no action: the first A_Look comes 10 tics later
+}
+
 void Game::spawn_monster(int slot, bool respawn) {
   const MonsterSpawn& spawn = scenario_->monsters[static_cast<std::size_t>(slot)];
   Monster& m = monsters_[static_cast<std::size_t>(slot)];
   const int lives = m.lives;
-  m = Monster{};
-  m.kind = spawn.kind;
+  place_monster(m, spawn);
   m.lives = lives + 1;
-  m.pos = spawn.position;
-  m.angle = spawn.angle;
   if (respawn && spawn.respawn.place == RespawnPlace::kRing) {
     const double a = rng_.uniform(0.0, 2.0 * kPi);
     m.pos = spawn.respawn.ring_center + direction(a) * spawn.respawn.ring_radius;
     m.angle = wrap_angle(a + kPi);
   }
   m.health = spawn.health + (m.lives - 1) * spawn.respawn.health_growth;
-  m.speed = spawn.speed;
-  m.reaction_time = scenario_->skill >= 5 ? 0 : 8;
-  m.present = true;
-  m.state = MonsterState::kIdle;
-  m.tics = 10;  // a spawned thing's first state runs no action: the first A_Look comes 10 tics later
+}
+
+int Game::dynamic_monster_entry() {
+  for (std::size_t i = scenario_->monsters.size(); i < monsters_.size(); ++i) {
+    if (monsters_[i].state == MonsterState::kDead && tic_ - monsters_[i].death_tic >= kDeathTics) {
+      return static_cast<int>(i);
+    }
+  }
+  if (monsters_.size() == monsters_.capacity()) return -1;
+  monsters_.emplace_back();
+  return static_cast<int>(monsters_.size()) - 1;
+}
+
+void Game::update_monster_spawners() {
+  for (int s = 0; s < static_cast<int>(scenario_->monster_spawners.size()); ++s) {
+    const MonsterSpawner& spawner = scenario_->monster_spawners[static_cast<std::size_t>(s)];
+    if (tic_ < spawner.first_tic || (tic_ - spawner.first_tic) % spawner.period_tics != 0) continue;
+    int alive_now = 0;
+    for (std::size_t i = scenario_->monsters.size(); i < monsters_.size(); ++i) {
+      alive_now += monsters_[i].spawner == s && alive(static_cast<int>(i)) ? 1 : 0;
+    }
+    if (alive_now >= spawner.max_alive) continue;
+    const int entry = dynamic_monster_entry();
+    if (entry < 0) continue;
+    Monster& m = monsters_[static_cast<std::size_t>(entry)];
+    place_monster(m, spawner.monster);
+    m.spawner = s;
+  }
+}
+
+bool Game::spawn_item(int index) {
+  const ItemSpawner& spawner = scenario_->item_spawners[static_cast<std::size_t>(index)];
+  Item* entry = nullptr;
+  int present = 0;
+  for (std::size_t i = scenario_->items.size(); i < items_.size(); ++i) {
+    if (items_[i].present) {
+      present += items_[i].spawner == index ? 1 : 0;
+    } else if (entry == nullptr) {
+      entry = &items_[i];
+    }
+  }
+  if (present >= spawner.max_present) return false;
+  const double radius = item_class(spawner.kind).radius;
+  for (int attempt = 0; attempt < 32; ++attempt) {
+    const Vec2 p = {rng_.uniform(spawner.area_low.x, spawner.area_high.x),
+                    rng_.uniform(spawner.area_low.y, spawner.area_high.y)};
+    // ZDoom's Spawn fails on a spot inside a wall or against a solid thing (the player); items may overlap.
+    if (!map().inside(p) || map().blocking_wall(p, radius) >= 0) continue;
+    if (boxes_overlap(p, radius, player_.pos, player_.radius)) continue;
+    if (entry == nullptr) {
+      if (items_.size() == items_.capacity()) return false;
+      entry = &items_.emplace_back();
+    }
+    *entry = Item{spawner.kind, p, true, 0, spawner.health, index};
+    return true;
+  }
+  return false;
+}
+
+void Game::update_item_spawners() {
+  for (int s = 0; s < static_cast<int>(scenario_->item_spawners.size()); ++s) {
+    const ItemSpawner& spawner = scenario_->item_spawners[static_cast<std::size_t>(s)];
+    if (spawner.period_tics <= 0 || tic_ < spawner.first_tic) continue;
+    if ((tic_ - spawner.first_tic) % spawner.period_tics == 0) spawn_item(s);
+  }
+}
+
+void Game::update_floor_damage() {
+  const FloorDamage& floor = scenario_->floor_damage;
+  if (floor.amount > 0 && tic_ % floor.period_tics == 0) damage_player(floor.amount, player_.pos);
 }
 
 void Game::kill_monster(int index, int /*source*/) {
@@ -148,6 +247,7 @@ void Game::kill_monster(int index, int /*source*/) {
   m.death_tic = tic_;
   m.present = true;  // falls for kDeathTics, then vanishes or stays as a corpse (update_visuals)
   ++kills_;
+  if (m.ends_episode) goal_reached_ = true;
   scenario_reward_ += scenario_->rewards.per_kill + scenario_->rewards.per_class[static_cast<std::size_t>(m.kind)];
 }
 
@@ -182,20 +282,12 @@ void Game::update_random_spawns() {
   const RandomSpawns& spawns = scenario_->random_spawns;
   if (!spawns.enabled || tic_ < spawns.start_tic || (tic_ - spawns.start_tic) % spawns.period_tics != 0) return;
   for (int k = 0; k < kNumMonsterKinds; ++k) {
-    if (rng_.uniform() >= spawns.probability[static_cast<std::size_t>(k)]) continue;
+    const double probability = spawns.probability[static_cast<std::size_t>(k)];
+    if (probability <= 0 || rng_.uniform() >= probability) continue;  // classes not listed draw nothing
     const auto kind = static_cast<MonsterKind>(k);
-    // Reuse a dead spawned monster's entry, else append within the reserved capacity.
-    Monster* entry = nullptr;
-    for (std::size_t i = scenario_->monsters.size(); i < monsters_.size(); ++i) {
-      if (monsters_[i].state == MonsterState::kDead && tic_ - monsters_[i].death_tic >= kDeathTics) {
-        entry = &monsters_[i];
-        break;
-      }
-    }
-    if (entry == nullptr) {
-      if (monsters_.size() == monsters_.capacity()) continue;
-      entry = &monsters_.emplace_back();
-    }
+    const int index = dynamic_monster_entry();
+    if (index < 0) continue;
+    Monster* entry = &monsters_[static_cast<std::size_t>(index)];
     Vec2 spot;
     if (!find_free_spot(monster_class(kind).radius, spawns.min_player_distance, &spot)) {
       if (entry == &monsters_.back() && entry->lives == 0) monsters_.pop_back();
@@ -294,6 +386,7 @@ void Game::damage_monster(int index, int amount, int source) {
     kill_monster(index, source);
     return;
   }
+  if (m.passive) return;
   m.just_hit = true;
   m.reaction_time = 0;
   // Infighting: a monster hurt by another turns on it (unless it is busy with a grudge already).

@@ -71,10 +71,13 @@ struct Monster {
   bool just_attacked = false;
   bool just_hit = false;
   int target = kTargetPlayer;
-  int lives = 0;         ///< times this slot has spawned
-  int threshold = 0;     ///< chase steps left before it may switch targets again (infighting)
-  bool present = false;  ///< in the world (alive, or a corpse that stays)
-  int death_tic = 0;     ///< tic of the last death
+  int lives = 0;              ///< times this slot has spawned
+  int threshold = 0;          ///< chase steps left before it may switch targets again (infighting)
+  bool present = false;       ///< in the world (alive, or a corpse that stays)
+  int death_tic = 0;          ///< tic of the last death
+  bool passive = false;       ///< never wakes, moves or attacks
+  bool ends_episode = false;  ///< its death ends the episode
+  int spawner = -1;           ///< index of the MonsterSpawner that made it (−1: a scenario slot or a random spawn)
 };
 
 struct Projectile {
@@ -93,6 +96,8 @@ struct Item {
   Vec2 pos;
   bool present = false;
   int respawn_tic = 0;  ///< tic it comes back (when picked up and respawning)
+  int health = 0;       ///< health it gives
+  int spawner = -1;     ///< index of the ItemSpawner that placed it (−1: a scenario item)
 };
 
 /// Short-lived visual effects (no effect on the simulation): bullet puffs on walls, blood on things.
@@ -196,10 +201,21 @@ class Game {
 
   // game.cpp
   void spawn_monster(int slot, bool respawn);
+  /// Resets `m` to a fresh first life of `spawn` (its position drawn from the box if it has one).
+  void place_monster(Monster& m, const MonsterSpawn& spawn);
+  /// Index of an entry for a monster spawned during the episode: a spawned one dead long enough is
+  /// reused, else one is appended within the reserved capacity; −1 when full.
+  int dynamic_monster_entry();
+  void update_monster_spawners();
+  void update_floor_damage();
   void kill_monster(int index, int source);
   void update_respawns();
   void update_ammo_regen();
   void pick_up_items();
+  /// Places one item of spawner `index` at a random free spot of its area; false when none was found or
+  /// the spawner has max_present items lying around.
+  bool spawn_item(int index);
+  void update_item_spawners();
   void update_random_spawns();
   void nightmare_respawn(std::size_t slot);
   /// A random spot inside the walls where a box of half-size `radius` fits, away from the player

@@ -6,8 +6,8 @@
 
 namespace ivrl::envs::game {
 
-enum class ItemKind : int { kMedkit, kStimpack, kClip, kAmmoBox, kGreenArmor };
-inline constexpr int kNumItemKinds = 5;
+enum class ItemKind : int { kMedkit, kStimpack, kClip, kAmmoBox, kGreenArmor, kPoison };
+inline constexpr int kNumItemKinds = 6;
 
 struct ItemClass {
   std::string_view name;
@@ -16,6 +16,7 @@ struct ItemClass {
   int health_cap;  ///< 100: medkits and stimpacks never heal past it
   int ammo;        ///< bullets given (× the skill's ammo factor), up to 200
   int armor;       ///< armor set to this when the current armor is lower (green armor: 100)
+  int damage;      ///< damage done to the player on pickup (health_gathering_supreme's poison vial: 30)
 };
 
 const ItemClass& item_class(ItemKind kind);

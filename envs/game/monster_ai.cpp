@@ -33,7 +33,7 @@ double turn_toward(double angle, int movedir) {
 void Game::wake_all() {
   for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
     Monster& m = monsters_[static_cast<std::size_t>(i)];
-    if (alive(i) && m.state == MonsterState::kIdle) {
+    if (alive(i) && m.state == MonsterState::kIdle && !m.passive) {
       m.target = kTargetPlayer;
       enter_chase(i);
     }
@@ -42,7 +42,7 @@ void Game::wake_all() {
 
 void Game::monster_think(int index) {
   Monster& m = monsters_[static_cast<std::size_t>(index)];
-  if (m.state == MonsterState::kDead) return;
+  if (m.state == MonsterState::kDead || m.passive) return;
   if (--m.tics > 0) return;
   switch (m.state) {
     case MonsterState::kIdle:

@@ -39,6 +39,10 @@ constexpr std::array<MonsterClass, kNumMonsterKinds> kClasses = {{
      {{{{8, A::kFaceTarget}, {8, A::kFaceTarget}, {8, A::kMissile}}}, 3, 0},
      {{{{8, A::kFaceTarget}, {8, A::kFaceTarget}, {8, A::kMissile}}}, 3, 0},
      {10, 8}, {8, 8}, 0, 0, 15, 20, 6, 1000},
+    {"Cacodemon", 400, 31, 56, 8, 3, 128, 12, true, true,
+     {{{{5, A::kFaceTarget}, {5, A::kFaceTarget}, {5, A::kMissile}}}, 3, 0},
+     {{{{5, A::kFaceTarget}, {5, A::kFaceTarget}, {5, A::kMissile}}}, 3, 0},
+     {10, 6}, {5, 8}, 0, 0, 10, 20, 6, 400},
 }};
 // clang-format on
 }  // namespace
@@ -56,7 +60,7 @@ std::optional<MonsterKind> monster_kind_from_name(std::string_view name) {
 }
 
 std::string_view monster_kind_names() {
-  return "ZombieMan, ShotgunGuy, ChaingunGuy, DoomImp, Demon, MarineChainsaw (or Marine), HellKnight";
+  return "ZombieMan, ShotgunGuy, ChaingunGuy, DoomImp, Demon, MarineChainsaw (or Marine), HellKnight, Cacodemon";
 }
 
 }  // namespace ivrl::envs::game

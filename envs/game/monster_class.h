@@ -16,8 +16,9 @@ enum class MonsterKind : int {
   kDemon,
   kMarineChainsaw,
   kHellKnight,
+  kCacodemon,
 };
-inline constexpr int kNumMonsterKinds = 7;
+inline constexpr int kNumMonsterKinds = 8;
 
 /// What an attack frame does when it is entered.
 enum class FrameAction : int {

@@ -49,7 +49,7 @@ void Game::player_think(const TicInput& input) {
   player_turn(input);
   player_move(input);
   pick_up_items();
-  player_weapon(input);
+  if (!player_.dead) player_weapon(input);
 }
 
 void Game::pick_up_items() {
@@ -57,19 +57,23 @@ void Game::pick_up_items() {
     Item& item = items_[i];
     const ItemClass& cls = item_class(item.kind);
     if (!item.present || !boxes_overlap(player_.pos, player_.radius, item.pos, cls.radius)) continue;
+    static const ItemSpawn kSpawned;  // what a spawner's item has in place of a scenario entry
+    const ItemSpawn& spawn = i < scenario_->items.size() ? scenario_->items[i] : kSpawned;
     // Doom leaves an item that would do nothing where it is (full health, full ammo, better armor).
-    const bool heals = cls.health > 0 && player_.health < cls.health_cap;
+    const bool heals = item.health > 0 && player_.health < cls.health_cap;
     const bool arms = cls.ammo > 0 && player_.ammo < kMaxAmmo;
     const bool armors = cls.armor > 0 && player_.armor < cls.armor;
-    const ItemSpawn& spawn = scenario_->items[i];
-    if (!heals && !arms && !armors && !spawn.ends_episode && spawn.reward == 0) continue;
-    if (heals) player_.health = std::min(cls.health_cap, player_.health + cls.health);
+    const bool hurts = cls.damage > 0;
+    if (!heals && !arms && !armors && !hurts && !spawn.ends_episode && spawn.reward == 0) continue;
+    if (heals) player_.health = std::min(cls.health_cap, player_.health + item.health);
     if (arms) player_.ammo = std::min(kMaxAmmo, player_.ammo + cls.ammo * ammo_factor());
     if (armors) player_.armor = cls.armor;
     scenario_reward_ += spawn.reward;
     if (spawn.ends_episode) goal_reached_ = true;
     item.present = false;
     item.respawn_tic = spawn.respawn_tics > 0 ? tic_ + spawn.respawn_tics : 0;
+    if (hurts) damage_player(cls.damage, player_.pos);
+    if (player_.dead) return;
   }
 }
 
@@ -215,6 +219,7 @@ void Game::weapon_fire_frame() {
     if (p.ammo <= 0) return;
     --p.ammo;
     ++p.shots_fired;
+    scenario_reward_ += scenario_->rewards.per_shot;
     p.flash_tics = 7;
     if (p.refire > 0) {
       const int r1 = static_cast<int>(rng_.below(256));

@@ -80,7 +80,7 @@ Renderer::Renderer(std::shared_ptr<const Assets> assets, const RenderOptions& op
   column_depth_.resize(w);
   column_wall_.resize(w);
   column_u_.resize(w);
-  sprites_.reserve(256);
+  sprites_.reserve(1024);
   for (int level = 0; level < kShadeLevels; ++level) {
     for (int v = 0; v < 256; ++v) {
       shade_[static_cast<std::size_t>(level)][static_cast<std::size_t>(v)] =
@@ -305,7 +305,9 @@ void Renderer::collect_sprites(const Game& game, const Camera& camera) {
     if (!p.active || sprites_.size() == sprites_.capacity()) continue;
     const double depth = dot(p.pos - camera.pos, camera.forward);
     if (depth < kNearPlane) continue;
-    const Sprite* sprite = p.kind == MonsterKind::kHellKnight ? &assets_->knight_ball : &assets_->fireball;
+    const Sprite* sprite = p.kind == MonsterKind::kHellKnight  ? &assets_->knight_ball
+                           : p.kind == MonsterKind::kCacodemon ? &assets_->caco_ball
+                                                               : &assets_->fireball;
     sprites_.push_back({sprite, p.pos, kProjectileHeight - sprite->world_height / 2, 1.0, depth,
                         static_cast<std::uint16_t>(kProjectileLabel + j)});
   }

@@ -24,6 +24,7 @@ constexpr double kMaxCoordinate = kMaxPointCoordinate;
 constexpr std::size_t kMaxWalls = 16384;
 constexpr std::size_t kMaxMonsters = 256;
 constexpr std::size_t kMaxItems = 256;
+constexpr std::size_t kMaxStarts = 256;
 constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 
 // Throws unless `p` lies within ±kMaxCoordinate.
@@ -120,6 +121,13 @@ void check_placement(const YamlReader& reader, const Map& map, Vec2 p, double ra
   }
 }
 
+void check_monster_placement(const YamlReader& reader, const Map& map, const MonsterSpawn& spawn) {
+  const double radius = monster_class(spawn.kind).radius;
+  const std::string name(monster_class(spawn.kind).name);
+  check_placement(reader, map, spawn.position, radius, name);
+  if (spawn.in_box) check_placement(reader, map, spawn.box_high, radius, name);
+}
+
 RespawnRule read_respawn(YamlReader& reader) {
   RespawnRule rule;
   if (!reader.has("respawn")) return rule;
@@ -139,13 +147,24 @@ RespawnRule read_respawn(YamlReader& reader) {
   return rule;
 }
 
-MonsterSpawn read_monster(YamlReader& m) {
-  MonsterSpawn spawn;
-  const std::string name = m.required_text("class");
-  const auto kind = monster_kind_from_name(name);
-  if (!kind) m.fail(fmt::format("class '{}' is unknown; choose one of: {}", name, monster_kind_names()));
-  spawn.kind = *kind;
-  const MonsterClass& cls = monster_class(spawn.kind);
+// Reads `key` as a box [[x0, y0], [x1, y1]] with x0 <= x1 and y0 <= y1.
+void read_box(YamlReader& reader, const std::string& key, Vec2* low, Vec2* high) {
+  const std::vector<YAML::Node> corners = reader.sequence(key);
+  if (corners.size() != 2) reader.fail(fmt::format("'{}' needs exactly 2 corners: [[x0, y0], [x1, y1]]", key));
+  *low = reader.parse_point(corners[0], key);
+  *high = reader.parse_point(corners[1], key);
+  if (low->x > high->x || low->y > high->y) {
+    reader.fail(fmt::format("'{}': the first corner ({}, {}) must not exceed the second ({}, {}) in x or y", key,
+                            low->x, low->y, high->x, high->y));
+  }
+  check_coordinate(reader, *low, key);
+  check_coordinate(reader, *high, key);
+}
+
+// Where a monster spawns: exactly one of position, polar and position_box.
+void read_monster_position(YamlReader& m, MonsterSpawn& spawn) {
+  const int given = (m.has("position") ? 1 : 0) + (m.has("polar") ? 1 : 0) + (m.has("position_box") ? 1 : 0);
+  if (given != 1) m.fail("give exactly one of position, polar and position_box");
   if (m.has("polar")) {
     YamlReader polar = m.section("polar");
     const Vec2 center = polar.point("center", {0, 0});
@@ -153,11 +172,23 @@ MonsterSpawn read_monster(YamlReader& m) {
     const double angle = degrees_to_radians(polar.number("angle", 0, -360, 360));
     polar.finish();
     spawn.position = center + direction(angle) * radius;
-    if (m.has("position")) m.fail("give either position or polar, not both");
+  } else if (m.has("position_box")) {
+    read_box(m, "position_box", &spawn.position, &spawn.box_high);
+    spawn.in_box = true;
   } else {
-    if (!m.has("position")) m.fail("required key 'position' (or 'polar') is missing");
     spawn.position = m.point("position", {0, 0});
   }
+}
+
+// One monster entry; `respawns` says whether a respawn rule is allowed (not for a spawner's monsters).
+MonsterSpawn read_monster(YamlReader& m, bool respawns) {
+  MonsterSpawn spawn;
+  const std::string name = m.required_text("class");
+  const auto kind = monster_kind_from_name(name);
+  if (!kind) m.fail(fmt::format("class '{}' is unknown; choose one of: {}", name, monster_kind_names()));
+  spawn.kind = *kind;
+  const MonsterClass& cls = monster_class(spawn.kind);
+  read_monster_position(m, spawn);
   if (m.has("face")) {
     spawn.angle = angle_to(spawn.position, m.point("face", {0, 0}));
     if (m.has("angle")) m.fail("give either angle or face, not both");
@@ -166,9 +197,21 @@ MonsterSpawn read_monster(YamlReader& m) {
   }
   spawn.health = m.integer("health", cls.health, 1, 1000000);
   spawn.speed = m.number("speed", cls.speed, 0, 1000);
+  spawn.passive = m.boolean("passive", false);
+  spawn.ends_episode = m.boolean("ends_episode", false);
+  if (!respawns && m.has("respawn")) m.fail("a spawner's monsters do not respawn; remove 'respawn'");
   spawn.respawn = read_respawn(m);
   m.finish();
   return spawn;
+}
+
+MonsterSpawner read_monster_spawner(YamlReader& m) {
+  MonsterSpawner spawner;
+  spawner.first_tic = m.integer("first_tic", 0, 0, 100000000);
+  spawner.period_tics = m.integer("period_tics", 1, 1, 1000000);
+  spawner.max_alive = m.integer("max_alive", 64, 1, static_cast<int>(kMaxMonsters));
+  spawner.monster = read_monster(m, false);
+  return spawner;
 }
 
 ItemSpawn read_item(YamlReader& item) {
@@ -184,6 +227,48 @@ ItemSpawn read_item(YamlReader& item) {
   spawn.ends_episode = item.boolean("ends_episode", false);
   item.finish();
   return spawn;
+}
+
+ItemSpawner read_item_spawner(YamlReader& r, const Map& map) {
+  ItemSpawner spawner;
+  const std::string name = r.required_text("class");
+  const auto kind = item_kind_from_name(name);
+  if (!kind) r.fail(fmt::format("class '{}' is unknown; choose one of: {}", name, item_kind_names()));
+  spawner.kind = *kind;
+  spawner.health = r.integer("health", item_class(spawner.kind).health, 0, 1000);
+  spawner.max_present = r.integer("max_present", 64, 1, static_cast<int>(kMaxItems));
+  spawner.initial = r.integer("initial", 0, 0, spawner.max_present);
+  spawner.first_tic = r.integer("first_tic", 0, 0, 100000000);
+  spawner.period_tics = r.integer("period_tics", 0, 0, 1000000);
+  spawner.area_low = map.min_corner();
+  spawner.area_high = map.max_corner();
+  if (r.has("area")) read_box(r, "area", &spawner.area_low, &spawner.area_high);
+  if (spawner.initial == 0 && spawner.period_tics == 0)
+    r.fail("give initial > 0 or period_tics > 0 (it spawns nothing)");
+  r.finish();
+  return spawner;
+}
+
+FloorDamage read_floor_damage(YamlReader& reader) {
+  FloorDamage damage;
+  YamlReader r = reader.section("floor_damage");
+  damage.amount = r.integer("amount", 0, 0, 1000);
+  damage.period_tics = r.integer("period_tics", 32, 1, 1000000);
+  r.finish();
+  return damage;
+}
+
+// The player's start: `position`, or `starts` (a list of spots chosen uniformly; position defaults to the first).
+void read_player_starts(YamlReader& player, PlayerStart& start) {
+  if (player.has("starts")) {
+    const std::vector<YAML::Node> starts = player.sequence("starts");
+    if (starts.empty() || starts.size() > kMaxStarts)
+      player.fail(fmt::format("starts: give 1 to {} spots", kMaxStarts));
+    for (const YAML::Node& p : starts) start.starts.push_back(player.parse_point(p, "starts"));
+  }
+  start.position = player.point("position", start.starts.empty() ? Vec2{0, 0} : start.starts.front());
+  for (const Vec2 p : start.starts) check_coordinate(player, p, "player start");
+  check_coordinate(player, start.position, "player position");
 }
 
 void read_random_spawns(YamlReader& r, RandomSpawns& spawns) {
@@ -227,6 +312,7 @@ void read_rewards(YamlReader& reader, RewardRules& rules) {
   rules.per_kill = r.number("per_kill", 0, -1e6, 1e6);
   rules.living_reward = r.number("living_reward", 0, -1e6, 1e6);
   rules.death_penalty = r.number("death_penalty", 0, -1e6, 1e6);
+  rules.per_shot = r.number("per_shot", 0, -1e6, 1e6);
   if (r.has("progress")) {
     YamlReader progress = r.section("progress");
     const std::string axis = progress.text("axis", "");
@@ -296,15 +382,17 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   scenario->map = read_map(reader);
 
   YamlReader player = reader.section("player");
-  scenario->player.position = player.point("position", {0, 0});
+  read_player_starts(player, scenario->player);
   scenario->player.angle = degrees_to_radians(player.number("angle", 0, -360, 360));
   scenario->player.health = player.integer("health", 100, 1, 1000);
   scenario->player.armor = player.integer("armor", 0, 0, 200);
   scenario->player.ammo = player.integer("ammo", 50, 0, 1000);
   scenario->player.random_start = player.boolean("random_start", false);
+  scenario->player.random_angle = player.boolean("random_angle", false);
   scenario->player.damage_factor = player.number("damage_factor", 1, 0, 100);
   player.finish();
   check_placement(reader, *scenario->map, scenario->player.position, 16, "the player");
+  for (const Vec2 start : scenario->player.starts) check_placement(reader, *scenario->map, start, 16, "a player start");
 
   YamlReader regen = reader.section("ammo_regen");
   scenario->ammo_regen.amount = regen.integer("amount", 0, 0, 1000);
@@ -320,10 +408,21 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
     }
     for (const YAML::Node& node : monsters) {
       YamlReader m(node, source, fmt::format("monsters[{}]", scenario->monsters.size()));
-      scenario->monsters.push_back(read_monster(m));
-      const MonsterSpawn& spawn = scenario->monsters.back();
-      check_placement(m, *scenario->map, spawn.position, monster_class(spawn.kind).radius,
-                      std::string(monster_class(spawn.kind).name));
+      scenario->monsters.push_back(read_monster(m, true));
+      check_monster_placement(m, *scenario->map, scenario->monsters.back());
+    }
+  }
+  if (reader.has("monster_spawners")) {
+    const std::vector<YAML::Node> spawners = reader.sequence("monster_spawners");
+    int alive = 0;
+    for (const YAML::Node& node : spawners) {
+      YamlReader m(node, source, fmt::format("monster_spawners[{}]", scenario->monster_spawners.size()));
+      scenario->monster_spawners.push_back(read_monster_spawner(m));
+      check_monster_placement(m, *scenario->map, scenario->monster_spawners.back().monster);
+      alive += scenario->monster_spawners.back().max_alive;
+      if (alive > static_cast<int>(kMaxMonsters)) {
+        m.fail(fmt::format("the spawners' max_alive add up to more than {}", kMaxMonsters));
+      }
     }
   }
   if (reader.has("items")) {
@@ -339,6 +438,18 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
                       std::string(item_class(spawn.kind).name));
     }
   }
+  if (reader.has("item_spawners")) {
+    int present = 0;
+    for (const YAML::Node& node : reader.sequence("item_spawners")) {
+      YamlReader r(node, source, fmt::format("item_spawners[{}]", scenario->item_spawners.size()));
+      scenario->item_spawners.push_back(read_item_spawner(r, *scenario->map));
+      present += scenario->item_spawners.back().max_present;
+      if (present > static_cast<int>(kMaxItems)) {
+        r.fail(fmt::format("the item spawners' max_present add up to more than {}", kMaxItems));
+      }
+    }
+  }
+  scenario->floor_damage = read_floor_damage(reader);
   if (reader.has("random_spawns")) {
     YamlReader spawns = reader.section("random_spawns");
     read_random_spawns(spawns, scenario->random_spawns);

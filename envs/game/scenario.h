@@ -32,11 +32,23 @@ struct RespawnRule {
 
 struct MonsterSpawn {
   MonsterKind kind = MonsterKind::kZombieMan;
-  Vec2 position;
-  double angle = 0;  ///< radians
-  int health = 0;    ///< health of the first life
-  double speed = 0;  ///< units per chase step
+  Vec2 position;              ///< where it spawns; with `in_box`, the box's low corner
+  bool in_box = false;        ///< spawn at a uniformly random point of [position, box_high] every time
+  Vec2 box_high;              ///< in_box: the box's high corner
+  double angle = 0;           ///< radians
+  int health = 0;             ///< health of the first life
+  double speed = 0;           ///< units per chase step
+  bool passive = false;       ///< never wakes, moves or attacks (basic's Cacodemon hates a thing that is not there)
+  bool ends_episode = false;  ///< killing it ends the episode (a goal, not a death)
   RespawnRule respawn;
+};
+
+/// Monsters added over time (take_cover: an imp every 60 tics at a random point of a line).
+struct MonsterSpawner {
+  MonsterSpawn monster;  ///< what each spawn is (respawn rules do not apply)
+  int first_tic = 0;     ///< tic of the first spawn
+  int period_tics = 1;   ///< tics between spawns
+  int max_alive = 64;    ///< no spawn while this many of its monsters are alive
 };
 
 struct PlayerStart {
@@ -46,6 +58,8 @@ struct PlayerStart {
   int armor = 0;
   int ammo = 50;              ///< AMMO2 (bullets), multiplied by the skill's ammo factor (×2 on skills 1 and 5)
   bool random_start = false;  ///< start at a random free spot facing a random way
+  std::vector<Vec2> starts;   ///< if any: start at one of these, chosen uniformly (map marker spots)
+  bool random_angle = false;  ///< face a uniformly random direction at the start
   double damage_factor = 1;   ///< multiplies the damage the player takes (Deadly Corridor: 2)
 };
 
@@ -56,6 +70,24 @@ struct ItemSpawn {
   int respawn_tics = 0;       ///< back this many tics after pickup (0: never)
   double reward = 0;          ///< added to the scenario reward on pickup
   bool ends_episode = false;  ///< picking it up ends the episode (a goal, not a death)
+};
+
+/// Pickups scattered at random free spots: some at the start, then one every period (health_gathering).
+struct ItemSpawner {
+  ItemKind kind = ItemKind::kMedkit;
+  int health = 0;        ///< health each gives (the class's when the file names none)
+  int initial = 0;       ///< placed at the episode start
+  int first_tic = 0;     ///< tic of the first timed spawn
+  int period_tics = 0;   ///< tics between timed spawns (0: none)
+  int max_present = 64;  ///< no spawn while this many of its items lie in the world
+  Vec2 area_low;         ///< spawn points are uniform in [area_low, area_high] (default: the map's bounds)
+  Vec2 area_high;
+};
+
+/// A damaging floor (Doom's sector specials, e.g. 83 dDamage_LavaHefty: 8 every 32 tics).
+struct FloorDamage {
+  int amount = 0;        ///< damage per hit (0: none)
+  int period_tics = 32;  ///< on every tic that is a multiple of this
 };
 
 /// Monsters appearing at random free spots (the Arena).
@@ -86,6 +118,7 @@ struct RewardRules {
   std::array<double, kNumMonsterKinds> per_class{};  ///< added on top, per class killed
   double living_reward = 0;                          ///< per tic alive
   double death_penalty = 0;                          ///< subtracted once on death
+  double per_shot = 0;                               ///< added per bullet fired (basic: -5)
 };
 
 /// Quantity a utility measures per agent step.
@@ -115,8 +148,11 @@ struct Scenario {
   std::vector<std::string> buttons;
   std::vector<std::string> game_variables;
   std::vector<MonsterSpawn> monsters;
+  std::vector<MonsterSpawner> monster_spawners;
   std::vector<ItemSpawn> items;
+  std::vector<ItemSpawner> item_spawners;
   RandomSpawns random_spawns;
+  FloorDamage floor_damage;
   bool corpses_vanish = false;  ///< killed monsters disappear at once
   AmmoRegen ammo_regen;
   RewardRules rewards;

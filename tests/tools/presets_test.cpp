@@ -14,7 +14,9 @@
 namespace ivrl::tools {
 namespace {
 
-const std::vector<std::string> kScenarios = {"defend_the_center", "defend_the_line", "deadly_corridor", "arena"};
+const std::vector<std::string> kScenarios = {
+    "defend_the_center", "defend_the_line",  "deadly_corridor",          "arena",      "basic",
+    "take_cover",        "health_gathering", "health_gathering_supreme", "my_way_home"};
 
 // The resolved config of a preset, as ivrl-train builds it (algo and env first, then the layers).
 agents::TrainConfig resolve(const std::string& preset, const std::string& algo, const std::string& env) {
@@ -47,7 +49,7 @@ TEST(Presets, TunedForEveryAlgorithmAndEnvPaperForEveryScenario) {
     EXPECT_TRUE(preset_layers("tuned", algo, "lure").empty()) << algo;
     EXPECT_TRUE(preset_layers("tuned", algo, "my_scenario.yaml").empty()) << algo;
   }
-  EXPECT_EQ(shipped, 72);
+  EXPECT_EQ(shipped, 8 * 9 * 2 + 8);  // 9 scenarios × {tuned, paper} and CartPole × tuned, per algorithm
   EXPECT_TRUE(preset_layers("tuned", "sac", "defend_the_center").empty());
   EXPECT_TRUE(preset_layers("papr", "dqn", "defend_the_center").empty());
 }

@@ -142,12 +142,23 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
   EXPECT_EQ(run_hash("defend_the_center", 2, 4), one);
   EXPECT_EQ(run_hash("defend_the_center", 4, 4), one);
   EXPECT_EQ(run_hash("defend_the_line", 2, 3), run_hash("defend_the_line", 1, 3));
+  // Things that appear during the episode (spawners, random items) do not depend on threads either.
+  for (const char* name : {"take_cover", "health_gathering_supreme", "arena"}) {
+    EXPECT_EQ(run_hash(name, 2, 3), run_hash(name, 1, 3)) << name;
+  }
 }
 
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
   EXPECT_EQ(run_hash("defend_the_center", 1, 2), 2992578881693886252ULL);
   EXPECT_EQ(run_hash("defend_the_line", 1, 2), 8901725817767483678ULL);
+  EXPECT_EQ(run_hash("deadly_corridor", 1, 2), 14899893605391165884ULL);
+  EXPECT_EQ(run_hash("arena", 1, 2), 10483106726953300231ULL);
+  EXPECT_EQ(run_hash("basic", 1, 2), 2539553269476768926ULL);
+  EXPECT_EQ(run_hash("take_cover", 1, 2), 147556991045066620ULL);
+  EXPECT_EQ(run_hash("health_gathering", 1, 2), 3080183152085564560ULL);
+  EXPECT_EQ(run_hash("health_gathering_supreme", 1, 2), 16594817842607627446ULL);
+  EXPECT_EQ(run_hash("my_way_home", 1, 2), 10161731232654539958ULL);
 }
 
 }  // namespace

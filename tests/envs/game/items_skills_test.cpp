@@ -7,6 +7,7 @@
 
 #include "envs/game/game.h"
 #include "envs/registry.h"
+#include "tests/envs/game/builtin_env.h"
 #include "tests/envs/game/scenario_fixture.h"
 
 namespace ivrl::envs::game {
@@ -220,21 +221,7 @@ TEST(Monsters, ProjectilesPassThroughTheirOwnSpecies) {
   EXPECT_TRUE(game.alive(1));
 }
 
-// A built-in scenario's GameEnv, reset with seed 0, and its observation buffer.
-struct BuiltinEnv {
-  explicit BuiltinEnv(const std::string& name) {
-    EnvConfig config;
-    config.name = name;
-    env = make_env_factory(config)(0);
-    obs.resize(env->spec().obs_bytes());
-    env->reset(0, slot());
-  }
-  ObsSlot slot() { return ObsSlot(obs.data(), obs.size()); }
-  Game& game() { return dynamic_cast<GameEnv&>(*env).mutable_game(); }
-
-  std::unique_ptr<Env> env;
-  std::vector<std::uint8_t> obs;
-};
+using testing::BuiltinEnv;
 
 TEST(DeadlyCorridor, AlcoveLinesStopThePlayerButNotBullets) {
   BuiltinEnv corridor("deadly_corridor");
@@ -294,7 +281,7 @@ TEST(Arena, RandomSpawnsFollowTheClassProbabilities) {
     }
     if (game.episode_over()) arena.env->reset(static_cast<std::uint64_t>(periods), arena.slot());
   }
-  const double p[] = {0.04, 0.04, 0.02, 0.0, 0.01, 0.02, 0.01};  // by MonsterKind order
+  const double p[] = {0.04, 0.04, 0.02, 0.0, 0.01, 0.02, 0.01, 0.0};  // by MonsterKind order
   for (int k = 0; k < kNumMonsterKinds; ++k) {
     const double expected = kPeriods * p[k];
     const double sigma = std::sqrt(kPeriods * p[k] * (1 - p[k]));

@@ -39,18 +39,17 @@ TEST(Scenario, TheTestRoomLoads) {
 }
 
 TEST(Scenario, UnknownKeysNameTheLineAndSuggest) {
-  EXPECT_EQ(
-      error_of(with("name: test_room", "name: test_room\nskil: 3")),
-      "bad.yaml:2: skil: unknown key; did you mean 'skill'?; allowed here: name, doc, skill, episode_start_time, "
-      "episode_timeout, buttons, game_variables, corpses_vanish, map, player, ammo_regen, rewards, monsters, items, "
-      "random_spawns, utilities");
+  EXPECT_EQ(error_of(with("name: test_room", "name: test_room\nskil: 3")),
+            "bad.yaml:2: skil: unknown key; did you mean 'skill'?; allowed here: name, doc, skill, episode_start_time, "
+            "episode_timeout, buttons, game_variables, corpses_vanish, map, player, ammo_regen, rewards, monsters, "
+            "monster_spawners, items, item_spawners, floor_damage, random_spawns, utilities");
   EXPECT_NE(error_of(with("position: [200, 0]", "position: [200, 0], helth: 3"))
                 .find("monsters[0].helth: unknown key; did you mean 'health'?"),
             std::string::npos);
 }
 
 TEST(Scenario, BadValuesAreRejected) {
-  EXPECT_NE(error_of(with("class: Demon", "class: Cacodemon")).find("monsters[0]: class 'Cacodemon' is unknown"),
+  EXPECT_NE(error_of(with("class: Demon", "class: Cyberdemon")).find("monsters[0]: class 'Cyberdemon' is unknown"),
             std::string::npos);
   EXPECT_NE(error_of(with("ammo: 50", "ammo: lots")).find("player.ammo: 'lots' is not an integer in [0, 1000]"),
             std::string::npos);
@@ -96,6 +95,40 @@ TEST(Scenario, SizesCoordinatesAndNamesAreBounded) {
   EXPECT_NE(error_of(testing::room_yaml(monsters + "]")).find("monsters: 257 listed; at most 256 are allowed"),
             std::string::npos);
   EXPECT_NE(error_of(with("name: test_room", "name: test_room\nname: again")).find("appears twice"), std::string::npos);
+}
+
+// The keys of the standard scenarios: spawners, position boxes, start spots, a damaging floor.
+TEST(Scenario, SpawnersBoxesAndStartsAreChecked) {
+  EXPECT_NE(error_of(with("position: [200, 0]", "position_box: [[200, 50], [200, -50]]"))
+                .find("monsters[0]: 'position_box': the first corner (200, 50) must not exceed the second"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("position: [200, 0]", "position: [200, 0], position_box: [[0, 0], [1, 1]]"))
+                .find("give exactly one of position, polar and position_box"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("position: [200, 0]", "position_box: [[200, 0], [1010, 0]]")).find("overlaps a wall"),
+            std::string::npos);
+  const std::string spawner = "monster_spawners:\n  - {class: Demon, position: [200, 0], period_tics: 10";
+  EXPECT_NE(error_of(testing::room_yaml("[]", 50, spawner + ", respawn: {delay: 5}}\n"))
+                .find("monster_spawners[0]: a spawner's monsters do not respawn"),
+            std::string::npos);
+  EXPECT_NE(error_of(testing::room_yaml(
+                         "[]", 50,
+                         spawner + ", max_alive: 200}\n" + "  - {class: Demon, position: [300, 0], max_alive: 100}\n"))
+                .find("monster_spawners[1]: the spawners' max_alive add up to more than 256"),
+            std::string::npos);
+  EXPECT_NE(error_of(testing::room_yaml("[]", 50, "item_spawners: [{class: Medikit}]\n")).find("it spawns nothing"),
+            std::string::npos);
+  EXPECT_NE(error_of(testing::room_yaml("[]", 50, "item_spawners: [{class: Medikit, initial: 9, max_present: 8}]\n"))
+                .find("item_spawners[0].initial: '9' is not an integer in [0, 8]"),
+            std::string::npos);
+  EXPECT_NE(error_of(testing::room_yaml("[]", 50, "floor_damage: {amount: 8, period_tics: 0}\n"))
+                .find("floor_damage.period_tics"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("player: {position: [0, 0]", "player: {starts: [[0, 0], [3000, 0]]"))
+                .find("a player start at (3000, 0) is outside"),
+            std::string::npos);
+  EXPECT_NE(error_of(with("player: {position: [0, 0]", "player: {starts: []")).find("starts: give 1 to 256 spots"),
+            std::string::npos);
 }
 
 TEST(Scenario, TheGuidesExampleLoads) {
