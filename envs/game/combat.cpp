@@ -83,9 +83,8 @@ void Game::move_projectiles() {
       }
     }
     for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
-      if (i == p.owner || !alive(i)) continue;
+      if (i == p.owner || !alive(i)) continue;  // a missile never hits its shooter
       const Monster& m = monsters_[static_cast<std::size_t>(i)];
-      if (m.kind == p.kind) continue;  // Doom: missiles pass through their owner's own species
       const double t = ray_box(p.pos, dir, m.pos, monster_class(m.kind).radius + p.radius);
       if (t >= 0 && t <= step && t < nearest) {
         nearest = t;
@@ -97,7 +96,8 @@ void Game::move_projectiles() {
       damage_player(roll(p.damage), p.pos);
     } else if (victim >= 0) {
       p.active = false;
-      damage_monster(victim, roll(p.damage), p.owner);
+      // PIT_CheckThing: a monster of the shooter's own species stops the missile but takes no damage.
+      if (monsters_[static_cast<std::size_t>(victim)].kind != p.kind) damage_monster(victim, roll(p.damage), p.owner);
     } else if (wall.wall >= 0) {
       p.active = false;
     } else {

@@ -40,7 +40,7 @@ int Game::monsters_alive() const {
 }
 
 int Game::frame_tics(const Monster& m, int tics) const {
-  return scenario_->skill >= 5 && m.kind == MonsterKind::kDemon ? std::max(1, tics / 2) : tics;
+  return scenario_->skill >= 5 && m.kind == MonsterKind::kDemon ? tics - (tics >> 1) : tics;  // ZDoom's GetTics
 }
 
 bool Game::find_free_spot(double radius, double min_player_distance, Vec2* out) {
@@ -75,7 +75,7 @@ void Game::reset(std::uint64_t seed) {
   player_.armor = start.armor;
   player_.ammo = start.ammo;
   player_.ammo = start.ammo * ammo_factor();
-  player_.weapon = start.ammo > 0 ? Weapon::kPistol : Weapon::kFist;
+  player_.weapon = start.unarmed ? Weapon::kNone : start.ammo > 0 ? Weapon::kPistol : Weapon::kFist;
   goal_reached_ = false;
   projectiles_.clear();
   monsters_.resize(scenario_->monsters.size());  // drop random spawns (capacity stays reserved)
@@ -387,17 +387,23 @@ void Game::damage_monster(int index, int amount, int source) {
     return;
   }
   if (m.passive) return;
-  m.just_hit = true;
   m.reaction_time = 0;
-  // Infighting: a monster hurt by another turns on it (unless it is busy with a grudge already).
-  if (source >= 0 && source != index && m.threshold == 0 && alive(source)) {
+  const bool pain = static_cast<int>(rng_.below(256)) < monster_class(m.kind).pain_chance;
+  if (pain) m.just_hit = true;  // MF_JUSTHIT only with the pain state: it fires back at once
+  // ZDoom's P_DamageMobj: a hit from its own target renews the grudge for BASETHRESHOLD chase steps; any
+  // other attacker (the player included) is taken on only when it holds no grudge (infighting).
+  const bool source_alive = source == kTargetPlayer ? !player_.dead : source >= 0 && source != index && alive(source);
+  if (source_alive && source == m.target) {
+    m.threshold = 100;
+  } else if (source_alive && m.threshold == 0) {
     m.target = source;
     m.threshold = 100;
   }
-  if (m.state == MonsterState::kIdle) enter_chase(index);
-  if (static_cast<int>(rng_.below(256)) < monster_class(m.kind).pain_chance) {
+  if (pain) {
     m.state = MonsterState::kPain;
     m.tics = monster_class(m.kind).pain_tics;
+  } else if (m.state == MonsterState::kIdle) {
+    enter_chase(index);
   }
 }
 

@@ -27,7 +27,7 @@ struct TicInput {
   bool move_backward = false;
 };
 
-enum class Weapon { kFist, kPistol };
+enum class Weapon { kFist, kPistol, kNone };  ///< kNone: an emptied inventory (nothing drawn or fired)
 enum class WeaponPhase { kReady, kFiring, kLowering, kRaising };
 
 struct Player {
@@ -175,6 +175,8 @@ class Game {
   void player_move(const TicInput& input);
   void player_weapon(const TicInput& input);
   void weapon_fire_frame();
+  /// A_ReFire, as the last weapon frame is entered: fire again while the trigger is held, else stay.
+  void weapon_refire(const TicInput& input);
   bool player_try_move(Vec2 to) const;
 
   // monster_ai.cpp

@@ -148,7 +148,7 @@ void Game::do_frame_action(int index, FrameAction action) {
       if (melee) {
         keep = keep && check_melee_range(index);
       } else if (rng_.below(256) < 40) {
-        keep = target_alive(m);  // A_CPosRefire keeps firing now and then even without sight
+        keep = true;  // A_CPosRefire: 40 in 256 keep firing whatever the target's state or visibility
       }
       if (!keep) {
         enter_chase(index);

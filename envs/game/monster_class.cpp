@@ -4,6 +4,8 @@ namespace ivrl::envs::game {
 
 namespace {
 using A = FrameAction;
+// The hitscanners' spread: Random2() << 20, i.e. (r1 − r2) · 360/4096 degrees (±22.41°, triangular).
+constexpr double kSpread = 255 * 360.0 / 4096;
 
 // State timings follow Doom's info.c (and ZDoom's ScriptedMarine for the chainsaw marine).
 // clang-format off
@@ -14,15 +16,15 @@ constexpr std::array<MonsterClass, kNumMonsterKinds> kClasses = {{
     {"ZombieMan", 20, 20, 56, 8, 4, 200, 6, false, true,
      {},
      {{{{10, A::kFaceTarget}, {8, A::kHitscan}, {8, A::kNone}}}, 3, 0},
-     {}, {3, 5}, 1, 22.4, 0, 0, 0, 100},
+     {}, {3, 5}, 1, kSpread, 0, 0, 0, 100},
     {"ShotgunGuy", 30, 20, 56, 8, 3, 170, 6, false, true,
      {},
      {{{{10, A::kFaceTarget}, {10, A::kHitscan}, {10, A::kNone}}}, 3, 0},
-     {}, {3, 5}, 3, 22.4, 0, 0, 0, 100},
+     {}, {3, 5}, 3, kSpread, 0, 0, 0, 100},
     {"ChaingunGuy", 70, 20, 56, 8, 3, 170, 6, false, true,
      {},
      {{{{10, A::kFaceTarget}, {4, A::kHitscan}, {4, A::kHitscan}, {1, A::kRefire}}}, 4, 1},
-     {}, {3, 5}, 1, 22.4, 0, 0, 0, 100},
+     {}, {3, 5}, 1, kSpread, 0, 0, 0, 100},
     {"DoomImp", 60, 20, 56, 8, 3, 200, 4, true, true,
      {{{{8, A::kFaceTarget}, {8, A::kFaceTarget}, {6, A::kMissile}}}, 3, 0},
      {{{{8, A::kFaceTarget}, {8, A::kFaceTarget}, {6, A::kMissile}}}, 3, 0},

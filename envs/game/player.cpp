@@ -18,10 +18,11 @@ constexpr double kSideMove = 24;
 constexpr double kFriction = 0.90625;
 constexpr double kStopSpeed = 0x1000 / 65536.0;
 constexpr double kMaxMove = 30;
-constexpr double kMissileRange = 2048;
 constexpr double kMeleeRange = 64;
-constexpr int kSwitchTics = 22;  // 128 units at 6 units/tic, lowering and raising each
-constexpr double kRefireSpread = 5.6;
+constexpr int kSwitchTics = 16;        // WEAPONTOP 32 to WEAPONBOTTOM 128 at 6 units/tic, lowering and raising each
+constexpr double kPlayerRange = 8192;  // PLAYERMISSILERANGE (monsters: MISSILERANGE 2048)
+// P_GunShot's refire spread: Random2() << 18, i.e. (r1 − r2) · 360/16384 degrees (±5.603°, triangular).
+constexpr double kRefireSpread = 255 * 360.0 / 16384;
 constexpr int kMaxAmmo = 200;
 
 struct WeaponFrame {
@@ -29,7 +30,9 @@ struct WeaponFrame {
   bool shoots;
   bool refire;
 };
-// Pistol: PISG A 4, B 6 (A_FirePistol), C 4, B 5 (A_ReFire) = 19 tics. Fist: 4, 4 (A_Punch), 5, 4, 5 (A_ReFire).
+// Pistol: PISG A 4, B 6 (A_FirePistol), C 4, B 5 (A_ReFire); fist: 4, 4 (A_Punch), 5, 4, 5 (A_ReFire). An action
+// runs as its frame is entered, so a held trigger jumps from A_ReFire straight back to the first frame:
+// a shot every 14 tics (a punch every 17); released, the last frame plays its 5 tics before ready.
 constexpr WeaponFrame kPistolFrames[] = {{4, false, false}, {6, true, false}, {4, false, false}, {5, false, true}};
 constexpr WeaponFrame kFistFrames[] = {
     {4, false, false}, {4, true, false}, {5, false, false}, {4, false, false}, {5, false, true}};
@@ -49,7 +52,7 @@ void Game::player_think(const TicInput& input) {
   player_turn(input);
   player_move(input);
   pick_up_items();
-  if (!player_.dead) player_weapon(input);
+  if (!player_.dead && player_.weapon != Weapon::kNone) player_weapon(input);
 }
 
 void Game::pick_up_items() {
@@ -84,7 +87,7 @@ void Game::player_turn(const TicInput& input) {
   } else {
     player_.turn_held = 0;
   }
-  const double step = player_.turn_held <= kSlowTurnTics ? kTurnSlow : kTurnNormal;
+  const double step = player_.turn_held < kSlowTurnTics ? kTurnSlow : kTurnNormal;  // G_BuildTiccmd: tics 1..5
   player_.angle = wrap_angle(player_.angle + direction_sign * degrees_to_radians(step));
 }
 
@@ -187,28 +190,37 @@ void Game::player_weapon(const TicInput& input) {
       if (--p.frame_tics > 0) return;
       int count = 0;
       const WeaponFrame* frames = frames_of(p.weapon, &count);
-      if (frames[p.frame].refire) {
-        // A_ReFire: held trigger and ammo → another round with spread; else back to ready.
-        if (input.attack && (p.weapon == Weapon::kFist || p.ammo > 0)) {
-          ++p.refire;
-          wake_all();
-          p.frame = 0;
-          p.frame_tics = frames[0].tics;
-        } else {
-          p.refire = 0;
-          p.phase = WeaponPhase::kReady;
-          if (input.attack && p.weapon == Weapon::kPistol && p.ammo <= 0) {
-            p.phase = WeaponPhase::kLowering;
-            p.frame_tics = kSwitchTics;
-          }
-        }
+      if (p.frame + 1 >= count) {  // the A_ReFire frame has played out with the trigger released
+        p.phase = WeaponPhase::kReady;
         return;
       }
       ++p.frame;
       p.frame_tics = frames[p.frame].tics;
       if (frames[p.frame].shoots) weapon_fire_frame();
+      if (frames[p.frame].refire) weapon_refire(input);
       return;
     }
+  }
+}
+
+void Game::weapon_refire(const TicInput& input) {
+  Player& p = player_;
+  const bool loaded = p.weapon == Weapon::kFist || p.ammo > 0;
+  if (input.attack) {
+    ++p.refire;
+    if (loaded) {  // P_FireWeapon: straight back to the first frame, with the noise alert
+      int count = 0;
+      wake_all();
+      p.frame = 0;
+      p.frame_tics = frames_of(p.weapon, &count)[0].tics;
+      return;
+    }
+  } else {
+    p.refire = 0;
+  }
+  if (!loaded) {  // P_CheckAmmo: out of bullets, lower the pistol for the fist
+    p.phase = WeaponPhase::kLowering;
+    p.frame_tics = kSwitchTics;
   }
 }
 
@@ -226,7 +238,7 @@ void Game::weapon_fire_frame() {
       const int r2 = static_cast<int>(rng_.below(256));
       angle += degrees_to_radians((r1 - r2) * (kRefireSpread / 255.0));
     }
-    hitscan(p.pos, angle, kMissileRange, roll(Damage{5, 3}), kTargetPlayer);
+    hitscan(p.pos, angle, kPlayerRange, roll(Damage{5, 3}), kTargetPlayer);
   } else {
     const int r1 = static_cast<int>(rng_.below(256));
     const int r2 = static_cast<int>(rng_.below(256));

@@ -188,7 +188,7 @@ void Renderer::draw(const Game& game, const Camera& camera, std::uint8_t* out) {
   draw_flats<Channels>(game, camera, out);
   draw_walls<Channels>(game, camera, out);
   for (const SpriteDraw& sprite : sprites_) draw_sprite<Channels>(sprite, camera, out);
-  if (options_.weapon) draw_weapon<Channels>(game, out);
+  if (options_.weapon && game.player().weapon != Weapon::kNone) draw_weapon<Channels>(game, out);
 }
 
 template <int Channels>

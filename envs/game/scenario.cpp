@@ -389,6 +389,8 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   scenario->player.ammo = player.integer("ammo", 50, 0, 1000);
   scenario->player.random_start = player.boolean("random_start", false);
   scenario->player.random_angle = player.boolean("random_angle", false);
+  scenario->player.unarmed = player.boolean("unarmed", false);
+  if (scenario->player.unarmed && scenario->player.ammo > 0) player.fail("an unarmed player starts with ammo 0");
   scenario->player.damage_factor = player.number("damage_factor", 1, 0, 100);
   player.finish();
   check_placement(reader, *scenario->map, scenario->player.position, 16, "the player");

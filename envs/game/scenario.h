@@ -60,6 +60,7 @@ struct PlayerStart {
   bool random_start = false;  ///< start at a random free spot facing a random way
   std::vector<Vec2> starts;   ///< if any: start at one of these, chosen uniformly (map marker spots)
   bool random_angle = false;  ///< face a uniformly random direction at the start
+  bool unarmed = false;       ///< no weapon at all, not even the fist (ViZDoom's ClearInventory)
   double damage_factor = 1;   ///< multiplies the damage the player takes (Deadly Corridor: 2)
 };
 

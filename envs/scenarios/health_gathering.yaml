@@ -23,6 +23,7 @@ player:
   position: [608, 608]
   angle: 0
   ammo: 0
+  unarmed: true  # ViZDoom clears the inventory: no weapon, not even the fist
 rewards:
   living_reward: 1
   death_penalty: 100

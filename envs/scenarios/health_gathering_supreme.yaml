@@ -32,6 +32,7 @@ player:
            [1760, 448], [1472, 96], [128, 96], [512, 480]]
   random_angle: true
   ammo: 0
+  unarmed: true  # ViZDoom clears the inventory: no weapon, not even the fist
 rewards:
   living_reward: 1
   death_penalty: 100

@@ -24,6 +24,7 @@ player:
   position: [-416, 384]
   angle: 0
   ammo: 0
+  unarmed: true  # ViZDoom clears the inventory: no weapon, not even the fist
   damage_factor: 7
 rewards:
   living_reward: 1

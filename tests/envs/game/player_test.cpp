@@ -28,6 +28,22 @@ TEST(Player, ForwardThrustReachesTerminalSpeed) {
   EXPECT_NEAR(game.player().pos.y, 0.0, 1e-9);
 }
 
+// Walking from rest with MOVE_FORWARD (ViZDoom walks by default): thrust 25·2048/65536 = 0.78125 per tic,
+// then friction 0.90625; the distances ZDoom's fixed-point P_MovePlayer/P_XYMovement give after N tics.
+TEST(Player, WalkingFromRestCoversZDoomsDistances) {
+  Game game(room());
+  game.reset(0);
+  TicInput forward;
+  forward.move_forward = true;
+  const std::pair<int, double> expected[] = {{1, 0.78}, {2, 2.27}, {5, 10.35}, {10, 32.88}, {35, 213.68}};
+  int tics = 0;
+  for (const auto& [n, distance] : expected) {
+    hold(game, forward, n - tics);
+    tics = n;
+    EXPECT_NEAR(game.player().pos.x, distance, 0.01) << n << " tics";
+  }
+}
+
 TEST(Player, StrafeTerminalSpeedIsEightUnitsPerTic) {
   Game game(room());
   game.reset(0);
@@ -52,18 +68,19 @@ TEST(Player, FrictionStopsThePlayer) {
   EXPECT_EQ(game.player().pos.x, x);
 }
 
-TEST(Player, SlowTurnForTheFirstSixTicsThenNormal) {
+// G_BuildTiccmd: turnheld grows before `turnheld < SLOWTURNTICS (6)`, so tics 1..5 turn at 320, then 640.
+TEST(Player, SlowTurnForTheFirstFiveTicsThenNormal) {
   Game game(room());
   game.reset(0);
   TicInput left;
   left.turn_left = true;
-  hold(game, left, 6);
-  EXPECT_NEAR(radians_to_degrees(game.player().angle), 6 * 1.7578125, 1e-9);
+  hold(game, left, 5);
+  EXPECT_NEAR(radians_to_degrees(game.player().angle), 5 * 1.7578125, 1e-9);
   game.tick(left);
-  EXPECT_NEAR(radians_to_degrees(game.player().angle), 6 * 1.7578125 + 3.515625, 1e-9);
+  EXPECT_NEAR(radians_to_degrees(game.player().angle), 5 * 1.7578125 + 3.515625, 1e-9);
   game.tick(TicInput{});  // releasing resets the rule
   game.tick(left);
-  EXPECT_NEAR(radians_to_degrees(game.player().angle), 7 * 1.7578125 + 3.515625, 1e-9);
+  EXPECT_NEAR(radians_to_degrees(game.player().angle), 6 * 1.7578125 + 3.515625, 1e-9);
   TicInput both;
   both.turn_left = both.turn_right = true;
   const double before = game.player().angle;

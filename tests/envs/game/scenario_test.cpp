@@ -129,6 +129,8 @@ TEST(Scenario, SpawnersBoxesAndStartsAreChecked) {
             std::string::npos);
   EXPECT_NE(error_of(with("player: {position: [0, 0]", "player: {starts: []")).find("starts: give 1 to 256 spots"),
             std::string::npos);
+  EXPECT_NE(error_of(with("ammo: 50}", "ammo: 50, unarmed: true}")).find("an unarmed player starts with ammo 0"),
+            std::string::npos);
 }
 
 TEST(Scenario, TheGuidesExampleLoads) {

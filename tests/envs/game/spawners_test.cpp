@@ -133,6 +133,15 @@ TEST(PlayerStart, StartsAtOneOfTheSpotsFacingARandomWay) {
   EXPECT_EQ(angles.size(), 60U);
 }
 
+TEST(PlayerStart, AnUnarmedPlayerHasNoWeaponAtAll) {
+  Game game(room_edited("ammo: 50}", "ammo: 0, unarmed: true}"));
+  game.reset(0);
+  EXPECT_EQ(game.player().weapon, Weapon::kNone);
+  hold(game, attack(), 40);
+  EXPECT_EQ(game.player().phase, WeaponPhase::kReady);  // the trigger does nothing: no fist either
+  EXPECT_EQ(game.player().shots_fired, 0);
+}
+
 TEST(Goals, APassiveTargetNeverActsAndItsKillEndsTheEpisode) {
   Game game(
       testing::room("[{class: Cacodemon, position: [300, 0], health: 1, passive: true, ends_episode: true}]", 50, ""));

@@ -111,7 +111,7 @@ TEST(TakeCover, ThePlayerTakesSevenfoldDamageAndEarnsOnePerTic) {
   Game& game = cover.game();
   game.damage_player(10, game.player().pos);
   EXPECT_EQ(game.player().health, 100 - 70);
-  EXPECT_EQ(game.player().weapon, Weapon::kFist);  // no pistol: nothing to shoot with
+  EXPECT_EQ(game.player().weapon, Weapon::kNone);  // an emptied inventory: nothing to shoot with
   cover.env->reset(1, cover.slot());
   const StepResult first = cover.env->step(0, cover.slot());
   ASSERT_FALSE(first.done());
