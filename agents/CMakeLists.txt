@@ -19,7 +19,11 @@ add_library(ivrl_agents STATIC
   policy.cpp
   progress_columns.cpp
   trainer.cpp
+  distributed.cpp
 )
 target_link_libraries(ivrl_agents PUBLIC ivrl_networks)
 ivrl_use_torch_pch(ivrl_agents)
 ivrl_set_warnings(ivrl_agents)
+# c10d's Gloo process group is declared only with USE_C10D_GLOO and needs libgloo-dev's headers (Debian's
+# LibTorch has the implementation); the define differs from the precompiled header's, so this file skips it.
+set_source_files_properties(distributed.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO SKIP_PRECOMPILE_HEADERS ON)

@@ -9,7 +9,7 @@ preset="${1:-release}"
 
 packages=(
   g++ cmake ninja-build pkg-config git
-  libtorch-dev libopenblas0-pthread
+  libtorch-dev libopenblas0-pthread libgloo-dev
   libopencv-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev
   gnuplot-nox

@@ -55,6 +55,7 @@ ivrl_add_test(networks_layers_test TORCH SOURCES networks/layers_test.cpp LIBS i
 ivrl_add_test(networks_q_network_test TORCH SOURCES networks/q_network_test.cpp LIBS ivrl_networks)
 ivrl_add_test(networks_value_network_test TORCH SOURCES networks/value_network_test.cpp LIBS ivrl_networks)
 ivrl_add_test(agents_replay_buffer_test TORCH SOURCES agents/replay_buffer_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_distributed_test TORCH SOURCES agents/distributed_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_archive_test TORCH SOURCES agents/archive_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_state_archive_test TORCH SOURCES agents/state_archive_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_training_device_test TORCH SOURCES agents/training_device_test.cpp LIBS ivrl_agents)

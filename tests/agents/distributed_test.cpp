@@ -1,0 +1,215 @@
+// Data-parallel ranks on c10d (TCPStore + ProcessGroupGloo) on 127.0.0.1: the world read from torchrun's
+// variables, broadcast parameters, averaged gradients equal to one process's on the whole batch, parameters
+// bit-identical on every rank after several updates, and failures (a rendezvous that never completes, a rank
+// that dies) that end the others within the timeout with exit code 1. Each rank is a forked process.
+
+#include "agents/distributed.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "core/error.h"
+
+namespace ivrl::agents {
+namespace {
+
+// A TCP port on 127.0.0.1 that was free a moment ago.
+int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  socklen_t size = sizeof address;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size);
+  ::close(fd);
+  return ntohs(address.sin_port);
+}
+
+WorldPlace place_of(int rank, int world_size, int port) {
+  WorldPlace place;
+  place.rank = rank;
+  place.world_size = world_size;
+  place.local_rank = rank;
+  place.master_port = port;
+  return place;
+}
+
+// Runs `body(rank)` in `world_size` processes (rank 0 in this one, the others forked first) and returns every
+// rank's exit code: body's return value, or an Error's exit code, or 99 for anything else.
+std::vector<int> run_ranks(int world_size, const std::function<int(int)>& body) {
+  auto guarded = [&](int rank) {
+    try {
+      return body(rank);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "rank %d: %s\n", rank, e.what());
+      return e.exit_code();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rank %d: unexpected: %s\n", rank, e.what());
+      return 99;
+    }
+  };
+  std::vector<pid_t> children;
+  for (int rank = 1; rank < world_size; ++rank) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      torch::set_num_threads(1);  // no OpenMP pool inherited half-alive across fork
+      ::_exit(guarded(rank));
+    }
+    children.push_back(pid);
+  }
+  std::vector<int> codes = {guarded(0)};
+  for (const pid_t pid : children) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    codes.push_back(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+  }
+  return codes;
+}
+
+TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
+  auto with = [](std::map<std::string, std::string> vars) {
+    return world_place_from([vars](const char* name) {
+      const auto it = vars.find(name);
+      return it == vars.end() ? nullptr : it->second.c_str();
+    });
+  };
+  const WorldPlace alone = with({});
+  EXPECT_EQ(alone.rank, 0);
+  EXPECT_EQ(alone.world_size, 1);
+  const WorldPlace second = with(
+      {{"RANK", "3"}, {"WORLD_SIZE", "4"}, {"LOCAL_RANK", "1"}, {"MASTER_ADDR", "node-7"}, {"MASTER_PORT", "29511"}});
+  EXPECT_EQ(second.rank, 3);
+  EXPECT_EQ(second.world_size, 4);
+  EXPECT_EQ(second.local_rank, 1);
+  EXPECT_EQ(second.master_addr, "node-7");
+  EXPECT_EQ(second.master_port, 29511);
+  auto error_of = [&](std::map<std::string, std::string> vars) {
+    try {
+      with(std::move(vars));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of({{"RANK", "2"}, {"WORLD_SIZE", "2"}}),
+            "environment variable RANK='2' is not an integer in [0, 1]; set it as torchrun does");
+  EXPECT_NE(error_of({{"RANK", "0"}}).find("RANK is set but WORLD_SIZE is not"), std::string::npos);
+  EXPECT_NE(error_of({{"WORLD_SIZE", "2"}}).find("RANK is not set"), std::string::npos);
+  EXPECT_NE(error_of({{"WORLD_SIZE", "two"}}).find("WORLD_SIZE='two' is not an integer in [1, 4096]"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"RANK", "0"}, {"WORLD_SIZE", "1"}, {"MASTER_PORT", "70000"}}).find("MASTER_PORT='70000'"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"RANK", "0"}, {"WORLD_SIZE", "1"}, {"MASTER_ADDR", "a b;rm"}}).find("MASTER_ADDR='a b;rm'"),
+            std::string::npos);
+}
+
+// A small regression model and a fixed batch of 2·B samples; rank r trains on half r.
+struct Problem {
+  torch::nn::Sequential net{nullptr};
+  torch::Tensor x;
+  torch::Tensor y;
+
+  explicit Problem(int init_seed, int data_seed) {
+    torch::manual_seed(static_cast<std::uint64_t>(init_seed));
+    net = torch::nn::Sequential(torch::nn::Linear(6, 8), torch::nn::Tanh(), torch::nn::Linear(8, 3));
+    torch::manual_seed(static_cast<std::uint64_t>(data_seed));
+    x = torch::randn({32, 6});
+    y = torch::randn({32, 3});
+  }
+  torch::Tensor loss(std::int64_t begin, std::int64_t count) {
+    return torch::mse_loss(net->forward(x.narrow(0, begin, count)), y.narrow(0, begin, count));
+  }
+};
+
+TEST(ProcessGroup, TwoRanksAverageGradientsAndStayBitIdentical) {
+  const int port = free_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    ProcessGroupOptions options;
+    options.timeout = std::chrono::seconds(30);
+    options.bucket_bytes = 64;  // several buckets, including one tensor larger than a bucket
+    ProcessGroup group(place_of(rank, 2, port), options);
+    Problem problem(/*init_seed=*/10 + rank, /*data_seed=*/5);
+    std::vector<torch::Tensor> params = problem.net->parameters();
+    group.broadcast(params, 0);
+    Problem reference(/*init_seed=*/10, /*data_seed=*/5);  // rank 0's start, and the whole batch
+    const std::vector<torch::Tensor> reference_params = reference.net->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      if (!torch::equal(params[i], reference_params[i])) return 3;  // the broadcast gave rank 0's values
+    }
+    // One update of 2 ranks x 16 samples = one process on the 32 (gradients of equal-size half-batch means).
+    problem.loss(16 * rank, 16).backward();
+    group.average_gradients(params);
+    reference.loss(0, 32).backward();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      if (!torch::allclose(params[i].grad(), reference_params[i].grad(), 1e-5, 1e-7)) return 4;
+    }
+    // Several Adam steps on each rank's own half: the parameters stay bit-identical across ranks.
+    torch::optim::Adam adam(params, torch::optim::AdamOptions(1e-2));
+    for (int step = 0; step < 5; ++step) {
+      adam.zero_grad();
+      problem.loss(16 * rank, 16).backward();
+      group.average_gradients(params);
+      adam.step();
+    }
+    for (const torch::Tensor& p : params) {
+      torch::Tensor rank0 = p.detach().clone();
+      group.broadcast({rank0}, 0);
+      if (!torch::equal(rank0, p.detach())) return 5;
+    }
+    group.barrier();
+    return 0;
+  });
+  EXPECT_EQ(codes, (std::vector<int>{0, 0}));
+}
+
+TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
+  const int port = free_port();
+  ProcessGroupOptions options;
+  options.timeout = std::chrono::milliseconds(1500);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    ProcessGroup group(place_of(0, 2, port), options);  // rank 1 never comes
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.exit_code(), kExitFailure);
+    EXPECT_NE(
+        std::string(e.what()).find(fmt::format("rank 0 of 2: the rendezvous at 127.0.0.1:{} did not complete", port)),
+        std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+}
+
+TEST(ProcessGroup, ARankThatDiesEndsTheOtherWithinTheTimeout) {
+  const int port = free_port();
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    ProcessGroupOptions options;
+    options.timeout = std::chrono::seconds(3);
+    ProcessGroup group(place_of(rank, 2, port), options);
+    if (rank == 1) ::_exit(0);  // dies before the update
+    Problem problem(1, 2);
+    problem.loss(0, 16).backward();
+    group.average_gradients(problem.net->parameters());
+    return 0;  // not reached: the all-reduce throws
+  });
+  EXPECT_EQ(codes[0], kExitFailure);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+}
+
+}  // namespace
+}  // namespace ivrl::agents
