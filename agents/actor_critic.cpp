@@ -281,6 +281,7 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
     part = loss_terms(batch.slice(begin, end), advantage.slice(0, begin, end), clipped, size);
     return part.loss;
   });
+  if (reducer_ != nullptr) reducer_->average_gradients(params);
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(params, config_.max_grad_norm);
   optimizer_->step();
 

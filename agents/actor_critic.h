@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "agents/actor_critic_config.h"
+#include "agents/gradient_reducer.h"
 #include "agents/innate_reward.h"
 #include "agents/rollout_buffer.h"
 #include "core/rng.h"
@@ -76,6 +77,8 @@ class ActorCriticAgent {
 
   const AcConfig& config() const { return config_; }
   torch::nn::Module& network();
+  /// Averages every update's gradients through `reducer` (not owned; null: none) before the clip and step.
+  void set_gradient_reducer(GradientReducer* reducer) { reducer_ = reducer; }
   /// Saves the network's parameters to `path` (model.pt, an Archive: agents/state_archive.h).
   void save(const std::string& path);
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
@@ -113,12 +116,13 @@ class ActorCriticAgent {
   networks::ActorCritic plain_{nullptr};
   networks::IvActorCritic innate_{nullptr};
   std::unique_ptr<torch::optim::Optimizer> optimizer_;
-  std::vector<double> base_lrs_;  ///< per parameter group
-  bool entropy_sum_ = false;      ///< config.entropy_reduction == "sum", parsed once
-  bool prob_objective_ = false;   ///< config.actor_objective == "prob", parsed once
-  bool ppo_ = false;              ///< config.method == "ppo", parsed once
-  RewardRule reward_rule_;        ///< from config.reward, parsed once
-  torch::Tensor fixed_weights_;   ///< [K] on the CPU
+  std::vector<double> base_lrs_;        ///< per parameter group
+  bool entropy_sum_ = false;            ///< config.entropy_reduction == "sum", parsed once
+  bool prob_objective_ = false;         ///< config.actor_objective == "prob", parsed once
+  bool ppo_ = false;                    ///< config.method == "ppo", parsed once
+  GradientReducer* reducer_ = nullptr;  ///< data-parallel averaging, if any
+  RewardRule reward_rule_;              ///< from config.reward, parsed once
+  torch::Tensor fixed_weights_;         ///< [K] on the CPU
 };
 
 }  // namespace ivrl::agents

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "agents/gradient_reducer.h"
+
 namespace ivrl::agents {
 
 /// This process's place in a data-parallel world.
@@ -37,13 +39,13 @@ struct ProcessGroupOptions {
 
 /// The ranks of one world, joined. Collectives block until every rank has called them; one that fails (a rank
 /// died, or did not call it within the timeout) throws Error with exit code 1, naming this rank.
-class ProcessGroup {
+class ProcessGroup : public GradientReducer {
  public:
   /// Joins the world of `place` through a TCPStore at master_addr:master_port (rank 0 hosts it) and builds
   /// a Gloo group on this host's address. Throws Error (exit 1) naming the rank and the address when not
   /// every rank arrives within the timeout.
   explicit ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& options = {});
-  ~ProcessGroup();
+  ~ProcessGroup() override;
   ProcessGroup(const ProcessGroup&) = delete;
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
@@ -52,7 +54,7 @@ class ProcessGroup {
   /// Replaces every defined gradient of `params` by its mean over the ranks (float sums in rank order,
   /// bucketed into flat tensors of at most bucket_bytes). Every rank passes the same parameters with the
   /// same gradients defined.
-  void average_gradients(const std::vector<at::Tensor>& params);
+  void average_gradients(const std::vector<at::Tensor>& params) override;
   /// Gives every rank rank `root`'s values of `tensors` (e.g. the initial parameters).
   void broadcast(const std::vector<at::Tensor>& tensors, int root = 0);
   /// Returns once every rank has called it.

@@ -129,6 +129,7 @@ DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
   const torch::Tensor loss = huber_ ? torch::smooth_l1_loss(q, target) : torch::mse_loss(q, target);
   optimizer_->zero_grad();
   loss.backward();
+  if (reducer_ != nullptr) reducer_->average_gradients(network().parameters());
   if (config_.max_grad_norm > 0) {
     torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
   }

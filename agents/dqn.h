@@ -17,6 +17,7 @@
 
 #include "agents/acting.h"
 #include "agents/dqn_config.h"
+#include "agents/gradient_reducer.h"
 #include "agents/innate_reward.h"
 #include "agents/replay_buffer.h"
 #include "core/rng.h"
@@ -55,6 +56,8 @@ class DqnAgent {
 
   const DqnConfig& config() const { return config_; }
   torch::nn::Module& network();
+  /// Averages every update's gradients through `reducer` (not owned; null: none) before the clip and step.
+  void set_gradient_reducer(GradientReducer* reducer) { reducer_ = reducer; }
   /// Saves the online network's parameters to `path` (model.pt, an Archive: agents/state_archive.h).
   void save(const std::string& path);
   /// Loads parameters saved by save(). Throws CheckpointError naming the file.
@@ -70,6 +73,7 @@ class DqnAgent {
   int num_actions_;
   int num_utilities_;
   Rng rng_;
+  GradientReducer* reducer_ = nullptr;              ///< data-parallel averaging, if any
   RewardRule reward_rule_;                          ///< from config.reward, parsed once
   bool huber_;                                      ///< config.loss == "huber", parsed once
   bool epsilon_by_episodes_;                        ///< config.epsilon_schedule == "episodes", parsed once

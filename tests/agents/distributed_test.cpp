@@ -20,7 +20,10 @@
 #include <map>
 #include <string>
 
+#include "agents/actor_critic.h"
+#include "agents/dqn.h"
 #include "core/error.h"
+#include "envs/cartpole.h"
 
 namespace ivrl::agents {
 namespace {
@@ -135,6 +138,16 @@ struct Problem {
   }
 };
 
+// 0 when every rank holds rank 0's values of `params`, bit for bit.
+int same_as_rank_zero(ProcessGroup& group, const std::vector<torch::Tensor>& params) {
+  for (const torch::Tensor& p : params) {
+    torch::Tensor rank0 = p.detach().clone();
+    group.broadcast({rank0}, 0);
+    if (!torch::equal(rank0, p.detach())) return 5;
+  }
+  return 0;
+}
+
 TEST(ProcessGroup, TwoRanksAverageGradientsAndStayBitIdentical) {
   const int port = free_port();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {
@@ -165,15 +178,79 @@ TEST(ProcessGroup, TwoRanksAverageGradientsAndStayBitIdentical) {
       group.average_gradients(params);
       adam.step();
     }
-    for (const torch::Tensor& p : params) {
-      torch::Tensor rank0 = p.detach().clone();
-      group.broadcast({rank0}, 0);
-      if (!torch::equal(rank0, p.detach())) return 5;
-    }
+    const int code = same_as_rank_zero(group, params);
     group.barrier();
-    return 0;
+    return code;
   });
   EXPECT_EQ(codes, (std::vector<int>{0, 0}));
+}
+
+// The agents call the reducer between backward and step: DQN agents started from other seeds and fed other
+// batches hold one set of parameters once rank 0's are broadcast.
+TEST(ProcessGroup, DqnAgentsOnTwoRanksKeepOneSetOfParameters) {
+  const int port = free_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    ProcessGroup group(place_of(rank, 2, port));
+    DqnConfig config;
+    config.mlp_hidden = {16};
+    config.hidden = 0;
+    DqnAgent agent(envs::CartPole().spec(), config, torch::kCPU, /*seed=*/1 + static_cast<std::uint64_t>(rank));
+    group.broadcast(agent.network().parameters(), 0);
+    agent.update_target(1.0);
+    agent.set_gradient_reducer(&group);
+    torch::manual_seed(100 + static_cast<std::uint64_t>(rank));
+    for (int update = 0; update < 5; ++update) {
+      ReplayBatch batch;
+      batch.obs = torch::randn({8, 4});
+      batch.next_obs = torch::randn({8, 4});
+      batch.actions = torch::randint(0, 2, {8}, torch::kInt64);
+      batch.returns = torch::randn({8});
+      batch.discount = torch::full({8}, 0.9F);
+      agent.update(batch);
+    }
+    return same_as_rank_zero(group, agent.network().parameters());
+  });
+  EXPECT_EQ(codes, (std::vector<int>{0, 0}));
+}
+
+// The same for A2C and IV-PPO agents on rollouts of their own (random observations, actions and rewards).
+TEST(ProcessGroup, ActorCriticAgentsOnTwoRanksKeepOneSetOfParameters) {
+  for (const auto& [method, innate] : {std::pair<std::string, bool>{"a2c", false}, {"ppo", true}}) {
+    const int port = free_port();
+    const std::vector<int> codes = run_ranks(2, [&, m = method, iv = innate](int rank) {
+      ProcessGroup group(place_of(rank, 2, port));
+      AcConfig config;
+      config.method = m;
+      config.innate = iv;
+      config.hidden = 0;
+      config.mlp_hidden = {8};
+      const envs::EnvSpec spec = envs::CartPole().spec();
+      ActorCriticAgent agent(spec, config, torch::kCPU, /*seed=*/1 + static_cast<std::uint64_t>(rank));
+      group.broadcast(agent.network().parameters(), 0);
+      agent.set_gradient_reducer(&group);
+      torch::manual_seed(200 + static_cast<std::uint64_t>(rank));
+      const int v = agent.value_outputs();
+      const int k = static_cast<int>(spec.utilities.size());
+      RolloutBufferOptions options;
+      options.steps = 8;
+      options.num_envs = 2;
+      options.obs_shape = {4};
+      options.num_utilities = v;
+      options.num_weights = iv ? k : 0;
+      RolloutBuffer buffer(options);
+      for (int t = 0; t < options.steps; ++t) {
+        const AcAction acted = agent.act(torch::randn({2, 4}));
+        const std::vector<std::int64_t> actions(acted.actions.begin(), acted.actions.end());
+        buffer.record_action(t, torch::randn({2, 4}), torch::tensor(actions), acted.log_probs, acted.values,
+                             iv ? acted.weights : torch::Tensor());
+        buffer.record_outcome(t, torch::randn({2, v}), torch::zeros({2}), torch::zeros({2}), torch::zeros({2, v}));
+      }
+      buffer.compute(torch::zeros({2, v}), 0.99, 0.95);
+      for (int update = 0; update < 3; ++update) agent.update(buffer, 0.1 * update);
+      return same_as_rank_zero(group, agent.network().parameters());
+    });
+    EXPECT_EQ(codes, (std::vector<int>{0, 0})) << method;
+  }
 }
 
 TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
