@@ -343,6 +343,36 @@ void read_rewards(YamlReader& reader, RewardRules& rules) {
   r.finish();
 }
 
+// monster_spawners: each spawner, checked for placement; their max_alive add up to at most kMaxMonsters.
+void read_monster_spawners(YamlReader& reader, Scenario& scenario) {
+  if (!reader.has("monster_spawners")) return;
+  const std::vector<YAML::Node> spawners = reader.sequence("monster_spawners");
+  int alive = 0;
+  for (const YAML::Node& node : spawners) {
+    YamlReader m(node, reader.source(), fmt::format("monster_spawners[{}]", scenario.monster_spawners.size()));
+    scenario.monster_spawners.push_back(read_monster_spawner(m));
+    check_monster_placement(m, *scenario.map, scenario.monster_spawners.back().monster);
+    alive += scenario.monster_spawners.back().max_alive;
+    if (alive > static_cast<int>(kMaxMonsters)) {
+      m.fail(fmt::format("the spawners' max_alive add up to more than {}", kMaxMonsters));
+    }
+  }
+}
+
+// item_spawners: each spawner; their max_present add up to at most kMaxItems.
+void read_item_spawners(YamlReader& reader, Scenario& scenario) {
+  if (!reader.has("item_spawners")) return;
+  int present = 0;
+  for (const YAML::Node& node : reader.sequence("item_spawners")) {
+    YamlReader r(node, reader.source(), fmt::format("item_spawners[{}]", scenario.item_spawners.size()));
+    scenario.item_spawners.push_back(read_item_spawner(r, *scenario.map));
+    present += scenario.item_spawners.back().max_present;
+    if (present > static_cast<int>(kMaxItems)) {
+      r.fail(fmt::format("the item spawners' max_present add up to more than {}", kMaxItems));
+    }
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const std::string& source) {
@@ -414,19 +444,7 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
       check_monster_placement(m, *scenario->map, scenario->monsters.back());
     }
   }
-  if (reader.has("monster_spawners")) {
-    const std::vector<YAML::Node> spawners = reader.sequence("monster_spawners");
-    int alive = 0;
-    for (const YAML::Node& node : spawners) {
-      YamlReader m(node, source, fmt::format("monster_spawners[{}]", scenario->monster_spawners.size()));
-      scenario->monster_spawners.push_back(read_monster_spawner(m));
-      check_monster_placement(m, *scenario->map, scenario->monster_spawners.back().monster);
-      alive += scenario->monster_spawners.back().max_alive;
-      if (alive > static_cast<int>(kMaxMonsters)) {
-        m.fail(fmt::format("the spawners' max_alive add up to more than {}", kMaxMonsters));
-      }
-    }
-  }
+  read_monster_spawners(reader, *scenario);
   if (reader.has("items")) {
     const std::vector<YAML::Node> items = reader.sequence("items");
     if (items.size() > kMaxItems) {
@@ -440,17 +458,7 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
                       std::string(item_class(spawn.kind).name));
     }
   }
-  if (reader.has("item_spawners")) {
-    int present = 0;
-    for (const YAML::Node& node : reader.sequence("item_spawners")) {
-      YamlReader r(node, source, fmt::format("item_spawners[{}]", scenario->item_spawners.size()));
-      scenario->item_spawners.push_back(read_item_spawner(r, *scenario->map));
-      present += scenario->item_spawners.back().max_present;
-      if (present > static_cast<int>(kMaxItems)) {
-        r.fail(fmt::format("the item spawners' max_present add up to more than {}", kMaxItems));
-      }
-    }
-  }
+  read_item_spawners(reader, *scenario);
   scenario->floor_damage = read_floor_damage(reader);
   if (reader.has("random_spawns")) {
     YamlReader spawns = reader.section("random_spawns");
