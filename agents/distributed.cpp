@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #include "core/error.h"
@@ -22,10 +23,12 @@ constexpr std::size_t kMaxAddressLength = 255;
 
 // `value` of variable `name` as an integer in [min, max]; throws ConfigError naming both otherwise.
 int parse_variable(const char* name, const char* value, int min, int max) {
+  const bool digits_only =
+      *value != '\0' && std::all_of(value, value + std::strlen(value), [](char c) { return c >= '0' && c <= '9'; });
   errno = 0;
   char* end = nullptr;
   const long parsed = std::strtol(value, &end, 10);
-  if (*value == '\0' || *end != '\0' || errno != 0 || parsed < min || parsed > max) {
+  if (!digits_only || *end != '\0' || errno != 0 || parsed < min || parsed > max) {
     throw ConfigError(fmt::format("environment variable {}='{}' is not an integer in [{}, {}]; set it as torchrun does",
                                   name, printable(value), min, max));
   }
@@ -81,10 +84,12 @@ struct ProcessGroup::Impl {
   c10::intrusive_ptr<c10d::TCPStore> store;
   c10::intrusive_ptr<c10d::ProcessGroupGloo> group;
 
-  // Waits for `work`; a failure becomes one line naming this rank and what it was doing.
-  void wait(const c10::intrusive_ptr<c10d::Work>& work, const char* what) const {
+  // Issues a collective with `issue` and waits for it; a failure, when issued or while waiting, becomes one
+  // line naming this rank and what it was doing.
+  template <class Issue>
+  void run(Issue&& issue, const char* what) const {
     try {
-      work->wait(options.timeout);
+      issue()->wait(options.timeout);
     } catch (const std::exception& e) {
       throw Error(fmt::format("rank {} of {}: the {} failed (another rank died or did not join within {} s): {}",
                               place.rank, place.world_size, what, options.timeout.count() / 1000.0, first_line(e)),
@@ -106,7 +111,11 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
     store_options.timeout = options.timeout;
     impl_->store = c10::make_intrusive<c10d::TCPStore>(place.master_addr, store_options);
     auto gloo = c10d::ProcessGroupGloo::Options::create(options.timeout);
-    gloo->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
+    // As torch.distributed: the interface GLOO_SOCKET_IFNAME names, else the address this host's name resolves to.
+    const char* interface = std::getenv("GLOO_SOCKET_IFNAME");
+    gloo->devices.push_back(interface != nullptr && *interface != '\0'
+                                ? c10d::ProcessGroupGloo::createDeviceForInterface(interface)
+                                : c10d::ProcessGroupGloo::createDefaultDevice());
     gloo->threads = 1;  // one collective at a time; the learners' own threads do the compute
     impl_->group = c10::make_intrusive<c10d::ProcessGroupGloo>(impl_->store, place.rank, place.world_size, gloo);
   } catch (const Error&) {
@@ -130,12 +139,31 @@ int ProcessGroup::world_size() const {
   return impl_->place.world_size;
 }
 
+void ProcessGroup::check_same_layout(const std::vector<at::Tensor>& grads) {
+  // Every rank's (count, elements) and their squares summed: all equal iff sum = n·x and sum of squares =
+  // n·x² (one tiny all-reduce instead of a hang or mixed-up buckets when a rank's gradients differ).
+  const auto count = static_cast<std::int64_t>(grads.size());
+  std::int64_t elements = 0;
+  for (const at::Tensor& g : grads) elements += g.numel();
+  std::vector<at::Tensor> sums = {torch::tensor({count, elements, count * count, elements * elements}, torch::kInt64)};
+  impl_->run([&] { return impl_->group->allreduce(sums); }, "gradient layout check");
+  const std::int64_t n = impl_->place.world_size;
+  const auto s = sums[0].accessor<std::int64_t, 1>();
+  if (s[0] != n * count || s[1] != n * elements || s[2] != n * count * count || s[3] != n * elements * elements) {
+    throw Error(fmt::format("rank {} of {}: the ranks' gradients differ ({} defined, {} elements here): every rank "
+                            "must run the same algorithm on the same network",
+                            impl_->place.rank, impl_->place.world_size, count, elements),
+                kExitFailure);
+  }
+}
+
 void ProcessGroup::average_gradients(const std::vector<at::Tensor>& params) {
   torch::NoGradGuard no_grad;
   std::vector<at::Tensor> grads;
   for (const at::Tensor& p : params) {
     if (p.grad().defined()) grads.push_back(p.grad());
   }
+  check_same_layout(grads);
   const double scale = 1.0 / impl_->place.world_size;
   std::size_t begin = 0;
   while (begin < grads.size()) {
@@ -150,7 +178,7 @@ void ProcessGroup::average_gradients(const std::vector<at::Tensor>& params) {
     std::vector<at::Tensor> flat_parts;
     for (std::size_t i = begin; i < end; ++i) flat_parts.push_back(grads[i].reshape({-1}));
     std::vector<at::Tensor> bucket = {torch::cat(flat_parts)};
-    impl_->wait(impl_->group->allreduce(bucket), "gradient all-reduce");
+    impl_->run([&] { return impl_->group->allreduce(bucket); }, "gradient all-reduce");
     bucket[0].mul_(scale);
     std::int64_t offset = 0;
     for (std::size_t i = begin; i < end; ++i) {
@@ -163,19 +191,22 @@ void ProcessGroup::average_gradients(const std::vector<at::Tensor>& params) {
 }
 
 void ProcessGroup::broadcast(const std::vector<at::Tensor>& tensors, int root) {
+  if (root < 0 || root >= impl_->place.world_size) {
+    throw std::invalid_argument(fmt::format("broadcast: root {} is not a rank of {}", root, impl_->place.world_size));
+  }
   torch::NoGradGuard no_grad;
   c10d::BroadcastOptions options;
   options.rootRank = root;
   options.timeout = impl_->options.timeout;
   for (const at::Tensor& t : tensors) {
     std::vector<at::Tensor> one = {t.is_contiguous() ? t : t.contiguous()};
-    impl_->wait(impl_->group->broadcast(one, options), "broadcast");
+    impl_->run([&] { return impl_->group->broadcast(one, options); }, "broadcast");
     if (!one[0].is_same(t)) t.copy_(one[0]);
   }
 }
 
 void ProcessGroup::barrier() {
-  impl_->wait(impl_->group->barrier(), "barrier");
+  impl_->run([&] { return impl_->group->barrier(); }, "barrier");
 }
 
 }  // namespace ivrl::agents

@@ -61,6 +61,9 @@ class ProcessGroup : public GradientReducer {
   void barrier();
 
  private:
+  /// Throws Error (exit 1) unless every rank passes as many gradients with as many elements.
+  void check_same_layout(const std::vector<at::Tensor>& grads);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -20,9 +20,10 @@ Vec2 move_direction(int movedir) {
 Game::Game(std::shared_ptr<const Scenario> scenario) : scenario_(std::move(scenario)) {
   std::size_t dynamic =
       scenario_->random_spawns.enabled ? static_cast<std::size_t>(scenario_->random_spawns.max_monsters) : 0;
-  // Twice a spawner's cap: its dead stay for kDeathTics before their entries are reused.
-  for (const MonsterSpawner& spawner : scenario_->monster_spawners)
-    dynamic += 2 * static_cast<std::size_t>(spawner.max_alive);
+  // A spawner's cap, plus the entries of those killed in the last kDeathTics (not yet reusable).
+  for (const MonsterSpawner& spawner : scenario_->monster_spawners) {
+    dynamic += static_cast<std::size_t>(spawner.max_alive + kDeathTics / spawner.period_tics + 1);
+  }
   monsters_.reserve(scenario_->monsters.size() + dynamic);
   monsters_.resize(scenario_->monsters.size());
   projectiles_.reserve(kMaxProjectiles);
@@ -181,6 +182,17 @@ int Game::dynamic_monster_entry() {
   return static_cast<int>(monsters_.size()) - 1;
 }
 
+bool Game::spot_is_free(Vec2 p, double radius, int self) const {
+  if (!map().contains(p) || map().blocking_wall(p, radius) >= 0 || !map().inside(p)) return false;
+  if (!player_.dead && boxes_overlap(p, radius, player_.pos, player_.radius)) return false;
+  for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
+    if (i == self || !alive(i)) continue;
+    const Monster& other = monsters_[static_cast<std::size_t>(i)];
+    if (boxes_overlap(p, radius, other.pos, monster_class(other.kind).radius)) return false;
+  }
+  return true;
+}
+
 void Game::update_monster_spawners() {
   for (int s = 0; s < static_cast<int>(scenario_->monster_spawners.size()); ++s) {
     const MonsterSpawner& spawner = scenario_->monster_spawners[static_cast<std::size_t>(s)];
@@ -193,7 +205,15 @@ void Game::update_monster_spawners() {
     const int entry = dynamic_monster_entry();
     if (entry < 0) continue;
     Monster& m = monsters_[static_cast<std::size_t>(entry)];
+    const int lives = m.lives;
     place_monster(m, spawner.monster);
+    if (!spot_is_free(m.pos, monster_class(m.kind).radius, entry)) {
+      // ZDoom's Spawn removes a thing that does not fit (a wall, another monster, the player): none this period.
+      m = Monster{};
+      m.lives = lives;
+      if (entry + 1 == static_cast<int>(monsters_.size()) && lives == 0) monsters_.pop_back();
+      continue;
+    }
     m.spawner = s;
   }
 }
@@ -215,7 +235,7 @@ bool Game::spawn_item(int index) {
     const Vec2 p = {rng_.uniform(spawner.area_low.x, spawner.area_high.x),
                     rng_.uniform(spawner.area_low.y, spawner.area_high.y)};
     // ZDoom's Spawn fails on a spot inside a wall or against a solid thing (the player); items may overlap.
-    if (!map().inside(p) || map().blocking_wall(p, radius) >= 0) continue;
+    if (map().blocking_wall(p, radius) >= 0 || !map().inside(p)) continue;  // the grid test first: cheap
     if (boxes_overlap(p, radius, player_.pos, player_.radius)) continue;
     if (entry == nullptr) {
       if (items_.size() == items_.capacity()) return false;

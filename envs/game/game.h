@@ -175,6 +175,8 @@ class Game {
   void player_move(const TicInput& input);
   void player_weapon(const TicInput& input);
   void weapon_fire_frame();
+  /// A_WeaponReady, every tic in the ready state and on entering it: switch when out of ammo, fire when held.
+  void weapon_ready(const TicInput& input);
   /// A_ReFire, as the last weapon frame is entered: fire again while the trigger is held, else stay.
   void weapon_refire(const TicInput& input);
   bool player_try_move(Vec2 to) const;
@@ -208,6 +210,9 @@ class Game {
   /// Index of an entry for a monster spawned during the episode: a spawned one dead long enough is
   /// reused, else one is appended within the reserved capacity; −1 when full.
   int dynamic_monster_entry();
+  /// True when a thing of box half-size `radius` fits at `p`: inside the walls, touching none, overlapping
+  /// neither the player nor a live monster other than `self`.
+  bool spot_is_free(Vec2 p, double radius, int self) const;
   void update_monster_spawners();
   void update_floor_damage();
   void kill_monster(int index, int source);

@@ -155,25 +155,10 @@ void Game::player_move(const TicInput& input) {
 
 void Game::player_weapon(const TicInput& input) {
   Player& p = player_;
-  int count_unused = 0;
   if (p.flash_tics > 0) --p.flash_tics;
   switch (p.phase) {
     case WeaponPhase::kReady:
-      if (p.weapon == Weapon::kFist && p.ammo > 0) {  // ammo arrived: back to the pistol
-        p.phase = WeaponPhase::kLowering;
-        p.frame_tics = kSwitchTics;
-        return;
-      }
-      if (!input.attack) return;
-      if (p.weapon == Weapon::kPistol && p.ammo <= 0) {
-        p.phase = WeaponPhase::kLowering;
-        p.frame_tics = kSwitchTics;
-        return;
-      }
-      wake_all();  // P_FireWeapon's noise alert
-      p.phase = WeaponPhase::kFiring;
-      p.frame = 0;
-      p.frame_tics = frames_of(p.weapon, &count_unused)[0].tics;
+      weapon_ready(input);
       return;
     case WeaponPhase::kLowering:
       if (--p.frame_tics > 0) return;
@@ -183,15 +168,15 @@ void Game::player_weapon(const TicInput& input) {
       return;
     case WeaponPhase::kRaising:
       if (--p.frame_tics > 0) return;
-      p.phase = WeaponPhase::kReady;
       p.refire = 0;
+      weapon_ready(input);  // A_WeaponReady runs as the ready state is entered: a held trigger fires now
       return;
     case WeaponPhase::kFiring: {
       if (--p.frame_tics > 0) return;
       int count = 0;
       const WeaponFrame* frames = frames_of(p.weapon, &count);
       if (p.frame + 1 >= count) {  // the A_ReFire frame has played out with the trigger released
-        p.phase = WeaponPhase::kReady;
+        weapon_ready(input);
         return;
       }
       ++p.frame;
@@ -201,6 +186,27 @@ void Game::player_weapon(const TicInput& input) {
       return;
     }
   }
+}
+
+void Game::weapon_ready(const TicInput& input) {
+  Player& p = player_;
+  p.phase = WeaponPhase::kReady;
+  if (p.weapon == Weapon::kFist && p.ammo > 0) {  // ammo arrived: back to the pistol
+    p.phase = WeaponPhase::kLowering;
+    p.frame_tics = kSwitchTics;
+    return;
+  }
+  if (!input.attack) return;
+  if (p.weapon == Weapon::kPistol && p.ammo <= 0) {
+    p.phase = WeaponPhase::kLowering;
+    p.frame_tics = kSwitchTics;
+    return;
+  }
+  int count = 0;
+  wake_all();  // P_FireWeapon's noise alert
+  p.phase = WeaponPhase::kFiring;
+  p.frame = 0;
+  p.frame_tics = frames_of(p.weapon, &count)[0].tics;
 }
 
 void Game::weapon_refire(const TicInput& input) {

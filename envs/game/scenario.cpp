@@ -25,6 +25,7 @@ constexpr std::size_t kMaxWalls = 16384;
 constexpr std::size_t kMaxMonsters = 256;
 constexpr std::size_t kMaxItems = 256;
 constexpr std::size_t kMaxStarts = 256;
+constexpr std::size_t kMaxSpawners = 16;  // of each kind
 constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 
 // Throws unless `p` lies within ±kMaxCoordinate.
@@ -347,6 +348,9 @@ void read_rewards(YamlReader& reader, RewardRules& rules) {
 void read_monster_spawners(YamlReader& reader, Scenario& scenario) {
   if (!reader.has("monster_spawners")) return;
   const std::vector<YAML::Node> spawners = reader.sequence("monster_spawners");
+  if (spawners.size() > kMaxSpawners) {
+    reader.fail(fmt::format("monster_spawners: {} listed; at most {} are allowed", spawners.size(), kMaxSpawners));
+  }
   int alive = 0;
   for (const YAML::Node& node : spawners) {
     YamlReader m(node, reader.source(), fmt::format("monster_spawners[{}]", scenario.monster_spawners.size()));
@@ -362,8 +366,12 @@ void read_monster_spawners(YamlReader& reader, Scenario& scenario) {
 // item_spawners: each spawner; their max_present add up to at most kMaxItems.
 void read_item_spawners(YamlReader& reader, Scenario& scenario) {
   if (!reader.has("item_spawners")) return;
+  const std::vector<YAML::Node> spawners = reader.sequence("item_spawners");
+  if (spawners.size() > kMaxSpawners) {
+    reader.fail(fmt::format("item_spawners: {} listed; at most {} are allowed", spawners.size(), kMaxSpawners));
+  }
   int present = 0;
-  for (const YAML::Node& node : reader.sequence("item_spawners")) {
+  for (const YAML::Node& node : spawners) {
     YamlReader r(node, reader.source(), fmt::format("item_spawners[{}]", scenario.item_spawners.size()));
     scenario.item_spawners.push_back(read_item_spawner(r, *scenario.map));
     present += scenario.item_spawners.back().max_present;
@@ -420,6 +428,9 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   scenario->player.random_start = player.boolean("random_start", false);
   scenario->player.random_angle = player.boolean("random_angle", false);
   scenario->player.unarmed = player.boolean("unarmed", false);
+  if (scenario->player.random_start && !scenario->player.starts.empty()) {
+    player.fail("give either random_start or starts, not both");
+  }
   if (scenario->player.unarmed && scenario->player.ammo > 0) player.fail("an unarmed player starts with ammo 0");
   scenario->player.damage_factor = player.number("damage_factor", 1, 0, 100);
   player.finish();

@@ -2,8 +2,8 @@
 # MOVE_LEFT and MOVE_RIGHT; on the east wall imps that never move throw fireballs at it: three at the start
 # and one more every 60 tics at a random point of the wall. The player takes 7x damage (a fireball does
 # 3-24, so one or two kill); +1 per tic alive, no timeout: the episode ends at death. Skill 4. ViZDoom makes
-# the imps immune to damage; here nothing can hurt them either (no weapon, and an imp's fireball passes
-# through imps).
+# the imps immune to damage; here nothing can hurt them either (no weapon, and an imp's fireball explodes
+# harmlessly on an imp). A new imp that would overlap another is not spawned (ZDoom's Spawn destroys it).
 name: take_cover
 doc: dodge fireballs from imps on the far wall (one more every 60 tics); +1 per tic alive, 7x damage
 skill: 4

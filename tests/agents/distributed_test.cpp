@@ -118,6 +118,8 @@ TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
             std::string::npos);
   EXPECT_NE(error_of({{"RANK", "0"}, {"WORLD_SIZE", "1"}, {"MASTER_ADDR", "a b;rm"}}).find("MASTER_ADDR='a b;rm'"),
             std::string::npos);
+  EXPECT_NE(error_of({{"RANK", " 1"}, {"WORLD_SIZE", "2"}}).find("RANK=' 1'"), std::string::npos);
+  EXPECT_NE(error_of({{"RANK", "+1"}, {"WORLD_SIZE", "2"}}).find("RANK='+1'"), std::string::npos);
 }
 
 // A small regression model and a fixed batch of 2·B samples; rank r trains on half r.
@@ -251,6 +253,20 @@ TEST(ProcessGroup, ActorCriticAgentsOnTwoRanksKeepOneSetOfParameters) {
     });
     EXPECT_EQ(codes, (std::vector<int>{0, 0})) << method;
   }
+}
+
+// Ranks whose gradients differ (another network, or a head with no gradient on one) get one clear error,
+// not a hang or mixed-up buckets.
+TEST(ProcessGroup, RanksWithDifferentGradientsAreRefused) {
+  const int port = free_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    ProcessGroup group(place_of(rank, 2, port));
+    torch::nn::Linear layer(4, rank == 0 ? 3 : 2);
+    layer->forward(torch::randn({2, 4})).sum().backward();
+    group.average_gradients(layer->parameters());
+    return 0;
+  });
+  EXPECT_EQ(codes, (std::vector<int>{kExitFailure, kExitFailure}));
 }
 
 TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {

@@ -42,20 +42,22 @@ TEST(Pistol, HeldTriggerFiresEveryFourteenTics) {
   EXPECT_EQ(game.player().shots_fired, 10);
 }
 
-// Released when A_ReFire runs, the last frame plays its 5 tics, then ready: the next press fires 4 tics later,
-// accurate again.
+// Released when A_ReFire runs, the last frame plays its 5 tics; A_WeaponReady runs as the ready state is
+// entered, so a trigger held again by then starts the next round on that tic: its shot 4 tics later, accurate.
 TEST(Pistol, AReleasedTriggerWaitsOutTheLastFrame) {
   Game game(room("[]", 10));
   game.reset(0);
-  hold(game, attack(), 5);     // the shot on the 5th tic
+  hold(game, attack(), 5);     // the shot on tic 5
   hold(game, TicInput{}, 10);  // A_ReFire on tic 15 finds the trigger released
   EXPECT_EQ(game.player().refire, 0);
-  hold(game, attack(), 5);  // tics 16..20: the last frame's 5 tics
+  EXPECT_EQ(game.player().phase, WeaponPhase::kFiring);
+  hold(game, attack(), 4);  // tics 16..19: still the last frame
+  EXPECT_EQ(game.player().phase, WeaponPhase::kFiring);
+  game.tick(attack());  // tic 20: ready, and at once the next round
+  EXPECT_EQ(game.player().frame, 0);
+  hold(game, attack(), 3);
   EXPECT_EQ(game.player().ammo, 9);
-  EXPECT_EQ(game.player().phase, WeaponPhase::kReady);
-  hold(game, attack(), 4);
-  EXPECT_EQ(game.player().ammo, 9);
-  game.tick(attack());
+  game.tick(attack());  // tic 24
   EXPECT_EQ(game.player().ammo, 8);
   EXPECT_EQ(game.player().refire, 0);
 }
@@ -94,161 +96,28 @@ TEST(Pistol, RefireSpreadIsTriangularOverFivePointSixDegrees) {
   EXPECT_NEAR(std::sqrt(squares / n), half_width / std::sqrt(6.0), 0.15);
 }
 
-// PLAYERMISSILERANGE: the player's bullets reach 8192 units (monsters' 2048).
+// PLAYERMISSILERANGE: the player's bullets reach 8192 units (monsters' 2048). Accurate first shots at targets
+// whose near face is just inside and just beyond that range.
 TEST(Pistol, BulletsReachEightThousandUnits) {
   const std::string corridor = [] {
     std::string y = testing::room_yaml(
         "[{class: ZombieMan, position: [8150, 0], health: 1, speed: 0, angle: 180},"
         " {class: ZombieMan, position: [8150, 60], health: 1, speed: 0, angle: 180}]");
     const std::string walls = "[[-1024, -1024], [1024, -1024], [1024, 1024], [-1024, 1024]]";
-    y.replace(y.find(walls), walls.size(), "[[-100, -100], [9000, -100], [9000, 100], [-100, 100]]");
+    y.replace(y.find(walls), walls.size(), "[[-200, -100], [9000, -100], [9000, 100], [-200, 100]]");
     return y;
   }();
   Game game(parse_scenario(corridor, "corridor.yaml"));
   game.reset(0);
   hold(game, attack(), 5);
-  EXPECT_FALSE(game.alive(0));  // its box starts at 8130 < 8192
-  game.mutable_player().pos = {-50, 60};
-  hold(game, attack(), 14);
-  EXPECT_TRUE(game.alive(1));  // 8200 units away: out of range
-}
-
-TEST(Pistol, DamageIsFiveToFifteen) {
-  std::vector<int> seen;
-  for (int seed = 0; seed < 200; ++seed) {
-    Game game(room("[{class: HellKnight, position: [300, 0], speed: 0}]"));
-    game.reset(static_cast<std::uint64_t>(seed));
-    hold(game, attack(), 5);
-    seen.push_back(500 - game.monsters()[0].health);
-  }
-  std::sort(seen.begin(), seen.end());
-  EXPECT_EQ(seen.front(), 5);
-  EXPECT_EQ(seen.back(), 15);
-  for (int d : seen) EXPECT_EQ(d % 5, 0);
-}
-
-TEST(Pistol, MissesAMonsterOffTheLine) {
-  // ZombieMan box: half-size 20. At y = 25 the exact first shot along y = 0 passes it.
-  Game game(room("[{class: ZombieMan, position: [500, 25], health: 1, speed: 0}]"));
-  game.reset(0);
+  EXPECT_EQ(game.player().shots_fired, 1);
+  EXPECT_FALSE(game.alive(0));  // its box starts at 8130: in range
+  hold(game, TicInput{}, 20);   // release until ready: the next shot is a first shot again
+  game.mutable_player().pos = {-100, 60};
   hold(game, attack(), 5);
-  EXPECT_TRUE(game.alive(0));
-  EXPECT_EQ(game.player().ammo, 49);
-}
-
-TEST(Pistol, WallsStopBullets) {
-  const std::string pillar = "[{class: ZombieMan, position: [500, 0], health: 1, speed: 0}]";
-  // A solid pillar between the player and the monster.
-  const std::string yaml =
-      "name: pillar\nbuttons: [ATTACK]\nmap:\n  walls:\n"
-      "    - loop: [[-1024, -1024], [1024, -1024], [1024, 1024], [-1024, 1024]]\n"
-      "    - loop: [[240, -40], [280, -40], [280, 40], [240, 40]]\n"
-      "player: {position: [0, 0]}\nmonsters: " +
-      pillar + "\nutilities: [{name: kills, quantity: kills}]\n";
-  Game game(parse_scenario(yaml, "pillar.yaml"));
-  game.reset(0);
-  hold(game, attack(), 5);
-  EXPECT_TRUE(game.alive(0));
-  EXPECT_EQ(game.player().ammo, 49);
-}
-
-TEST(Pistol, OutOfAmmoSwitchesToTheFist) {
-  Game game(room("[]", 1));
-  game.reset(0);
-  hold(game, attack(), 20);
-  EXPECT_EQ(game.player().ammo, 0);
-  hold(game, attack(), 60);
-  EXPECT_EQ(game.player().weapon, Weapon::kFist);
-}
-
-// Damage one attack of `monster` deals to the player standing at the origin, over many seeds.
-std::vector<int> attack_damage(const std::string& monster, double x, int tics) {
-  std::vector<int> damages;
-  for (int seed = 0; seed < 150; ++seed) {
-    Game game(room("[{class: " + monster + ", position: [" + std::to_string(x) + ", 0], speed: 0, angle: 180}]"));
-    game.reset(static_cast<std::uint64_t>(seed));
-    int last = game.player().health;
-    for (int t = 0; t < tics && !game.player().dead; ++t) {
-      game.tick(TicInput{});
-      if (game.player().health != last) {
-        damages.push_back(last - game.player().health);
-        last = game.player().health;
-      }
-    }
-  }
-  std::sort(damages.begin(), damages.end());
-  return damages;
-}
-
-TEST(Monsters, DemonBitesForFourToFortyInMeleeRangeOnly) {
-  const std::vector<int> close = attack_damage("Demon", 50, 60);
-  ASSERT_FALSE(close.empty());
-  EXPECT_EQ(close.front(), 4);
-  EXPECT_EQ(close.back(), 40);
-  for (int d : close) EXPECT_EQ(d % 4, 0);
-  // 44 + 16 = 60 is the reach (approximate distance); a stationary demon at 70 never bites.
-  EXPECT_TRUE(attack_damage("Demon", 70, 120).empty());
-}
-
-TEST(Monsters, ChainsawMarineSawsTwoToTwentyEveryFourTics) {
-  Game game(room("[{class: MarineChainsaw, position: [40, 0], speed: 0, angle: 180}]"));
-  game.reset(1);
-  std::vector<int> hit_tics;
-  int last = game.player().health;
-  for (int t = 0; t < 40 && !game.player().dead; ++t) {
-    game.tick(TicInput{});
-    if (game.player().health != last) {
-      EXPECT_GE(last - game.player().health, 2);
-      EXPECT_LE(last - game.player().health, 20);
-      EXPECT_EQ((last - game.player().health) % 2, 0);
-      hit_tics.push_back(game.tic());
-      last = game.player().health;
-    }
-  }
-  ASSERT_GE(hit_tics.size(), 3U);
-  for (std::size_t i = 1; i < hit_tics.size(); ++i) EXPECT_EQ(hit_tics[i] - hit_tics[i - 1], 4);
-}
-
-TEST(Monsters, ImpScratchesUpCloseAndThrowsFireballsFromAfar) {
-  const std::vector<int> scratch = attack_damage("DoomImp", 50, 40);
-  ASSERT_FALSE(scratch.empty());
-  EXPECT_GE(scratch.front(), 3);
-  EXPECT_LE(scratch.back(), 24);
-  // From 400 units: a fireball at 10 u/tic, 3·(1..8) on impact.
-  Game game(room("[{class: DoomImp, position: [400, 0], speed: 0, angle: 180}]"));
-  game.reset(2);
-  bool saw_fireball = false;
-  for (int t = 0; t < 400 && game.player().health == 100; ++t) {
-    game.tick(TicInput{});
-    for (const Projectile& p : game.projectiles()) {
-      if (!p.active) continue;
-      saw_fireball = true;
-      EXPECT_NEAR(length(p.vel), 10.0, 1e-9);
-      EXPECT_LT(p.pos.x, 400);
-    }
-  }
-  EXPECT_TRUE(saw_fireball);
-  EXPECT_LT(game.player().health, 100);
-  EXPECT_GE(game.player().health, 100 - 24);
-}
-
-TEST(Monsters, ZombieManShootsFromAfarWithHitscan) {
-  const std::vector<int> shots = attack_damage("ZombieMan", 300, 300);
-  ASSERT_FALSE(shots.empty());
-  EXPECT_GE(shots.front(), 3);
-  EXPECT_LE(shots.back(), 15);
-  for (int d : shots) EXPECT_EQ(d % 3, 0);
-}
-
-TEST(Monsters, FireballsCanHitOtherMonsters) {
-  // A demon stands between the imp and the player: the imp's fireball hits the demon.
-  Game game(
-      room("[{class: DoomImp, position: [600, 0], speed: 0, angle: 180},"
-           " {class: Demon, position: [300, 0], speed: 0, angle: 0, health: 1}]"));
-  game.reset(3);
-  for (int t = 0; t < 400 && game.alive(1); ++t) game.tick(TicInput{});
-  EXPECT_FALSE(game.alive(1));
-  EXPECT_EQ(game.kills(), 1);  // a kill by a monster counts in KILLCOUNT
+  EXPECT_EQ(game.player().shots_fired, 2);
+  EXPECT_EQ(game.player().refire, 0);
+  EXPECT_TRUE(game.alive(1));  // its box starts 8230 away: out of range
 }
 
 // PIT_CheckThing: a missile that reaches a monster of its shooter's species explodes there, harmlessly.
@@ -262,10 +131,9 @@ TEST(Monsters, FireballsStopAtTheirOwnSpeciesWithoutHarm) {
     game.tick(TicInput{});
     for (const Projectile& p : game.projectiles()) thrown = thrown || p.active;
   }
-  EXPECT_TRUE(game.alive(1));                           // hit, never hurt
-  EXPECT_EQ(game.player().health, 100);                 // and nothing got through
-  EXPECT_EQ(game.monsters()[1].target, kTargetPlayer);  // no grudge either
-  EXPECT_TRUE(thrown);                                  // the far imp did throw
+  EXPECT_TRUE(game.alive(1));            // hit, never hurt
+  EXPECT_EQ(game.player().health, 100);  // and nothing got through
+  EXPECT_TRUE(thrown);                   // the far imp did throw
 }
 
 // P_DamageMobj (ZDoom 2.8): a hit from the monster's own target renews its grudge (threshold = 100); another

@@ -150,12 +150,12 @@ TEST(GameEnv, DeterministicWhateverTheThreadCount) {
 
 TEST(GameEnv, GoldenHashes) {
   // Lock the simulation and the renderer: any change to either changes these.
-  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 3342402977991898255ULL);
-  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 3395910367985872772ULL);
-  EXPECT_EQ(run_hash("deadly_corridor", 1, 2), 8107407229207798126ULL);
-  EXPECT_EQ(run_hash("arena", 1, 2), 16171556633893348439ULL);
-  EXPECT_EQ(run_hash("basic", 1, 2), 465203500715287884ULL);
-  EXPECT_EQ(run_hash("take_cover", 1, 2), 17709554606082145459ULL);
+  EXPECT_EQ(run_hash("defend_the_center", 1, 2), 1816372042533915114ULL);
+  EXPECT_EQ(run_hash("defend_the_line", 1, 2), 17042028225218888038ULL);
+  EXPECT_EQ(run_hash("deadly_corridor", 1, 2), 7796010354343589184ULL);
+  EXPECT_EQ(run_hash("arena", 1, 2), 4701091130985290049ULL);
+  EXPECT_EQ(run_hash("basic", 1, 2), 4173362367236057076ULL);
+  EXPECT_EQ(run_hash("take_cover", 1, 2), 11434651026494848181ULL);
   EXPECT_EQ(run_hash("health_gathering", 1, 2), 15559456959235387624ULL);
   EXPECT_EQ(run_hash("health_gathering_supreme", 1, 2), 8289048088888272800ULL);
   EXPECT_EQ(run_hash("my_way_home", 1, 2), 16561472886105580229ULL);

@@ -211,16 +211,6 @@ TEST(Monsters, AMonsterHurtByAnotherTurnsOnIt) {
   EXPECT_LT(game.monsters()[1].health, 1000);
 }
 
-TEST(Monsters, ProjectilesPassThroughTheirOwnSpecies) {
-  Game game(
-      room_with("[{class: DoomImp, position: [600, 0], speed: 0, angle: 180},"
-                " {class: DoomImp, position: [300, 0], speed: 0, angle: 0, health: 1}]",
-                ""));
-  game.reset(3);
-  hold(game, TicInput{}, 300);
-  EXPECT_TRUE(game.alive(1));
-}
-
 using testing::BuiltinEnv;
 
 TEST(DeadlyCorridor, AlcoveLinesStopThePlayerButNotBullets) {

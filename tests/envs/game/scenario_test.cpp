@@ -131,6 +131,13 @@ TEST(Scenario, SpawnersBoxesAndStartsAreChecked) {
             std::string::npos);
   EXPECT_NE(error_of(with("ammo: 50}", "ammo: 50, unarmed: true}")).find("an unarmed player starts with ammo 0"),
             std::string::npos);
+  EXPECT_NE(error_of(with("player: {position: [0, 0]", "player: {random_start: true, starts: [[0, 0]]"))
+                .find("give either random_start or starts, not both"),
+            std::string::npos);
+  std::string many = "item_spawners:\n";
+  for (int i = 0; i < 17; ++i) many += "  - {class: Medikit, initial: 1, max_present: 1}\n";
+  EXPECT_NE(error_of(testing::room_yaml("[]", 50, many)).find("item_spawners: 17 listed; at most 16 are allowed"),
+            std::string::npos);
 }
 
 TEST(Scenario, TheGuidesExampleLoads) {

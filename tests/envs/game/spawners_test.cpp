@@ -67,6 +67,8 @@ TEST(ItemSpawner, PlacesTheInitialItemsThenOneEveryPeriodUpToItsCap) {
   EXPECT_EQ(count_items(game, ItemKind::kMedkit), 5);
   for (const Item& item : game.items()) {
     EXPECT_GE(item.pos.x, -500);
+    EXPECT_LE(item.pos.x, 500);
+    EXPECT_GE(item.pos.y, -500);
     EXPECT_LE(item.pos.y, 500);
     EXPECT_EQ(item.health, 25);                                        // the class's when the file gives none
     EXPECT_FALSE(boxes_overlap(item.pos, 20, game.player().pos, 16));  // never on the player
@@ -143,22 +145,37 @@ TEST(PlayerStart, AnUnarmedPlayerHasNoWeaponAtAll) {
 }
 
 TEST(Goals, APassiveTargetNeverActsAndItsKillEndsTheEpisode) {
-  Game game(
-      testing::room("[{class: Cacodemon, position: [300, 0], health: 1, passive: true, ends_episode: true}]", 50, ""));
+  Game game(testing::room(
+      "[{class: Cacodemon, position: [300, 0], angle: 180, health: 16, passive: true, ends_episode: true}]", 50, ""));
   game.reset(0);
   const Vec2 where = game.monsters()[0].pos;
-  TicInput turn;
-  turn.turn_left = true;  // face away: it must not notice, even when shot at (wake_all)
-  hold(game, turn, 60);
+  hold(game, TicInput{}, 30);                // it faces the player, in plain view
+  game.damage_monster(0, 5, kTargetPlayer);  // and is hurt by it
+  hold(game, TicInput{}, 200);
   EXPECT_EQ(game.monsters()[0].pos, where);
   EXPECT_EQ(game.monsters()[0].state, MonsterState::kIdle);
   EXPECT_EQ(game.player().health, 100);
-  game.mutable_player().angle = 0;
-  hold(game, attack(), 10);
+  EXPECT_TRUE(game.projectiles().empty() || !game.projectiles()[0].active);
+  game.damage_monster(0, 100, kTargetPlayer);
   EXPECT_FALSE(game.alive(0));
   EXPECT_TRUE(game.goal_reached());
   EXPECT_TRUE(game.episode_over());
   EXPECT_FALSE(game.player().dead);
+}
+
+// ZDoom's Spawn removes a thing that does not fit: a spawner whose spot is taken spawns nothing that period.
+TEST(MonsterSpawner, ABlockedSpotSpawnsNothing) {
+  Game game(testing::room("[{class: ZombieMan, position: [500, 0], speed: 0, angle: 180}]", 50,
+                          "monster_spawners:\n  - {class: DoomImp, position_box: [[510, 0], [510, 0]], speed: 0, "
+                          "period_tics: 10}\n"));
+  game.reset(0);
+  game.mutable_player().health = 1000000;
+  hold(game, TicInput{}, 60);
+  EXPECT_EQ(game.monsters_alive(), 1);
+  game.damage_monster(0, 1000, kTargetPlayer);  // the spot frees up
+  hold(game, TicInput{}, 10);
+  EXPECT_EQ(game.monsters_alive(), 1);
+  EXPECT_EQ(game.monsters().back().kind, MonsterKind::kDoomImp);
 }
 
 TEST(Rewards, EveryBulletCostsThePerShotReward) {

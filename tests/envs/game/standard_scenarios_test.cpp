@@ -93,10 +93,26 @@ TEST(TakeCover, ImpsStandOnTheEastWallAndOneMoreComesEverySixtyTics) {
   EXPECT_DOUBLE_EQ(game.monsters()[1].pos.y, 278);
   EXPECT_DOUBLE_EQ(game.monsters()[2].pos.y, 652);
   game.mutable_player().health = 1000000;
-  hold(game, TicInput{}, 600 - game.tic());  // tics 1..599: spawns on 60, 120, ..., 540
-  EXPECT_EQ(game.monsters_alive(), 3 + 9);
-  game.tick(TicInput{});  // tic 600
-  EXPECT_EQ(game.monsters_alive(), 3 + 10);
+  hold(game, TicInput{}, 60 - game.tic());  // tics 1..59
+  EXPECT_EQ(game.monsters_alive(), 3);
+  game.tick(TicInput{});  // tic 60: the first spawn (the spot is free this early)
+  EXPECT_EQ(game.monsters_alive(), 4);
+  // Tics 61..600: 9 more tries; a spot an imp already covers spawns nothing (ZDoom's ACS Spawn destroys a
+  // thing that does not fit), so the wall fills ever more slowly.
+  int alive = game.monsters_alive();
+  for (int t = 61; t <= 600; ++t) {
+    game.tick(TicInput{});
+    EXPECT_GE(game.monsters_alive(), alive);
+    EXPECT_LE(game.monsters_alive(), alive + 1);
+    alive = game.monsters_alive();
+  }
+  EXPECT_GT(alive, 4);
+  EXPECT_LE(alive, 3 + 10);
+  for (std::size_t i = 0; i < game.monsters().size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GE(std::abs(game.monsters()[i].pos.y - game.monsters()[j].pos.y), 40) << i << " " << j;  // no overlap
+    }
+  }
   for (const Monster& m : game.monsters()) {
     EXPECT_EQ(m.kind, MonsterKind::kDoomImp);
     EXPECT_DOUBLE_EQ(m.pos.x, 64);  // speed 0: they never leave the wall
@@ -145,8 +161,10 @@ TEST(HealthGathering, TheAcidFloorDrainsEightEveryThirtyTwoTicsAndMedikitsKeepCo
   // A medikit gives 25 (up to 100).
   const Item& kit = *std::find_if(game.items().begin(), game.items().end(), [](const Item& i) { return i.present; });
   game.mutable_player().pos = kit.pos;
+  game.mutable_player().health = 50;
   game.tick(TicInput{});
-  EXPECT_EQ(game.player().health, 100);
+  EXPECT_GT(game.player().health, 50);
+  EXPECT_EQ((game.player().health - 50) % 25, 0);  // 25 per medikit under the player (spots may overlap)
   // +1 per tic alive, -100 at death (13 hits from 100 health with no medikit).
   gathering.env->reset(5, gathering.slot());
   game.mutable_player().pos = {608, 608};
