@@ -313,18 +313,13 @@ void Game::update_random_spawns() {
       if (entry == &monsters_.back() && entry->lives == 0) monsters_.pop_back();
       continue;
     }
-    const MonsterClass& cls = monster_class(kind);
-    *entry = Monster{};
-    entry->kind = kind;
-    entry->pos = spot;
-    entry->angle = angle_to(spot, player_.pos);
-    entry->health = cls.health;
-    entry->speed = cls.speed;
-    entry->reaction_time = scenario_->skill >= 5 ? 0 : 8;
-    entry->present = true;
-    entry->lives = 1;
-    entry->state = MonsterState::kIdle;
-    entry->tics = 10;
+    MonsterSpawn spawn;  // the class's own health and speed, facing the player
+    spawn.kind = kind;
+    spawn.position = spot;
+    spawn.angle = angle_to(spot, player_.pos);
+    spawn.health = monster_class(kind).health;
+    spawn.speed = monster_class(kind).speed;
+    place_monster(*entry, spawn);
   }
 }
 

@@ -56,11 +56,11 @@ void Game::player_think(const TicInput& input) {
 }
 
 void Game::pick_up_items() {
+  const ItemSpawn spawned{};  // what a spawner's item has in place of a scenario entry: no reward, no goal
   for (std::size_t i = 0; i < items_.size(); ++i) {
     Item& item = items_[i];
     const ItemClass& cls = item_class(item.kind);
     if (!item.present || !boxes_overlap(player_.pos, player_.radius, item.pos, cls.radius)) continue;
-    const ItemSpawn spawned{};  // what a spawner's item has in place of a scenario entry: no reward, no goal
     const ItemSpawn& spawn = i < scenario_->items.size() ? scenario_->items[i] : spawned;
     // Doom leaves an item that would do nothing where it is (full health, full ammo, better armor).
     const bool heals = item.health > 0 && player_.health < cls.health_cap;
