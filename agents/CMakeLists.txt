@@ -18,6 +18,7 @@ add_library(ivrl_agents STATIC
   checkpoint.cpp
   policy.cpp
   progress_columns.cpp
+  world_row.cpp
   trainer.cpp
   distributed.cpp
 )

@@ -25,6 +25,7 @@ struct EnvSpec;
 namespace ivrl::agents {
 
 class Archive;
+class GradientReducer;
 struct TrainConfig;
 
 /// Where a run stands, for schedules (ε, learning-rate annealing).
@@ -79,6 +80,11 @@ class Algorithm {
   virtual std::vector<int> greedy(const torch::Tensor& obs) = 0;
   /// The network being trained.
   virtual torch::nn::Module& network() = 0;
+  /// Has every update average its gradients through `reducer` (not owned; null: none) before its step.
+  virtual void set_gradient_reducer(GradientReducer* reducer) = 0;
+  /// The tensors data-parallel ranks must hold alike from the start: the network's parameters and buffers
+  /// (and a target network's).
+  virtual std::vector<torch::Tensor> replicated_tensors();
   /// Writes the network's parameters alone (model.pt).
   virtual void save_model(const std::string& path) = 0;
   /// Writes the whole state at a safe point.

@@ -20,6 +20,16 @@ namespace ivrl::agents {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+constexpr int kMaxRankStates = 4095;  // ranks of a world (distributed.cpp's bound) less rank 0
+
+std::string rank_state_name(std::size_t rank) {
+  return fmt::format("state-rank{}.pt", rank);
+}
+
+}  // namespace
+
 void CheckpointMeta::describe(ConfigSchema& schema) {
   schema.add("version", &version, "the ivrl version that wrote the checkpoint");
   schema.add("algo", &algo, "the algorithm");
@@ -35,6 +45,10 @@ void CheckpointMeta::describe(ConfigSchema& schema) {
   schema.add("scenario_bytes", &scenario_bytes, "size of scenario.yaml in bytes (0: none)").min(0);
   schema.add("scenario_crc32c", &scenario_crc32c, "CRC-32C of scenario.yaml");
   schema.add("eval_score", &eval_score, "best: the periodic evaluation's mean greedy score that chose it");
+  schema.add("world_size", &world_size, "data-parallel ranks whose states it holds").min(1).max(kMaxRankStates + 1);
+  schema.add("rank_state_bytes", &rank_state_bytes, "sizes of state-rank<r>.pt, r = 1 .. world_size - 1")
+      .max_items(kMaxRankStates);
+  schema.add("rank_state_crc32c", &rank_state_crc32c, "their CRC-32Cs").max_items(kMaxRankStates);
 }
 
 void CheckpointMeta::set_spec(const envs::EnvSpec& spec) {
@@ -44,7 +58,15 @@ void CheckpointMeta::set_spec(const envs::EnvSpec& spec) {
   utilities = spec.utility_names();
 }
 
-void write_checkpoint(const std::string& dir, TrainingLoop& loop, const CheckpointTexts& texts, CheckpointMeta meta) {
+void write_checkpoint(const std::string& dir, TrainingLoop& loop, const CheckpointTexts& texts, CheckpointMeta meta,
+                      const std::vector<std::string>& rank_states) {
+  meta.world_size = static_cast<int>(rank_states.size()) + 1;
+  meta.rank_state_bytes.clear();
+  meta.rank_state_crc32c.clear();
+  for (const std::string& s : rank_states) {
+    meta.rank_state_bytes.push_back(static_cast<std::int64_t>(s.size()));
+    meta.rank_state_crc32c.push_back(static_cast<std::int64_t>(crc32c(s)));
+  }
   Archive archive;
   loop.save(archive);
   const std::string state = archive.to_bytes();
@@ -63,6 +85,9 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
   try {
     fs::create_directories(staged);
     write_file_synced(staged + "/state.pt", state);
+    for (std::size_t r = 0; r < rank_states.size(); ++r) {
+      write_file_synced(staged + "/" + rank_state_name(r + 1), rank_states[r]);
+    }
     write_file_synced(staged + "/config.yaml", texts.config_yaml);
     if (!texts.scenario_yaml.empty()) write_file_synced(staged + "/scenario.yaml", texts.scenario_yaml);
     write_file_synced(staged + "/meta.yaml", to_yaml(schema));  // last: its presence marks a whole checkpoint
@@ -87,7 +112,7 @@ CheckpointMeta read_checkpoint_meta(const std::string& dir) {
   ConfigSchema schema;
   meta.describe(schema);
   try {
-    load_yaml_string(read_file(meta_path, 64 << 10), meta_path, schema);
+    load_yaml_string(read_file(meta_path, 1 << 20), meta_path, schema);
   } catch (const Error& e) {
     throw CheckpointError(fmt::format("{} (the checkpoint is corrupted)", e.what()));
   }
@@ -170,7 +195,24 @@ std::string read_verified_state(const std::string& dir, CheckpointMeta& meta, Ch
 CheckpointMeta verify_checkpoint(const std::string& dir) {
   CheckpointMeta meta;
   read_verified_state(dir, meta, nullptr);
+  read_rank_states(dir, meta);
   return meta;
+}
+
+std::vector<std::string> read_rank_states(const std::string& dir, const CheckpointMeta& meta) {
+  const auto others = static_cast<std::size_t>(meta.world_size - 1);
+  if (meta.rank_state_bytes.size() != others || meta.rank_state_crc32c.size() != others) {
+    throw CheckpointError(
+        fmt::format("{}/meta.yaml: world_size {} but {} rank_state_bytes and {} rank_state_crc32c; "
+                    "the checkpoint is corrupted (use another one)",
+                    dir, meta.world_size, meta.rank_state_bytes.size(), meta.rank_state_crc32c.size()));
+  }
+  std::vector<std::string> states;
+  for (std::size_t r = 0; r < others; ++r) {
+    states.push_back(read_verified(dir, rank_state_name(r + 1), meta.rank_state_bytes[r],
+                                   static_cast<std::uint64_t>(meta.rank_state_crc32c[r])));
+  }
+  return states;
 }
 
 CheckpointMeta open_checkpoint(const std::string& dir, Archive& archive, CheckpointTexts* texts) {
@@ -203,20 +245,39 @@ void check_matches(const std::string& dir, const CheckpointMeta& meta, const std
   }
 }
 
+namespace {
+
+// Loads `archive` (read from `path`) into `loop`; what does not fit becomes a CheckpointError naming `path`.
+void load_into(TrainingLoop& loop, const Archive& archive, const std::string& path) {
+  try {
+    loop.load(archive);
+  } catch (const Error& e) {
+    throw CheckpointError(fmt::format("{}: does not fit this run ({}); use a new --run-dir", path, e.what()));
+  } catch (const std::exception& e) {
+    throw CheckpointError(fmt::format("{}: does not fit this run ({}); use a new --run-dir", path, first_line(e)));
+  }
+}
+
+}  // namespace
+
 CheckpointMeta load_checkpoint(const std::string& dir, TrainingLoop& loop, const std::string& algo,
                                const envs::EnvSpec& spec, CheckpointTexts* texts) {
   Archive archive;
   const CheckpointMeta meta = open_checkpoint(dir, archive, texts);
   check_matches(dir, meta, algo, spec);
-  try {
-    loop.load(archive);
-  } catch (const Error& e) {
-    throw CheckpointError(fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, e.what()));
-  } catch (const std::exception& e) {
-    throw CheckpointError(
-        fmt::format("{}/state.pt: does not fit this run ({}); use a new --run-dir", dir, first_line(e)));
-  }
+  load_into(loop, archive, dir + "/state.pt");
   return meta;
+}
+
+void load_rank_state(const std::string& dir, int rank, const std::string& bytes, TrainingLoop& loop) {
+  const std::string path = dir + "/" + rank_state_name(static_cast<std::size_t>(rank));
+  Archive archive;
+  try {
+    archive = Archive::from_bytes(bytes);
+  } catch (const Error& e) {
+    throw CheckpointError(fmt::format("{}: {} (use another checkpoint)", path, e.what()));
+  }
+  load_into(loop, archive, path);
 }
 
 }  // namespace ivrl::agents

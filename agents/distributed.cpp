@@ -1,8 +1,12 @@
 #include "agents/distributed.h"
 
 #include <fmt/format.h>
+#include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
+#ifdef USE_C10D_NCCL
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
+#endif
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -12,6 +16,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/memory.h"
 #include "core/text.h"
 
 namespace ivrl::agents {
@@ -46,7 +51,38 @@ std::string first_line(const std::exception& e) {
   return what.substr(0, what.find('\n'));
 }
 
+// A CPU uint8 view of `bytes` (no copy; `bytes` outlives it).
+at::Tensor view_of(const std::string& bytes) {
+  return torch::from_blob(const_cast<char*>(bytes.data()), {static_cast<std::int64_t>(bytes.size())}, torch::kUInt8);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
+
+bool nccl_compiled() {
+#ifdef USE_C10D_NCCL
+  return true;
+#else
+  return false;
+#endif
+}
+
+DistBackend choose_backend(const std::string& name, bool cuda_device) {
+  if (name == "gloo") return DistBackend::kGloo;
+  if (name == "auto") return cuda_device && nccl_compiled() ? DistBackend::kNccl : DistBackend::kGloo;
+  if (name == "nccl") {
+    if (!nccl_compiled()) {
+      throw ConfigError(
+          "--dist-backend nccl: this LibTorch was built without CUDA and NCCL; use --dist-backend gloo (or auto)");
+    }
+    if (!cuda_device) throw ConfigError("--dist-backend nccl: needs --set device=cuda; use gloo on the CPU");
+    return DistBackend::kNccl;
+  }
+  throw ConfigError(fmt::format("--dist-backend '{}': expected gloo, nccl or auto", printable(name)));
+}
 
 WorldPlace world_place_from(const std::function<const char*(const char*)>& lookup) {
   WorldPlace place;
@@ -82,7 +118,10 @@ struct ProcessGroup::Impl {
   WorldPlace place;
   ProcessGroupOptions options;
   c10::intrusive_ptr<c10d::TCPStore> store;
-  c10::intrusive_ptr<c10d::ProcessGroupGloo> group;
+  c10::intrusive_ptr<c10d::ProcessGroup> control;  ///< Gloo: flags, sums, bytes (CPU tensors)
+  c10::intrusive_ptr<c10d::ProcessGroup> data;     ///< the backend's: gradients and parameters
+  double gradient_seconds = 0;
+  std::vector<std::int64_t> checked_layout;  ///< the gradient layout the ranks last agreed on
 
   // Issues a collective with `issue` and waits for it; a failure, when issued or while waiting, becomes one
   // line naming this rank and what it was doing.
@@ -95,6 +134,33 @@ struct ProcessGroup::Impl {
                               place.rank, place.world_size, what, options.timeout.count() / 1000.0, first_line(e)),
                   kExitFailure);
     }
+  }
+
+  // Sends `bytes` to rank `to` on the control group: its size, then its contents.
+  void send_bytes(const std::string& bytes, int to) const {
+    std::vector<at::Tensor> size = {torch::tensor({static_cast<std::int64_t>(bytes.size())}, torch::kInt64)};
+    run([&] { return control->send(size, to, 0); }, "transfer of a rank's state");
+    if (bytes.empty()) return;
+    std::vector<at::Tensor> payload = {view_of(bytes)};
+    run([&] { return control->send(payload, to, 1); }, "transfer of a rank's state");
+  }
+
+  // Receives what send_bytes sent from rank `from`; a size beyond the memory available throws Error.
+  std::string receive_bytes(int from) const {
+    std::vector<at::Tensor> size = {torch::zeros({1}, torch::kInt64)};
+    run([&] { return control->recv(size, from, 0); }, "transfer of a rank's state");
+    const std::int64_t n = size[0].item<std::int64_t>();
+    if (n < 0 || static_cast<std::uint64_t>(n) > available_memory_bytes()) {
+      throw Error(
+          fmt::format("rank {} of {}: rank {} announced {} bytes of state, more than the {} of memory available",
+                      place.rank, place.world_size, from, n, format_bytes(available_memory_bytes())),
+          kExitFailure);
+    }
+    std::string bytes(static_cast<std::size_t>(n), '\0');
+    if (n == 0) return bytes;
+    std::vector<at::Tensor> payload = {view_of(bytes)};
+    run([&] { return control->recv(payload, from, 1); }, "transfer of a rank's state");
+    return bytes;
   }
 };
 
@@ -117,7 +183,19 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
                                 ? c10d::ProcessGroupGloo::createDeviceForInterface(interface)
                                 : c10d::ProcessGroupGloo::createDefaultDevice());
     gloo->threads = 1;  // one collective at a time; the learners' own threads do the compute
-    impl_->group = c10::make_intrusive<c10d::ProcessGroupGloo>(impl_->store, place.rank, place.world_size, gloo);
+    impl_->control = c10::make_intrusive<c10d::ProcessGroupGloo>(
+        c10::make_intrusive<c10d::PrefixStore>("gloo", impl_->store), place.rank, place.world_size, gloo);
+    impl_->data = impl_->control;
+#ifdef USE_C10D_NCCL
+    if (options.backend == DistBackend::kNccl) {
+      auto nccl = c10d::ProcessGroupNCCL::Options::create();
+      nccl->timeout = options.timeout;
+      impl_->data = c10::make_intrusive<c10d::ProcessGroupNCCL>(
+          c10::make_intrusive<c10d::PrefixStore>("nccl", impl_->store), place.rank, place.world_size, nccl);
+    }
+#else
+    if (options.backend == DistBackend::kNccl) throw ConfigError("this build has no NCCL; use the gloo backend");
+#endif
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
@@ -145,8 +223,10 @@ void ProcessGroup::check_same_layout(const std::vector<at::Tensor>& grads) {
   const auto count = static_cast<std::int64_t>(grads.size());
   std::int64_t elements = 0;
   for (const at::Tensor& g : grads) elements += g.numel();
+  // Checked once per layout: an algorithm's gradients keep theirs from one update to the next.
+  if (impl_->checked_layout == std::vector<std::int64_t>{count, elements}) return;
   std::vector<at::Tensor> sums = {torch::tensor({count, elements, count * count, elements * elements}, torch::kInt64)};
-  impl_->run([&] { return impl_->group->allreduce(sums); }, "gradient layout check");
+  impl_->run([&] { return impl_->control->allreduce(sums); }, "gradient layout check");
   const std::int64_t n = impl_->place.world_size;
   const auto s = sums[0].accessor<std::int64_t, 1>();
   if (s[0] != n * count || s[1] != n * elements || s[2] != n * count * count || s[3] != n * elements * elements) {
@@ -155,9 +235,11 @@ void ProcessGroup::check_same_layout(const std::vector<at::Tensor>& grads) {
                             impl_->place.rank, impl_->place.world_size, count, elements),
                 kExitFailure);
   }
+  impl_->checked_layout = {count, elements};
 }
 
 void ProcessGroup::average_gradients(const std::vector<at::Tensor>& params) {
+  const auto start = std::chrono::steady_clock::now();
   torch::NoGradGuard no_grad;
   std::vector<at::Tensor> grads;
   for (const at::Tensor& p : params) {
@@ -177,8 +259,12 @@ void ProcessGroup::average_gradients(const std::vector<at::Tensor>& params) {
     }
     std::vector<at::Tensor> flat_parts;
     for (std::size_t i = begin; i < end; ++i) flat_parts.push_back(grads[i].reshape({-1}));
-    std::vector<at::Tensor> bucket = {torch::cat(flat_parts)};
-    impl_->run([&] { return impl_->group->allreduce(bucket); }, "gradient all-reduce");
+    const at::Tensor flat = torch::cat(flat_parts);
+    // Gloo all-reduces CPU tensors here (Debian's LibTorch has no CUDA); a CUDA bucket goes through the CPU.
+    const bool staged = options_backend_is_gloo() && flat.is_cuda();
+    std::vector<at::Tensor> bucket = {staged ? flat.cpu() : flat};
+    impl_->run([&] { return impl_->data->allreduce(bucket); }, "gradient all-reduce");
+    if (staged) bucket[0] = bucket[0].to(flat.device());
     bucket[0].mul_(scale);
     std::int64_t offset = 0;
     for (std::size_t i = begin; i < end; ++i) {
@@ -188,25 +274,91 @@ void ProcessGroup::average_gradients(const std::vector<at::Tensor>& params) {
     }
     begin = end;
   }
+  impl_->gradient_seconds += seconds_since(start);
 }
 
 void ProcessGroup::broadcast(const std::vector<at::Tensor>& tensors, int root) {
-  if (root < 0 || root >= impl_->place.world_size) {
-    throw std::invalid_argument(fmt::format("broadcast: root {} is not a rank of {}", root, impl_->place.world_size));
-  }
+  check_root(root);
   torch::NoGradGuard no_grad;
   c10d::BroadcastOptions options;
   options.rootRank = root;
   options.timeout = impl_->options.timeout;
   for (const at::Tensor& t : tensors) {
-    std::vector<at::Tensor> one = {t.is_contiguous() ? t : t.contiguous()};
-    impl_->run([&] { return impl_->group->broadcast(one, options); }, "broadcast");
+    const bool staged = options_backend_is_gloo() && t.is_cuda();
+    std::vector<at::Tensor> one = {staged ? t.cpu() : (t.is_contiguous() ? t : t.contiguous())};
+    impl_->run([&] { return impl_->data->broadcast(one, options); }, "broadcast");
     if (!one[0].is_same(t)) t.copy_(one[0]);
   }
 }
 
 void ProcessGroup::barrier() {
-  impl_->run([&] { return impl_->group->barrier(); }, "barrier");
+  impl_->run([&] { return impl_->control->barrier(); }, "barrier");
+}
+
+bool ProcessGroup::options_backend_is_gloo() const {
+  return impl_->options.backend == DistBackend::kGloo;
+}
+
+void ProcessGroup::sum(std::vector<double>& values) {
+  std::vector<at::Tensor> t = {torch::tensor(values, torch::kFloat64)};
+  impl_->run([&] { return impl_->control->allreduce(t); }, "sum of the ranks' statistics");
+  const auto a = t[0].accessor<double, 1>();
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = a[static_cast<std::int64_t>(i)];
+}
+
+bool ProcessGroup::any(bool flag) {
+  std::vector<at::Tensor> t = {torch::tensor({flag ? 1 : 0}, torch::kInt64)};
+  c10d::AllreduceOptions options;
+  options.reduceOp = c10d::ReduceOp::MAX;
+  impl_->run([&] { return impl_->control->allreduce(t, options); }, "agreement between the ranks");
+  return t[0].item<std::int64_t>() != 0;
+}
+
+void ProcessGroup::broadcast_bytes(std::string& bytes, int root) {
+  check_root(root);
+  if (impl_->place.rank == root) {
+    for (int r = 0; r < impl_->place.world_size; ++r) {
+      if (r != root) impl_->send_bytes(bytes, r);
+    }
+  } else {
+    bytes = impl_->receive_bytes(root);
+  }
+}
+
+std::vector<std::string> ProcessGroup::gather_bytes(const std::string& bytes, int root) {
+  check_root(root);
+  if (impl_->place.rank != root) {
+    impl_->send_bytes(bytes, root);
+    return {};
+  }
+  std::vector<std::string> parts(static_cast<std::size_t>(impl_->place.world_size));
+  for (int r = 0; r < impl_->place.world_size; ++r) {
+    if (r != root) parts[static_cast<std::size_t>(r)] = impl_->receive_bytes(r);
+  }
+  return parts;
+}
+
+std::string ProcessGroup::scatter_bytes(const std::vector<std::string>& parts, int root) {
+  check_root(root);
+  if (impl_->place.rank != root) return impl_->receive_bytes(root);
+  if (parts.size() != static_cast<std::size_t>(impl_->place.world_size)) {
+    throw std::invalid_argument(
+        fmt::format("scatter_bytes: {} parts for {} ranks", parts.size(), impl_->place.world_size));
+  }
+  for (int r = 0; r < impl_->place.world_size; ++r) {
+    if (r != root) impl_->send_bytes(parts[static_cast<std::size_t>(r)], r);
+  }
+  return parts[static_cast<std::size_t>(root)];
+}
+
+double ProcessGroup::gradient_seconds() const {
+  return impl_->gradient_seconds;
+}
+
+void ProcessGroup::check_root(int root) const {
+  if (root < 0 || root >= impl_->place.world_size) {
+    throw std::invalid_argument(fmt::format("root {} is not a rank of {}", root, impl_->place.world_size));
+  }
 }
 
 }  // namespace ivrl::agents

@@ -32,9 +32,24 @@ struct WorldPlace {
 /// and what is allowed when one is malformed or they disagree (RANK without WORLD_SIZE, RANK ≥ WORLD_SIZE).
 WorldPlace world_place_from(const std::function<const char*(const char*)>& lookup);
 
+/// Which c10d group carries the gradients and parameters (the control traffic always goes through Gloo).
+enum class DistBackend {
+  kGloo,  ///< ProcessGroupGloo: CPU tensors (CUDA ones are staged through the CPU)
+  kNccl,  ///< ProcessGroupNCCL: CUDA tensors, only where LibTorch was built with CUDA and NCCL
+};
+
+/// True where this build can make a ProcessGroupNCCL (compiled with USE_C10D_NCCL).
+bool nccl_compiled();
+
+/// The backend `--dist-backend NAME` selects for a run on a CUDA device or not: gloo, nccl, or auto (nccl
+/// for a CUDA device where compiled, else gloo). Throws ConfigError naming the value and what is allowed, or
+/// that this build has no NCCL.
+DistBackend choose_backend(const std::string& name, bool cuda_device);
+
 struct ProcessGroupOptions {
   std::chrono::milliseconds timeout{std::chrono::seconds(60)};  ///< the rendezvous and every collective
   std::size_t bucket_bytes = std::size_t{25} << 20;             ///< gradient bytes all-reduced together
+  DistBackend backend = DistBackend::kGloo;                     ///< the gradients' and parameters' group
 };
 
 /// The ranks of one world, joined. Collectives block until every rank has called them; one that fails (a rank
@@ -60,9 +75,26 @@ class ProcessGroup : public GradientReducer {
   /// Returns once every rank has called it.
   void barrier();
 
+  /// Replaces each of `values` by its sum over the ranks (float64, same length on every rank).
+  void sum(std::vector<double>& values);
+  /// True on every rank when `flag` is true on any.
+  bool any(bool flag);
+  /// Gives every rank rank `root`'s `bytes`.
+  void broadcast_bytes(std::string& bytes, int root = 0);
+  /// At `root`, every rank's `bytes` by rank (root's own entry left empty); elsewhere nothing.
+  std::vector<std::string> gather_bytes(const std::string& bytes, int root = 0);
+  /// Rank r receives parts[r] of `root`'s parts (one per rank; root keeps its own; ignored elsewhere).
+  std::string scatter_bytes(const std::vector<std::string>& parts, int root = 0);
+
+  /// Seconds spent in average_gradients so far (all-reduces, layout checks and copies).
+  double gradient_seconds() const;
+
  private:
   /// Throws Error (exit 1) unless every rank passes as many gradients with as many elements.
   void check_same_layout(const std::vector<at::Tensor>& grads);
+  /// Throws std::invalid_argument unless `root` is a rank of this world.
+  void check_root(int root) const;
+  bool options_backend_is_gloo() const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

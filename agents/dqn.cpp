@@ -72,6 +72,10 @@ torch::nn::Module& DqnAgent::network() {
   return online_->module();
 }
 
+torch::nn::Module& DqnAgent::target_network() {
+  return target_->module();
+}
+
 torch::Tensor DqnAgent::q_values(const torch::Tensor& obs) {
   torch::NoGradGuard no_grad;
   return online_->forward(obs.to(device_)).q;

@@ -56,6 +56,8 @@ class DqnAgent {
 
   const DqnConfig& config() const { return config_; }
   torch::nn::Module& network();
+  /// The target network (a copy of network() refreshed by update_target).
+  torch::nn::Module& target_network();
   /// Averages every update's gradients through `reducer` (not owned; null: none) before the clip and step.
   void set_gradient_reducer(GradientReducer* reducer) { reducer_ = reducer; }
   /// Saves the online network's parameters to `path` (model.pt, an Archive: agents/state_archive.h).

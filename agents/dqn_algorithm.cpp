@@ -93,6 +93,14 @@ std::vector<int> DqnAlgorithm::greedy(const torch::Tensor& obs) {
   return agent_.act(obs, 0.0).actions;
 }
 
+std::vector<torch::Tensor> DqnAlgorithm::replicated_tensors() {
+  std::vector<torch::Tensor> tensors = Algorithm::replicated_tensors();
+  torch::nn::Module& target = agent_.target_network();
+  for (const torch::Tensor& p : target.parameters()) tensors.push_back(p);
+  for (const torch::Tensor& b : target.buffers()) tensors.push_back(b);
+  return tensors;
+}
+
 void DqnAlgorithm::save(Archive& archive) {
   agent_.save_state(archive.add_child("agent"));
   put_int(archive, "has_replay", checkpoint_replay_ ? 1 : 0);

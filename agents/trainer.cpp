@@ -8,10 +8,13 @@
 #include <sstream>
 #include <vector>
 
+#include "agents/archive.h"
 #include "agents/checkpoint.h"
+#include "agents/distributed.h"
 #include "agents/progress_columns.h"
 #include "agents/run_memory.h"
 #include "agents/training_loop.h"
+#include "agents/world_row.h"
 #include "core/config.h"
 #include "core/csv_reader.h"
 #include "core/csv_writer.h"
@@ -75,11 +78,14 @@ std::int64_t next_multiple(std::int64_t steps, std::int64_t interval) {
   return (steps / interval + 1) * interval;
 }
 
+// A world's ranks agree on stopping at least this often (in each rank's agent steps).
+constexpr std::int64_t kStopAgreementSteps = 64;
+
 }  // namespace
 
 struct Trainer::State {
   TrainSession session;
-  RunClaim claim;
+  std::optional<RunClaim> claim;  ///< rank 0's (or a lone process's)
   bool resume = false;
   std::unique_ptr<TrainingLoop> loop;
   std::vector<std::string> columns;
@@ -88,10 +94,69 @@ struct Trainer::State {
   std::string best;
   double best_score = -1e300;
 
-  explicit State(TrainSession s) : session(std::move(s)), claim(session.run_path) {}
+  explicit State(TrainSession s) : session(std::move(s)) {}
 
   const TrainConfig& config() const { return session.config; }
-  const RunDir& run() const { return claim.run(); }
+  const RunDir& run() const { return claim->run(); }
+  ProcessGroup* group() const { return session.group; }
+  int rank() const { return group() != nullptr ? group()->rank() : 0; }
+  int world_size() const { return group() != nullptr ? group()->world_size() : 1; }
+  /// Rank 0, or a lone process: the one that owns the run directory and prints.
+  bool leader() const { return rank() == 0; }
+
+  // Runs `step` on every rank; when it fails on any, it fails on all: with its own error where it failed,
+  // elsewhere with one naming the failure as another rank's.
+  template <class Step>
+  void on_every_rank(Step&& step, const char* what) {
+    if (group() == nullptr) {
+      step();
+      return;
+    }
+    std::exception_ptr failure;
+    try {
+      step();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    if (group()->any(failure != nullptr)) {
+      if (failure) std::rethrow_exception(failure);
+      throw Error(
+          fmt::format("rank {} of {}: another rank could not {} (its message says why)", rank(), world_size(), what),
+          kExitFailure);
+    }
+  }
+
+  // The config this rank trains with: rank 0 keeps the run's seed, rank r draws its envs and RNGs from its own.
+  TrainConfig rank_config() const {
+    TrainConfig c = config();
+    if (rank() > 0) c.seed = derive_seed(c.seed, fmt::format("rank{}", rank()));
+    return c;
+  }
+
+  // The other ranks take rank 0's scenario text (a resume's run copy) and check that they resolved its config.
+  void share_run_texts() {
+    std::string scenario = config().env.scenario_text;
+    std::string config_yaml = session.config_yaml;
+    group()->broadcast_bytes(scenario);
+    group()->broadcast_bytes(config_yaml);
+    on_every_rank(
+        [&] {
+          if (leader()) return;
+          if (scenario != config().env.scenario_text) {
+            session.config.env.scenario_text = scenario;
+            session.spec = envs::make_env_factory(session.config.env)(0)->spec();
+          }
+          const std::optional<ConfigDifference> d =
+              config_difference(config_yaml, "rank 0's config", session.config_yaml, "this rank's", {});
+          if (d) {
+            throw UsageError(
+                fmt::format("rank {}: its resolved config differs from rank 0's ('{}' there, '{}' here); "
+                            "launch every rank with the same command",
+                            rank(), d->stored, d->now));
+          }
+        },
+        "resolve the run's config");
+  }
 
   // A checkpoint's meta for the loop now.
   CheckpointMeta meta() const {
@@ -124,17 +189,62 @@ struct Trainer::State {
     if (resume) check_same_config(run(), session.config_yaml);
   }
 
-  // Restores checkpoints/latest and the best score so far.
-  void restore() {
+  // Restores rank 0's part of checkpoints/latest and the best score so far; returns the other ranks' states
+  // (empty when there is no checkpoint). Throws UsageError for a checkpoint of another world size.
+  std::vector<std::string> restore() {
+    std::vector<std::string> others;
     if (fs::exists(latest)) {
+      const CheckpointMeta stored_meta = read_checkpoint_meta(latest);
+      if (stored_meta.world_size != world_size()) {
+        throw UsageError(
+            fmt::format("--run-dir {}: {} holds the states of {} rank(s) and this run has {}; resume with "
+                        "the same world size (--nproc {} or WORLD_SIZE={}) or choose a new --run-dir",
+                        run().path(), latest, stored_meta.world_size, world_size(), stored_meta.world_size,
+                        stored_meta.world_size));
+      }
       CheckpointTexts stored;
-      load_checkpoint(latest, *loop, config().algo, session.spec, &stored);
+      const CheckpointMeta meta = load_checkpoint(latest, *loop, config().algo, session.spec, &stored);
       if (stored.scenario_yaml != texts.scenario_yaml) {
         throw CheckpointError(fmt::format("{}: was written for another scenario than the run's {}; use a new --run-dir",
                                           latest, run().scenario_path()));
       }
+      others = read_rank_states(latest, meta);
+      others.insert(others.begin(), std::string());  // rank 0's own part is loaded
     }
     if (fs::exists(best)) best_score = read_checkpoint_meta(best).eval_score;
+    return others;
+  }
+
+  // Every rank starts from rank 0's parameters: a resume's own states, else rank 0's initial ones.
+  void start_world_alike(const std::vector<std::string>& states) {
+    if (!group()->any(leader() && !states.empty())) {
+      group()->broadcast(loop->replicated_tensors());
+      return;
+    }
+    const std::string mine = group()->scatter_bytes(states);
+    on_every_rank(
+        [&] {
+          if (!leader()) load_rank_state(session.run_path + "/checkpoints/latest", rank(), mine, *loop);
+        },
+        "load its part of checkpoints/latest");
+  }
+
+  // checkpoints/latest with every rank's state (rank 0 writes it).
+  void write_latest() {
+    if (group() == nullptr) {
+      write_checkpoint(latest, *loop, texts, meta());
+      return;
+    }
+    std::string mine;
+    if (!leader()) {
+      Archive archive;
+      loop->save(archive);
+      mine = archive.to_bytes();
+    }
+    std::vector<std::string> parts = group()->gather_bytes(mine);
+    if (!leader()) return;
+    parts.erase(parts.begin());
+    write_checkpoint(latest, *loop, texts, meta(), parts);
   }
 
   void print_banner() const {
@@ -145,21 +255,25 @@ struct Trainer::State {
                "-> {}{}\n",
                c.algo, spec.name, spec.num_actions, spec.num_utilities(), session.device.str(),
                c.device == "auto" ? " (auto)" : "", format_bytes(estimate_run_memory(c, spec).total()),
-               format_count(c.steps), run().path(),
-               resume ? fmt::format(" (resuming at step {})", format_count(loop->steps())) : "");
+               format_count(c.steps * world_size()), run().path(),
+               resume ? fmt::format(" (resuming at step {})", format_count(loop->steps() * world_size())) : "");
+    if (world_size() > 1) {
+      fmt::print(stderr, "ivrl-train: {} ranks, each {} agent steps on {} env(s); gradients averaged over the ranks\n",
+                 world_size(), format_count(c.steps), c.num_envs);
+    }
   }
 
   // Writes what makes the directory a run (the scenario copy, config.yaml); from here on it is kept.
   void commit_run() {
     if (resume) {
-      truncate_progress(run().progress_path(), loop->steps());
+      truncate_progress(run().progress_path(), loop->steps() * world_size());
       remove_staging_leftovers(run().checkpoints_path());
     }
     if (!texts.scenario_yaml.empty() && !run().has("scenario.yaml")) {
       write_file_atomic(run().scenario_path(), texts.scenario_yaml);
     }
     write_file_atomic(run().config_path(), session.config_yaml);
-    claim.commit();
+    claim->commit();
   }
 
   // Runs the periodic greedy evaluation; a new best score writes checkpoints/best.
@@ -181,6 +295,7 @@ struct Trainer::State {
     try {
       return loop->run(hooks);
     } catch (const NonFiniteError& e) {
+      if (!leader()) throw;  // rank 0 owns the run directory; this rank's message names the value
       const fs::path diagnostic = fs::path(run().checkpoints_path()) / fmt::format("nonfinite-step{}", e.step());
       write_checkpoint(diagnostic.string(), *loop, texts, meta());
       throw Error(fmt::format("{} [diagnostic checkpoint: {}]", e.what(), diagnostic.string()), kExitFailure);
@@ -195,8 +310,17 @@ struct Trainer::State {
     fs::rename(model_tmp, run().file("model.pt"));
 
     JsonObject json;
-    json.add("algo", c.algo).add("env", session.spec.name).add("steps", static_cast<double>(loop->steps()));
+    json.add("algo", c.algo).add("env", session.spec.name);
+    json.add("steps", static_cast<double>(loop->steps() * world_size()));
     json.add("train_seconds", result.seconds);
+    if (group() != nullptr) {
+      json.add("world_size", static_cast<double>(world_size()));
+      json.add("update_seconds", loop->times().update);
+      json.add("gradient_allreduce_seconds", group()->gradient_seconds());
+      fmt::print("{} ranks: rank 0 spent {:.1f} s of its {:.1f} s of updates averaging gradients ({:.0f}%)\n",
+                 world_size(), group()->gradient_seconds(), loop->times().update,
+                 100.0 * group()->gradient_seconds() / std::max(loop->times().update, 1e-9));
+    }
     if (c.eval_episodes > 0) {
       const envs::EpisodeLog eval = loop->evaluate(c.eval_episodes, c.seed);
       for (const envs::MetricSummary& m : eval.summarize()) {
@@ -218,14 +342,29 @@ struct Trainer::State {
 
 Trainer::Trainer(TrainSession session) : state_(std::make_unique<State>(std::move(session))) {
   State& s = *state_;
-  s.inspect_directory();
-  s.loop = make_training_loop(s.config(), s.session.spec, s.session.device);
-  s.columns = progress_columns(s.session.spec, s.loop->metric_names(), s.config().env.name, s.config().algo);
-  s.latest = (fs::path(s.run().checkpoints_path()) / "latest").string();
-  s.best = (fs::path(s.run().checkpoints_path()) / "best").string();
-  s.texts = CheckpointTexts{s.session.config_yaml, s.config().env.scenario_text};
-  if (s.resume) s.restore();
-  s.print_banner();
+  s.on_every_rank(
+      [&] {
+        if (!s.leader()) return;
+        s.claim.emplace(s.session.run_path);
+        s.inspect_directory();
+      },
+      "open the run directory");
+  if (s.group() != nullptr) s.share_run_texts();
+  std::vector<std::string> states;
+  s.on_every_rank(
+      [&] {
+        s.loop = make_training_loop(s.rank_config(), s.session.spec, s.session.device);
+        s.loop->set_gradient_reducer(s.group());
+        s.texts = CheckpointTexts{s.session.config_yaml, s.config().env.scenario_text};
+        if (!s.leader()) return;
+        s.columns = progress_columns(s.session.spec, s.loop->metric_names(), s.config().env.name, s.config().algo);
+        s.latest = (fs::path(s.run().checkpoints_path()) / "latest").string();
+        s.best = (fs::path(s.run().checkpoints_path()) / "best").string();
+        if (s.resume) states = s.restore();
+      },
+      "build its training loop or restore checkpoints/latest");
+  if (s.group() != nullptr) s.start_world_alike(states);
+  if (s.leader()) s.print_banner();
 }
 
 Trainer::~Trainer() = default;
@@ -233,49 +372,82 @@ Trainer::~Trainer() = default;
 TrainOutcome Trainer::run() {
   State& s = *state_;
   const TrainConfig& config = s.config();
-  s.commit_run();
-  CsvWriter csv(s.run().progress_path(), s.columns);
-  const std::vector<std::string> columns = csv.columns();
-  TfEventWriter events(s.run().path());
+  const std::int64_t world = s.world_size();
   TrainingLoop& loop = *s.loop;
-  ProgressLine progress(stderr, ProgressOptions{config.steps, loop.steps(), is_terminal(stderr), 0.1, 10.0});
+  std::optional<CsvWriter> csv;
+  std::optional<TfEventWriter> events;
+  std::optional<ProgressLine> progress;
+  std::vector<std::string> columns;
+  if (s.leader()) {
+    s.commit_run();
+    csv.emplace(s.run().progress_path(), s.columns);
+    columns = csv->columns();
+    events.emplace(s.run().path());
+    progress.emplace(stderr,
+                     ProgressOptions{config.steps * world, loop.steps() * world, is_terminal(stderr), 0.1, 10.0});
+  }
   std::optional<double> last_score;
 
   LoopHooks hooks;
-  hooks.log = [&](const ProgressRow& row) {
+  hooks.log = [&](const ProgressRow& own) {
+    ProgressRow row = own;
+    if (s.group() != nullptr) {
+      std::vector<double> sums = row_sums(own);
+      s.group()->sum(sums);
+      row = world_row(sums, s.world_size(), own.metrics.size(), own.needs.size());
+    }
+    if (!s.leader()) return;
     const std::vector<double> values = progress_values(row);
-    csv.write_row(values);
+    csv->write_row(values);
     std::vector<std::pair<std::string, float>> scalars;
     for (std::size_t i = 1; i < columns.size(); ++i) scalars.emplace_back(columns[i], static_cast<float>(values[i]));
-    events.write_scalars(row.env_steps, scalars);
+    events->write_scalars(row.env_steps, scalars);
     if (row.episodes > 0) last_score = row.score_mean;
-    progress.update(ProgressSnapshot{row.env_steps, row.frames, last_score});
+    progress->update(ProgressSnapshot{row.env_steps, row.frames, last_score});
   };
   std::int64_t next_checkpoint = next_multiple(loop.steps(), config.checkpoint_interval);
   std::int64_t next_eval = config.eval_interval > 0 ? next_multiple(loop.steps(), config.eval_interval) : 0;
+  std::int64_t next_agreement = next_multiple(loop.steps(), kStopAgreementSteps);
   hooks.at_boundary = [&](std::int64_t steps) {
-    if (StopSignals::requested() || (s.session.stop_at > 0 && steps >= s.session.stop_at)) return false;
-    if (steps >= next_checkpoint) {
-      next_checkpoint = next_multiple(steps, config.checkpoint_interval);
-      write_checkpoint(s.latest, loop, s.texts, s.meta());
+    const bool checkpoint_due = steps >= next_checkpoint;
+    const bool eval_due = next_eval > 0 && steps >= next_eval;
+    const bool at_stop_at = s.session.stop_at > 0 && steps >= s.session.stop_at;
+    bool stop = StopSignals::requested() || at_stop_at;
+    if (s.group() != nullptr) {
+      // The ranks reach the same boundaries; they agree at those where any of them could stop or write.
+      if (!checkpoint_due && !eval_due && !at_stop_at && steps < next_agreement) return true;
+      next_agreement = next_multiple(steps, kStopAgreementSteps);
+      stop = s.group()->any(stop);
     }
-    if (next_eval > 0 && steps >= next_eval) {
+    if (stop) return false;
+    if (checkpoint_due) {
+      next_checkpoint = next_multiple(steps, config.checkpoint_interval);
+      s.write_latest();
+    }
+    if (eval_due) {
       next_eval = next_multiple(steps, config.eval_interval);
-      s.evaluate_for_best();
+      if (s.leader()) s.evaluate_for_best();
     }
     return true;
   };
 
   const TrainResult result = s.train(hooks);
-  write_checkpoint(s.latest, loop, s.texts, s.meta());
-  progress.finish(ProgressSnapshot{loop.steps(), loop.steps() * s.session.spec.frame_skip, last_score});
-  if (StopSignals::requested()) {
+  s.write_latest();
+  const bool interrupted = s.group() != nullptr ? s.group()->any(StopSignals::requested()) : StopSignals::requested();
+  if (!s.leader()) {
+    if (interrupted) return TrainOutcome::kInterrupted;
+    return loop.steps() < config.steps ? TrainOutcome::kStopped : TrainOutcome::kFinished;
+  }
+  progress->finish(
+      ProgressSnapshot{loop.steps() * world, loop.steps() * world * s.session.spec.frame_skip, last_score});
+  if (interrupted) {
     fmt::print(stderr, "ivrl-train: interrupted at step {}; {} written; rerun the same command to resume\n",
-               loop.steps(), s.latest);
+               loop.steps() * world, s.latest);
     return TrainOutcome::kInterrupted;
   }
   if (loop.steps() < config.steps) {
-    fmt::print(stderr, "ivrl-train: stopped at step {} (--stop-at); rerun the same command to resume\n", loop.steps());
+    fmt::print(stderr, "ivrl-train: stopped at step {}{} (--stop-at); rerun the same command to resume\n",
+               loop.steps() * world, world > 1 ? fmt::format(", {} per rank", loop.steps()) : "");
     return TrainOutcome::kStopped;
   }
   s.finish(result);

@@ -87,6 +87,10 @@ class TrainingLoop {
   std::int64_t updates() const { return algorithm_->updates(); }
   /// The network being trained (for checks such as finite parameters).
   torch::nn::Module& network() { return algorithm_->network(); }
+  /// Has every update average its gradients through `reducer` (Algorithm::set_gradient_reducer).
+  void set_gradient_reducer(GradientReducer* reducer) { algorithm_->set_gradient_reducer(reducer); }
+  /// What data-parallel ranks must hold alike (Algorithm::replicated_tensors).
+  std::vector<torch::Tensor> replicated_tensors() { return algorithm_->replicated_tensors(); }
 
  private:
   void start();

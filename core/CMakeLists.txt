@@ -25,6 +25,7 @@ add_library(ivrl_core STATIC
   yaml_document.cpp
   lock_file.cpp
   child_process.cpp
+  rank_launcher.cpp
   job_pool.cpp
   sweep_grid.cpp
   score_statistics.cpp

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <utility>
@@ -20,36 +21,41 @@ namespace ivrl {
 
 namespace {
 
+// What exec_child needs, prepared before the fork.
+struct ExecPlan {
+  char* const* args;
+  char* const* envp;
+  int log_fd;  ///< -1: keep standard output and error
+  bool own_process_group;
+};
+
 // In the forked child: only async-signal-safe calls. Reports a failed exec's errno through `report`.
-[[noreturn]] void exec_child(char* const* args, int log_fd, int report, pid_t parent) {
+[[noreturn]] void exec_child(const ExecPlan& plan, int report, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(127);  // the parent died before the request took hold
+  if (plan.own_process_group) ::setpgid(0, 0);
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   ::signal(SIGPIPE, SIG_DFL);
   const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);  // dup2 below clears close-on-exec on fd 0
-  if (null_fd < 0 || ::dup2(null_fd, STDIN_FILENO) < 0 || ::dup2(log_fd, STDOUT_FILENO) < 0 ||
-      ::dup2(log_fd, STDERR_FILENO) < 0) {
+  const int log_fd = plan.log_fd;
+  if (null_fd < 0 || ::dup2(null_fd, STDIN_FILENO) < 0 ||
+      (log_fd >= 0 && (::dup2(log_fd, STDOUT_FILENO) < 0 || ::dup2(log_fd, STDERR_FILENO) < 0))) {
     const int e = errno;
     [[maybe_unused]] const ssize_t n = ::write(report, &e, sizeof(e));
     ::_exit(127);
   }
   // Nothing this process holds beyond 0, 1 and 2 reaches the program (best effort: old kernels lack the flag).
   ::close_range(3, ~0U, CLOSE_RANGE_CLOEXEC);
-  ::execv(args[0], args);
+  ::execve(plan.args[0], plan.args, plan.envp);
   const int e = errno;
   [[maybe_unused]] const ssize_t n = ::write(report, &e, sizeof(e));
   ::_exit(127);
 }
 
-}  // namespace
-
-ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std::string& log_path) {
-  if (argv.empty()) throw IoError("ChildProcess: no program", kExitFailure);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
+// The log file opened for appending, on a descriptor above 2. Throws IoError.
+int open_log(const std::string& log_path) {
   int log_fd = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (log_fd < 0) {
     const int e = errno;
@@ -67,20 +73,56 @@ ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std
       throw IoError(fmt::format("{}: cannot open the log: {}", log_path, std::strerror(errno)), kExitFailure);
     log_fd = moved;
   }
+  return log_fd;
+}
+
+// This process's environment with `overrides` set or replaced, as "NAME=value" strings.
+std::vector<std::string> environment_with(const std::vector<std::pair<std::string, std::string>>& overrides) {
+  std::vector<std::string> env;
+  for (char** e = environ; e != nullptr && *e != nullptr; ++e) {
+    const std::string entry = *e;
+    const std::string name = entry.substr(0, entry.find('='));
+    const bool replaced =
+        std::any_of(overrides.begin(), overrides.end(), [&](const auto& o) { return o.first == name; });
+    if (!replaced) env.push_back(entry);
+  }
+  for (const auto& [name, value] : overrides) env.push_back(name + "=" + value);
+  return env;
+}
+
+}  // namespace
+
+ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std::string& log_path) {
+  ChildOptions options;
+  options.log_path = log_path;
+  return start(argv, options);
+}
+
+ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const ChildOptions& options) {
+  if (argv.empty()) throw IoError("ChildProcess: no program", kExitFailure);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const std::vector<std::string> env = environment_with(options.env);
+  std::vector<char*> envp;
+  for (const std::string& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  const int log_fd = options.log_path.empty() ? -1 : open_log(options.log_path);
   int report[2];
   if (::pipe2(report, O_CLOEXEC) != 0) {
     const int e = errno;
-    ::close(log_fd);
+    if (log_fd >= 0) ::close(log_fd);
     throw IoError(fmt::format("cannot start {}: {}", argv[0], std::strerror(e)), kExitFailure);
   }
   const pid_t parent = ::getpid();
+  const ExecPlan plan{args.data(), envp.data(), log_fd, options.own_process_group};
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(report[0]);
-    exec_child(args.data(), log_fd, report[1], parent);
+    exec_child(plan, report[1], parent);
   }
   const int fork_errno = errno;
-  ::close(log_fd);
+  if (log_fd >= 0) ::close(log_fd);
   ::close(report[1]);
   if (pid < 0) {
     ::close(report[0]);

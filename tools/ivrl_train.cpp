@@ -2,21 +2,29 @@
 // (settings that apply, the scenario, the memory the run needs) and hands it to agents::Trainer, which writes
 // the run directory: config.yaml, progress.csv, events.out.tfevents.*, checkpoints/{latest,best}, model.pt and
 // eval.json. Rerunning the same command with the same --run-dir resumes from checkpoints/latest; SIGINT/SIGTERM
-// finish the current update, write latest and exit 130.
+// finish the current update, write latest and exit 130. Data-parallel: `--nproc N` starts N ranks of itself on
+// this machine (core/rank_launcher.h); a process that finds WORLD_SIZE > 1 in its environment (from --nproc,
+// torchrun or a Slurm wrapper) joins that world (agents/distributed.h) and trains as one of its ranks.
 
 #include <fmt/format.h>
 #include <torch/types.h>
 
+#include <chrono>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "agents/distributed.h"
 #include "agents/run_memory.h"
 #include "agents/train_config.h"
 #include "agents/trainer.h"
 #include "core/config.h"
 #include "core/memory.h"
+#include "core/rank_launcher.h"
 #include "core/signals.h"
 #include "envs/registry.h"
 #include "networks/device.h"
@@ -30,9 +38,44 @@ using namespace ivrl;
 
 struct RunFlags {
   std::string run_dir, stop_at;
+  std::string nproc;                  ///< ranks to start on this machine (empty: none, join WORLD_SIZE's world)
+  std::string dist_backend = "auto";  ///< gloo, nccl or auto
+  std::string dist_timeout = "300";   ///< seconds for the rendezvous and each collective
 };
 
-int train(const tools::TrainFlags& flags, const RunFlags& run) {
+// argv without --nproc and its value: what each rank runs.
+std::vector<std::string> rank_command_line(int argc, char** argv) {
+  std::vector<std::string> args = {"/proc/self/exe"};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--nproc") == 0) {
+      ++i;
+      continue;
+    }
+    if (std::strncmp(argv[i], "--nproc=", 8) == 0) continue;
+    args.emplace_back(argv[i]);
+  }
+  return args;
+}
+
+// The flags' world settings, checked (ConfigError / UsageError naming the flag).
+struct WorldFlags {
+  int nproc = 0;
+  double timeout_s = 300;
+  agents::DistBackend backend = agents::DistBackend::kGloo;
+};
+
+WorldFlags world_flags(const RunFlags& run, const torch::Device& device) {
+  WorldFlags world;
+  ConfigSchema schema;
+  schema.add("nproc", &world.nproc, "ranks started on this machine").min(1).max(256);
+  schema.add("dist_timeout", &world.timeout_s, "seconds for the rendezvous and each collective").min(1).max(86400);
+  if (!run.nproc.empty()) set_field(schema, "nproc", run.nproc, "--nproc " + run.nproc);
+  set_field(schema, "dist_timeout", run.dist_timeout, "--dist-timeout " + run.dist_timeout);
+  world.backend = agents::choose_backend(run.dist_backend, device.is_cuda());
+  return world;
+}
+
+int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector<std::string>& rank_argv) {
   agents::TrainConfig config;
   ConfigSchema schema;
   config.describe(schema);
@@ -44,8 +87,10 @@ int train(const tools::TrainFlags& flags, const RunFlags& run) {
     set_field(stop_schema, "stop_at", run.stop_at, "--stop-at " + run.stop_at);
   }
 
-  // Everything the flags name is validated before the run directory is claimed.
+  // Everything the flags name is validated before the run directory is claimed (and before ranks start).
   const torch::Device device = networks::resolve_device(config.device);
+  const WorldFlags world = world_flags(run, device);
+  const agents::WorldPlace place = agents::world_place_from([](const char* name) { return std::getenv(name); });
   networks::configure_torch(config.torch_threads);
   config.env.scenario_text = envs::scenario_text_of(config.env);  // the scenario file is read once, here
   envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
@@ -58,6 +103,30 @@ int train(const tools::TrainFlags& flags, const RunFlags& run) {
   session.spec = std::move(spec);
   session.device = device;
   session.stop_at = stop_at;
+  if (world.nproc > 0) {
+    if (place.world_size > 1) {
+      throw UsageError(
+          fmt::format("--nproc {}: this process is already rank {} of a world of {} (WORLD_SIZE is set); "
+                      "drop --nproc or unset WORLD_SIZE",
+                      world.nproc, place.rank, place.world_size));
+    }
+    RankLaunch launch;
+    launch.argv = rank_argv;
+    launch.nproc = world.nproc;
+    if (std::getenv("MASTER_PORT") != nullptr) launch.master_port = place.master_port;
+    // Ranks share this machine's cores: OpenMP threads that spin at barriers would take each other's.
+    if (std::getenv("OMP_WAIT_POLICY") == nullptr && world.nproc > 1)
+      launch.env.emplace_back("OMP_WAIT_POLICY", "PASSIVE");
+    return launch_ranks(launch);
+  }
+  std::unique_ptr<agents::ProcessGroup> group;
+  if (place.world_size > 1) {
+    agents::ProcessGroupOptions options;
+    options.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(world.timeout_s * 1000));
+    options.backend = world.backend;
+    group = std::make_unique<agents::ProcessGroup>(place, options);
+    session.group = group.get();
+  }
   agents::Trainer trainer(std::move(session));
   return trainer.run() == agents::TrainOutcome::kInterrupted ? kExitInterrupted : kExitSuccess;
 }
@@ -73,8 +142,11 @@ int main(int argc, char** argv) {
     flags.add_to(app, "total agent steps of the run (a rerun may raise it)");
     app.add_option("--run-dir", run.run_dir, "run directory (default runs/ALGO-ENV-seedS); an existing one resumes");
     app.add_option("--stop-at", run.stop_at, "stop this session after N agent steps, writing latest (rerun to go on)");
+    app.add_option("--nproc", run.nproc, "start N data-parallel ranks on this machine (as torchrun; see README)");
+    app.add_option("--dist-backend", run.dist_backend, "ranks' collectives: gloo, nccl or auto (default)");
+    app.add_option("--dist-timeout", run.dist_timeout, "seconds a rank waits for the others (default 300)");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
     flags.preset_named = app.count("--preset") > 0;
-    return train(flags, run);
+    return train(flags, run, rank_command_line(argc, argv));
   });
 }

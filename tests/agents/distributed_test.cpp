@@ -5,9 +5,6 @@
 
 #include "agents/distributed.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,64 +20,18 @@
 #include "agents/actor_critic.h"
 #include "agents/dqn.h"
 #include "core/error.h"
+#include "core/rank_launcher.h"
 #include "envs/cartpole.h"
+#include "tests/agents/ranks.h"
 
 namespace ivrl::agents {
 namespace {
 
-// A TCP port on 127.0.0.1 that was free a moment ago.
+using ivrl::testing::place_of;
+using ivrl::testing::run_ranks;
+
 int free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  socklen_t size = sizeof address;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size);
-  ::close(fd);
-  return ntohs(address.sin_port);
-}
-
-WorldPlace place_of(int rank, int world_size, int port) {
-  WorldPlace place;
-  place.rank = rank;
-  place.world_size = world_size;
-  place.local_rank = rank;
-  place.master_port = port;
-  return place;
-}
-
-// Runs `body(rank)` in `world_size` processes (rank 0 in this one, the others forked first) and returns every
-// rank's exit code: body's return value, or an Error's exit code, or 99 for anything else.
-std::vector<int> run_ranks(int world_size, const std::function<int(int)>& body) {
-  auto guarded = [&](int rank) {
-    try {
-      return body(rank);
-    } catch (const Error& e) {
-      std::fprintf(stderr, "rank %d: %s\n", rank, e.what());
-      return e.exit_code();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rank %d: unexpected: %s\n", rank, e.what());
-      return 99;
-    }
-  };
-  std::vector<pid_t> children;
-  for (int rank = 1; rank < world_size; ++rank) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      torch::set_num_threads(1);  // no OpenMP pool inherited half-alive across fork
-      ::_exit(guarded(rank));
-    }
-    children.push_back(pid);
-  }
-  std::vector<int> codes = {guarded(0)};
-  for (const pid_t pid : children) {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    codes.push_back(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-  }
-  return codes;
+  return free_local_port();
 }
 
 TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
@@ -257,6 +208,63 @@ TEST(ProcessGroup, ActorCriticAgentsOnTwoRanksKeepOneSetOfParameters) {
 
 // Ranks whose gradients differ (another network, or a head with no gradient on one) get one clear error,
 // not a hang or mixed-up buckets.
+TEST(ProcessGroup, ControlCollectivesSumAgreeAndMoveBytes) {
+  const int port = free_port();
+  const std::vector<int> codes = run_ranks(3, [&](int rank) {
+    ProcessGroup group(place_of(rank, 3, port));
+    std::vector<double> values = {1.0 + rank, 0.5 * rank};
+    group.sum(values);
+    if (values != std::vector<double>{6.0, 1.5}) return 10;
+    if (!group.any(rank == 2) || group.any(false)) return 11;
+    std::string text = rank == 1 ? std::string("from one\0with a zero", 20) : std::string("ignored");
+    group.broadcast_bytes(text, 1);
+    if (text != std::string("from one\0with a zero", 20)) return 12;
+    // Rank r sends r copies of 'a'+r (rank 0 none); rank 0 hands rank r "to r" back, keeps its own.
+    const std::vector<std::string> gathered = group.gather_bytes(std::string(rank, static_cast<char>('a' + rank)));
+    if (rank == 0 && gathered != std::vector<std::string>{"", "b", "cc"}) return 13;
+    if (rank != 0 && !gathered.empty()) return 14;
+    const std::string mine = group.scatter_bytes({"own", "", "to 2"});
+    if (mine != std::vector<std::string>{"own", "", "to 2"}[static_cast<std::size_t>(rank)]) return 15;
+    return 0;
+  });
+  EXPECT_EQ(codes, (std::vector<int>{0, 0, 0}));
+}
+
+TEST(ProcessGroup, BackendsAreChosenByNameAndNcclOnlyWhereCompiled) {
+  EXPECT_EQ(choose_backend("gloo", false), DistBackend::kGloo);
+  EXPECT_EQ(choose_backend("auto", false), DistBackend::kGloo);
+  EXPECT_EQ(choose_backend("auto", true), nccl_compiled() ? DistBackend::kNccl : DistBackend::kGloo);
+  EXPECT_THROW(choose_backend("mpi", false), ConfigError);
+  EXPECT_THROW(choose_backend("nccl", false), ConfigError);
+  if (!nccl_compiled()) {
+    try {
+      choose_backend("nccl", true);
+      ADD_FAILURE() << "nccl accepted without NCCL";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("built without CUDA and NCCL; use --dist-backend gloo"), std::string::npos);
+    }
+  }
+}
+
+// NCCL needs CUDA and a LibTorch built with NCCL; elsewhere this skips.
+TEST(ProcessGroup, TwoNcclRanksAverageCudaGradients_CUDA) {
+  if (!nccl_compiled() || !torch::cuda::is_available() || torch::cuda::device_count() < 1) {
+    GTEST_SKIP() << "needs CUDA and a LibTorch with NCCL";
+  }
+  const int port = free_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    ProcessGroupOptions options;
+    options.backend = DistBackend::kNccl;
+    ProcessGroup group(place_of(rank, 2, port), options);
+    const torch::Device device(torch::kCUDA, rank % static_cast<int>(torch::cuda::device_count()));
+    torch::Tensor w = torch::zeros({4}, torch::TensorOptions().device(device).requires_grad(true));
+    (w * static_cast<double>(rank + 1)).sum().backward();
+    group.average_gradients({w});
+    return torch::allclose(w.grad().cpu(), torch::full({4}, 1.5)) ? 0 : 10;
+  });
+  EXPECT_EQ(codes, (std::vector<int>{0, 0}));
+}
+
 TEST(ProcessGroup, RanksWithDifferentGradientsAreRefused) {
   const int port = free_port();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {

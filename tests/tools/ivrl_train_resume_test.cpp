@@ -64,34 +64,9 @@ std::vector<std::int64_t> logged_steps(const std::string& run) {
   return steps;
 }
 
-// Starts ivrl-train with `args` (split on spaces) in the background; stderr goes to `err`.
+// Starts ivrl-train with `args` in the background; stderr goes to `err`.
 pid_t spawn(const std::vector<std::string>& args, const std::string& err) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(IVRL_TRAIN_PATH));
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (std::freopen(err.c_str(), "w", stderr) == nullptr || std::freopen("/dev/null", "w", stdout) == nullptr) {
-      _exit(99);
-    }
-    execv(IVRL_TRAIN_PATH, argv.data());
-    _exit(98);
-  }
-  return pid;
-}
-
-std::vector<std::string> words(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return spawn_program(IVRL_TRAIN_PATH, args, err);
 }
 
 class IvrlTrainResume : public ToolTest {

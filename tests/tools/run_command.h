@@ -2,12 +2,17 @@
 // Runs an ivrl executable as a user would and captures its exit code, stdout and stderr.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/test_support.h"
 
@@ -36,6 +41,41 @@ inline void expect_bad_input(const CommandResult& result, const std::string& arg
   EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
   EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
   EXPECT_NE(result.err.find(needle), std::string::npos) << result.err;
+}
+
+/// `text` split on spaces.
+inline std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+/// Starts `program` with `args` and the variables `env` in the background; stderr goes to `err`, stdout
+/// to /dev/null. Returns its pid.
+inline pid_t spawn_program(const char* program, const std::vector<std::string>& args, const std::string& err,
+                           const std::vector<std::pair<std::string, std::string>>& env = {}) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    for (const auto& [name, value] : env) setenv(name.c_str(), value.c_str(), 1);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(program));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (std::freopen(err.c_str(), "w", stderr) == nullptr || std::freopen("/dev/null", "w", stdout) == nullptr) {
+      _exit(99);
+    }
+    execv(program, argv.data());
+    _exit(98);
+  }
+  return pid;
+}
+
+/// Waits for `pid`: its exit code, or minus the signal that killed it.
+inline int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 /// A test fixture that runs one tool binary with arguments in a scratch directory.
