@@ -312,10 +312,9 @@ struct Trainer::State {
     JsonObject json;
     json.add("algo", c.algo).add("env", session.spec.name);
     json.add("steps", static_cast<double>(loop->steps() * world_size()));
-    json.add("train_seconds", result.seconds);
+    json.add("train_seconds", result.seconds).add("update_seconds", loop->times().update);
     if (group() != nullptr) {
       json.add("world_size", static_cast<double>(world_size()));
-      json.add("update_seconds", loop->times().update);
       json.add("gradient_allreduce_seconds", group()->gradient_seconds());
       fmt::print("{} ranks: rank 0 spent {:.1f} s of its {:.1f} s of updates averaging gradients ({:.0f}%)\n",
                  world_size(), group()->gradient_seconds(), loop->times().update,

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -130,6 +131,22 @@ TEST_F(IvrlTrainWorld, KillingOneRankEndsTheOtherWithinTheTimeoutAndKeepsLatest)
   const std::string err = slurp(dir_.file("e0"));
   EXPECT_NE(err.find("error: rank 0 of 2: the "), std::string::npos) << err;
   EXPECT_EQ(agents::verify_checkpoint(run_dir + "/checkpoints/latest").world_size, 2);
+}
+
+TEST_F(IvrlTrainWorld, ARendezvousThatNeverCompletesEndsWithinTheTimeoutNamingTheRank) {
+  const std::string port = std::to_string(free_local_port());
+  const auto start = Clock::now();
+  const CommandResult r =
+      run_command("WORLD_SIZE=2 RANK=1 MASTER_PORT=" + port + " " + binary_ +
+                      " --algo ppo --env cartpole --steps 64 --dist-timeout 2 --run-dir " + dir_.file("run"),
+                  dir_);
+  EXPECT_LT(Clock::now() - start, std::chrono::seconds(20));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("rank 1 of 2: the rendezvous at 127.0.0.1:" + port + " did not complete within 2 s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_.file("run")));
 }
 
 TEST_F(IvrlTrainWorld, BadWorldFlagsAreOneLineErrors) {
