@@ -1,6 +1,7 @@
 #include "agents/distributed.h"
 
 #include <fmt/format.h>
+#include <glog/logging.h>
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
@@ -166,6 +167,9 @@ struct ProcessGroup::Impl {
 
 ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& options)
     : impl_(std::make_unique<Impl>()) {
+  // c10d also logs its failures through glog, several lines each; they come back here as exceptions and
+  // leave as one-line errors, so its log keeps only fatal lines.
+  FLAGS_minloglevel = std::max(FLAGS_minloglevel, static_cast<std::int32_t>(google::GLOG_FATAL));
   impl_->place = place;
   impl_->options = options;
   try {
