@@ -9,10 +9,12 @@
 #include <fmt/format.h>
 #include <torch/types.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
@@ -43,9 +45,11 @@ struct RunFlags {
   std::string dist_timeout = "300";   ///< seconds for the rendezvous and each collective
 };
 
-// argv without --nproc and its value: what each rank runs.
+// This program's command line without --nproc and its value: what each rank runs.
 std::vector<std::string> rank_command_line(int argc, char** argv) {
-  std::vector<std::string> args = {"/proc/self/exe"};
+  std::error_code error;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  std::vector<std::string> args = {error || self.empty() ? std::string("/proc/self/exe") : self};
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--nproc") == 0) {
       ++i;
@@ -94,7 +98,9 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
   networks::configure_torch(config.torch_threads);
   config.env.scenario_text = envs::scenario_text_of(config.env);  // the scenario file is read once, here
   envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
-  agents::check_run_memory(config, spec, available_memory_bytes());
+  // Ranks started here share this machine's memory.
+  agents::check_run_memory(config, spec,
+                           available_memory_bytes() / static_cast<std::uint64_t>(std::max(world.nproc, 1)));
   agents::TrainSession session;
   session.config_yaml = to_yaml(schema);
   session.run_path =

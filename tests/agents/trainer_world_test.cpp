@@ -126,6 +126,31 @@ TEST(TrainerWorld, TwoRanksWriteOneRunWithBitIdenticalNetworksAndEveryRanksState
   }
 }
 
+TEST(TrainerWorld, ADamagedOrMissingRankStateIsACheckpointErrorNamingTheFile) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  const int port = free_local_port();
+  ASSERT_EQ(run_ranks(2, [&](int rank) { return train_rank(session("a2c", run), rank, port); }),
+            (std::vector<int>{0, 0}));
+  const std::string rank1 = run + "/checkpoints/latest/state-rank1.pt";
+  std::string bytes = read_file(rank1);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 1);
+  ivrl::testing::write_text(rank1, bytes);
+  try {
+    verify_checkpoint(run + "/checkpoints/latest");
+    ADD_FAILURE() << "a flipped bit passed";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("state-rank1.pt: checksum mismatch"), std::string::npos) << e.what();
+  }
+  fs::remove(rank1);
+  try {
+    verify_checkpoint(run + "/checkpoints/latest");
+    ADD_FAILURE() << "a missing rank state passed";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("state-rank1.pt: missing"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TrainerWorld, AStoppedWorldResumesToTheParametersOfAnUninterruptedOne) {
   ScratchDir scratch;
   const std::string whole = scratch.file("whole");
