@@ -96,7 +96,9 @@ rewards:
 items:
   - {class: GreenArmor, position: [1040, -352], reward: 1, ends_episode: true}
 utilities:
-  - {name: env_reward, quantity: reward, scale: 400, doc: "scenario reward of the step / 400"}
+  # The scenario reward is ViZDoom's own, in [-0.21, 1] per episode: unscaled (the others' 1/400 made the vest
+  # worth 0.0025, below the critic's noise: PPO at 1M steps fell to a vest in 8% of greedy episodes, random 21%).
+  - {name: env_reward, quantity: reward, scale: 1, doc: "scenario reward of the step"}
   - {name: health, quantity: health, scale: 100, doc: "change in HEALTH / 100"}
   - {name: ammo, quantity: ammo, scale: 200, doc: "change in AMMO2 / 200"}
   - {name: kills, quantity: kills, scale: 1, doc: "change in KILLCOUNT"}

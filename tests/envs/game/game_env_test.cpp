@@ -158,7 +158,7 @@ TEST(GameEnv, GoldenHashes) {
   EXPECT_EQ(run_hash("take_cover", 1, 2), 11434651026494848181ULL);
   EXPECT_EQ(run_hash("health_gathering", 1, 2), 15559456959235387624ULL);
   EXPECT_EQ(run_hash("health_gathering_supreme", 1, 2), 8289048088888272800ULL);
-  EXPECT_EQ(run_hash("my_way_home", 1, 2), 16561472886105580229ULL);
+  EXPECT_EQ(run_hash("my_way_home", 1, 2), 18371622173938795453ULL);  // utilities included: env_reward unscaled
 }
 
 }  // namespace
