@@ -1,7 +1,8 @@
 #include "agents/distributed.h"
 
-#include <fmt/format.h>
 #include <glog/logging.h>
+
+#include <fmt/format.h>
 #include <torch/csrc/distributed/c10d/PrefixStore.hpp>
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>

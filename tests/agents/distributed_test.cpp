@@ -30,10 +30,6 @@ namespace {
 using ivrl::testing::place_of;
 using ivrl::testing::run_ranks;
 
-int free_port() {
-  return free_local_port();
-}
-
 TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
   auto with = [](std::map<std::string, std::string> vars) {
     return world_place_from([vars](const char* name) {
@@ -102,7 +98,7 @@ int same_as_rank_zero(ProcessGroup& group, const std::vector<torch::Tensor>& par
 }
 
 TEST(ProcessGroup, TwoRanksAverageGradientsAndStayBitIdentical) {
-  const int port = free_port();
+  const int port = free_local_port();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {
     ProcessGroupOptions options;
     options.timeout = std::chrono::seconds(30);
@@ -141,7 +137,7 @@ TEST(ProcessGroup, TwoRanksAverageGradientsAndStayBitIdentical) {
 // The agents call the reducer between backward and step: DQN agents started from other seeds and fed other
 // batches hold one set of parameters once rank 0's are broadcast.
 TEST(ProcessGroup, DqnAgentsOnTwoRanksKeepOneSetOfParameters) {
-  const int port = free_port();
+  const int port = free_local_port();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {
     ProcessGroup group(place_of(rank, 2, port));
     DqnConfig config;
@@ -169,7 +165,7 @@ TEST(ProcessGroup, DqnAgentsOnTwoRanksKeepOneSetOfParameters) {
 // The same for A2C and IV-PPO agents on rollouts of their own (random observations, actions and rewards).
 TEST(ProcessGroup, ActorCriticAgentsOnTwoRanksKeepOneSetOfParameters) {
   for (const auto& [method, innate] : {std::pair<std::string, bool>{"a2c", false}, {"ppo", true}}) {
-    const int port = free_port();
+    const int port = free_local_port();
     const std::vector<int> codes = run_ranks(2, [&, m = method, iv = innate](int rank) {
       ProcessGroup group(place_of(rank, 2, port));
       AcConfig config;
@@ -209,7 +205,7 @@ TEST(ProcessGroup, ActorCriticAgentsOnTwoRanksKeepOneSetOfParameters) {
 // Ranks whose gradients differ (another network, or a head with no gradient on one) get one clear error,
 // not a hang or mixed-up buckets.
 TEST(ProcessGroup, ControlCollectivesSumAgreeAndMoveBytes) {
-  const int port = free_port();
+  const int port = free_local_port();
   const std::vector<int> codes = run_ranks(3, [&](int rank) {
     ProcessGroup group(place_of(rank, 3, port));
     std::vector<double> values = {1.0 + rank, 0.5 * rank};
@@ -251,7 +247,7 @@ TEST(ProcessGroup, TwoNcclRanksAverageCudaGradients_CUDA) {
   if (!nccl_compiled() || !torch::cuda::is_available() || torch::cuda::device_count() < 1) {
     GTEST_SKIP() << "needs CUDA and a LibTorch with NCCL";
   }
-  const int port = free_port();
+  const int port = free_local_port();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {
     ProcessGroupOptions options;
     options.backend = DistBackend::kNccl;
@@ -266,7 +262,7 @@ TEST(ProcessGroup, TwoNcclRanksAverageCudaGradients_CUDA) {
 }
 
 TEST(ProcessGroup, RanksWithDifferentGradientsAreRefused) {
-  const int port = free_port();
+  const int port = free_local_port();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {
     ProcessGroup group(place_of(rank, 2, port));
     torch::nn::Linear layer(4, rank == 0 ? 3 : 2);
@@ -278,7 +274,7 @@ TEST(ProcessGroup, RanksWithDifferentGradientsAreRefused) {
 }
 
 TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
-  const int port = free_port();
+  const int port = free_local_port();
   ProcessGroupOptions options;
   options.timeout = std::chrono::milliseconds(1500);
   const auto start = std::chrono::steady_clock::now();
@@ -296,7 +292,7 @@ TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
 }
 
 TEST(ProcessGroup, ARankThatDiesEndsTheOtherWithinTheTimeout) {
-  const int port = free_port();
+  const int port = free_local_port();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<int> codes = run_ranks(2, [&](int rank) {
     ProcessGroupOptions options;
