@@ -142,6 +142,19 @@ TEST(TrainerWorld, ADamagedOrMissingRankStateIsACheckpointErrorNamingTheFile) {
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("state-rank1.pt: checksum mismatch"), std::string::npos) << e.what();
   }
+  // meta.yaml claiming more ranks than it lists states for (an edited or hostile file).
+  const std::string meta_path = run + "/checkpoints/latest/meta.yaml";
+  const std::string meta = read_file(meta_path);
+  std::string edited = meta;
+  edited.replace(edited.find("world_size: 2"), 13, "world_size: 3");
+  ivrl::testing::write_text(meta_path, edited);
+  try {
+    verify_checkpoint(run + "/checkpoints/latest");
+    ADD_FAILURE() << "a world size without its rank states passed";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("world_size 3 but 1 rank_state_bytes"), std::string::npos) << e.what();
+  }
+  ivrl::testing::write_text(meta_path, meta);
   fs::remove(rank1);
   try {
     verify_checkpoint(run + "/checkpoints/latest");
