@@ -19,7 +19,13 @@ class DqnPolicy : public Policy {
  public:
   DqnPolicy(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device)
       : agent_(spec, config.dqn, device, config.seed) {}
-  Acting act(const torch::Tensor& obs) override { return agent_.act(obs, 0.0); }
+  Acting act(const torch::Tensor& obs, ActionChoice choice) override {
+    if (choice == ActionChoice::kSample) {
+      throw UsageError("a DQN-family agent has no action distribution to sample; use epsilon for random actions");
+    }
+    return agent_.act(obs, 0.0);
+  }
+  bool stochastic() const override { return false; }
   DqnAgent& agent() { return agent_; }
 
  private:
@@ -30,10 +36,11 @@ class ActorCriticPolicy : public Policy {
  public:
   ActorCriticPolicy(const envs::EnvSpec& spec, const TrainConfig& config, torch::Device device)
       : agent_(spec, config.ac, device, config.seed) {}
-  Acting act(const torch::Tensor& obs) override {
-    AcAction a = agent_.act(obs, /*greedy=*/true);
+  Acting act(const torch::Tensor& obs, ActionChoice choice) override {
+    AcAction a = agent_.act(obs, /*greedy=*/choice == ActionChoice::kGreedy);
     return Acting{std::move(a.actions), a.weights};
   }
+  bool stochastic() const override { return true; }
   ActorCriticAgent& agent() { return agent_; }
 
  private:

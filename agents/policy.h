@@ -14,11 +14,19 @@
 
 namespace ivrl::agents {
 
+/// How a Policy picks its actions.
+enum class ActionChoice {
+  kGreedy,  ///< argmax Q, or the most probable action
+  kSample,  ///< drawn from the agent's action distribution (only a policy that is stochastic())
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
-  /// Greedy actions (argmax Q, or the most probable action) for obs [N, obs...].
-  virtual Acting act(const torch::Tensor& obs) = 0;
+  /// The actions `choice` picks for obs [N, obs...]. Throws UsageError for kSample when !stochastic().
+  virtual Acting act(const torch::Tensor& obs, ActionChoice choice) = 0;
+  /// True when the agent has an action distribution to sample (the actor-critic family).
+  virtual bool stochastic() const = 0;
 };
 
 /// A checkpoint's policy and the config it was trained with.

@@ -62,6 +62,7 @@ ivrl_add_test(agents_archive_test TORCH SOURCES agents/archive_test.cpp LIBS ivr
 ivrl_add_test(agents_state_archive_test TORCH SOURCES agents/state_archive_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_training_device_test TORCH SOURCES agents/training_device_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_trainer_test TORCH SOURCES agents/trainer_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_policy_test TORCH SOURCES agents/policy_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_dqn_update_test TORCH SOURCES agents/dqn_update_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_actor_critic_update_test TORCH SOURCES agents/actor_critic_update_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_needs_learning_test TORCH SOURCES agents/needs_learning_test.cpp LIBS ivrl_agents)

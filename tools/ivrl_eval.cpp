@@ -1,6 +1,7 @@
 // ivrl-eval: loads a run's (or a checkpoint's) agent, rebuilds its env and network from the stored config
-// (no flags to repeat), plays N episodes greedy or ε-greedy, prints a table and writes the JSON; --video
-// records the agent's view with a panel of its needs weights, utilities, score and actions.
+// (no flags to repeat), plays N episodes greedy or sampled from the policy (optionally ε-greedy on top), prints
+// a table and writes the JSON; --video records the agent's view with a panel of its needs weights, utilities,
+// score and actions.
 
 #include <fmt/format.h>
 #include <torch/torch.h>
@@ -25,7 +26,7 @@ using namespace ivrl;
 namespace fs = std::filesystem;
 
 struct EvalConfig {
-  std::string run, checkpoint, json, video, device = "auto";
+  std::string run, checkpoint, json, video, device = "auto", actions = "greedy";
   int episodes = 20;
   std::uint64_t seed = 0;
   double epsilon = 0;
@@ -33,7 +34,9 @@ struct EvalConfig {
   void describe(ConfigSchema& schema) {
     schema.add("episodes", &episodes, "episodes to play").min(1).max(1000000);
     schema.add("seed", &seed, "evaluation seed");
-    schema.add("epsilon", &epsilon, "probability of a uniformly random action instead of the greedy one").min(0).max(1);
+    schema.add("actions", &actions, "greedy (the most probable action) or sample (drawn from the policy)")
+        .choices({"greedy", "sample"});
+    schema.add("epsilon", &epsilon, "probability of a uniformly random action instead of the chosen one").min(0).max(1);
     schema.add("device", &device, "cpu, cuda or auto").choices({"cpu", "cuda", "auto"});
   }
 };
@@ -60,6 +63,14 @@ int evaluate(const EvalConfig& config) {
   const std::string dir = checkpoint_dir(config);
   agents::LoadedPolicy loaded = agents::load_policy(dir, device);
   const envs::EnvSpec& spec = loaded.spec;
+  const agents::ActionChoice choice =
+      config.actions == "sample" ? agents::ActionChoice::kSample : agents::ActionChoice::kGreedy;
+  if (choice == agents::ActionChoice::kSample && !loaded.policy->stochastic()) {
+    throw UsageError(
+        fmt::format("--actions sample: {} has no action distribution to sample (the actor-critic "
+                    "family has); use --actions greedy, with --epsilon for random actions",
+                    loaded.config.algo));
+  }
   fmt::print(stderr, "ivrl-eval: {} on {} from {}, device {}{}\n", loaded.config.algo, spec.name, dir, device.str(),
              config.device == "auto" ? " (auto)" : "");
 
@@ -70,7 +81,7 @@ int evaluate(const EvalConfig& config) {
   Rng rng(derive_seed(config.seed, "eval-epsilon"));
   agents::Acting last;
   const agents::PolicyFn policy = [&](const torch::Tensor& obs) {
-    last = loaded.policy->act(obs);
+    last = loaded.policy->act(obs, choice);
     for (int& a : last.actions) {
       if (config.epsilon > 0 && rng.uniform() < config.epsilon) {
         a = static_cast<int>(rng.below(static_cast<std::uint32_t>(spec.num_actions)));
@@ -98,13 +109,15 @@ int evaluate(const EvalConfig& config) {
       agents::evaluate_policy(policy, loaded.config.env, config.episodes, config.seed, observer);
 
   const std::vector<envs::MetricSummary> summary = log.summarize();
+  const std::string how = choice == agents::ActionChoice::kSample ? "sampled" : "greedy";
   fmt::print("{} on {}: {} episodes, {}, checkpoint {}\n", loaded.config.algo, spec.name, log.size(),
-             config.epsilon > 0 ? fmt::format("epsilon {}", config.epsilon) : std::string("greedy"), dir);
+             config.epsilon > 0 ? fmt::format("{}, epsilon {}", how, config.epsilon) : how, dir);
   fmt::print("{:<14}{:>12}{:>12}\n", "metric", "mean", "std");
   for (const envs::MetricSummary& m : summary) fmt::print("{:<14}{:>12.3f}{:>12.3f}\n", m.name, m.mean, m.std);
   if (!config.json.empty()) {
     JsonObject json;
-    json.add("algo", loaded.config.algo).add("env", spec.name).add("checkpoint", dir).add("epsilon", config.epsilon);
+    json.add("algo", loaded.config.algo).add("env", spec.name).add("checkpoint", dir).add("actions", config.actions);
+    json.add("epsilon", config.epsilon);
     for (const envs::MetricSummary& m : summary) json.add(m.name + "_mean", m.mean).add(m.name + "_std", m.std);
     json.add("episodes", static_cast<double>(log.size()));
     json.write(config.json);
@@ -120,13 +133,14 @@ int main(int argc, char** argv) {
   return ivrl::tools::run_tool("ivrl-eval", [&] {
     CLI::App app("ivrl-eval: evaluate a trained agent from its run directory or a checkpoint", "ivrl-eval");
     EvalConfig config;
-    std::string episodes, seed, epsilon, device;
+    std::string episodes, seed, actions, epsilon, device;
     auto* run = app.add_option("--run", config.run, "run directory (uses checkpoints/best, else latest)");
     auto* checkpoint = app.add_option("--checkpoint", config.checkpoint, "a checkpoint directory");
     run->excludes(checkpoint);
     app.add_option("--episodes", episodes, "episodes to play (default 20)");
     app.add_option("--seed", seed, "evaluation seed (default 0)");
-    app.add_option("--epsilon", epsilon, "probability of a random action (default 0: greedy)");
+    app.add_option("--actions", actions, "greedy (default: the most probable action) or sample (from the policy)");
+    app.add_option("--epsilon", epsilon, "probability of a random action instead (default 0)");
     app.add_option("--device", device, "cpu, cuda or auto (default)");
     app.add_option("--json", config.json, "write the summary to this JSON file");
     app.add_option("--video", config.video, "write an MP4 of the agent's view with its needs panel");
@@ -138,6 +152,7 @@ int main(int argc, char** argv) {
     config.describe(schema);
     tools::apply_flag(schema, "episodes", "--episodes", episodes);
     tools::apply_flag(schema, "seed", "--seed", seed);
+    tools::apply_flag(schema, "actions", "--actions", actions);
     tools::apply_flag(schema, "epsilon", "--epsilon", epsilon);
     tools::apply_flag(schema, "device", "--device", device);
     return evaluate(config);

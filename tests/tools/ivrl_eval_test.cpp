@@ -49,7 +49,12 @@ TEST_F(IvrlEval, EvaluatesARunFromItsStoredConfigAndRecordsTheNeedsPanel) {
 
   const CommandResult epsilon = this->run("--checkpoint " + run + "/checkpoints/latest --episodes 1 --epsilon 0.5");
   EXPECT_EQ(epsilon.exit_code, 0) << epsilon.err;
-  EXPECT_NE(epsilon.out.find("epsilon 0.5"), std::string::npos) << epsilon.out;
+  EXPECT_NE(epsilon.out.find("greedy, epsilon 0.5"), std::string::npos) << epsilon.out;
+
+  const CommandResult sampled = this->run("--run " + run + " --episodes 1 --actions sample --json " + json);
+  EXPECT_EQ(sampled.exit_code, 0) << sampled.err;
+  EXPECT_NE(sampled.out.find("1 episodes, sampled"), std::string::npos) << sampled.out;
+  EXPECT_NE(slurp(json).find("\"actions\": \"sample\""), std::string::npos) << slurp(json);
 }
 
 TEST_F(IvrlEval, BadInputIsOneLine) {
@@ -59,6 +64,8 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   expect_bad_input("--run " + dir_.file("empty"), "holds no checkpoints/best or checkpoints/latest");
   const std::string run = train("--algo dqn --env cartpole --steps 300 --set eval_interval=0 --set eval_episodes=0");
   expect_bad_input("--run " + run + " --epsilon 2", "--epsilon 2");
+  expect_bad_input("--run " + run + " --actions best", "--actions best");
+  expect_bad_input("--run " + run + " --actions sample", "--actions sample: dqn has no action distribution");
   // A bad output path is reported before any episode is played.
   expect_bad_input("--run " + run + " --episodes 1000000 --json /nonexistent/x.json",
                    "--json /nonexistent/x.json: directory /nonexistent does not exist");
