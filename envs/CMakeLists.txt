@@ -39,6 +39,7 @@ add_library(ivrl_envs STATIC
   game/player.cpp
   game/renderer.cpp
   game/scenario.cpp
+  game/turret_policy.cpp
   game/yaml_reader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp
 )

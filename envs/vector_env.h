@@ -69,6 +69,8 @@ class VectorEnv {
   Span<const std::uint8_t> final_observation(int env) const {
     return {final_obs_.data() + idx(env) * obs_bytes_, obs_bytes_};
   }
+  /// Env `env` itself, read-only (e.g. for a scripted policy that reads a game's state between steps).
+  const Env& env(int env) const { return *envs_[idx(env)]; }
   /// Episodes env `env` has started since construction (the first reset counts as one).
   std::int64_t episodes_started(int env) const { return episode_counts_[idx(env)]; }
 

@@ -39,6 +39,7 @@ ivrl_add_test(envs_game_buttons_test SOURCES envs/game/buttons_test.cpp LIBS ivr
 ivrl_add_test(envs_game_combat_test SOURCES envs/game/combat_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_game_env_test SOURCES envs/game/game_env_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_map_test SOURCES envs/game/map_test.cpp LIBS ivrl_envs)
+ivrl_add_test(envs_game_turret_policy_test SOURCES envs/game/turret_policy_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_player_test SOURCES envs/game/player_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_renderer_test SOURCES envs/game/renderer_test.cpp LIBS ivrl_envs)
 ivrl_add_test(envs_game_scenario_rules_test SOURCES envs/game/scenario_rules_test.cpp LIBS ivrl_envs)

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +15,10 @@
 #include "core/json_writer.h"
 #include "core/rng.h"
 #include "envs/episode_log.h"
+#include "envs/frame_pipeline.h"
 #include "envs/game/buttons.h"
+#include "envs/game/game_env.h"
+#include "envs/game/turret_policy.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "envs/video_writer.h"
@@ -28,24 +31,28 @@ using namespace ivrl;
 
 struct RolloutConfig {
   envs::EnvConfig env;            ///< which env
-  std::string policy = "random";  ///< random, or buttons:B1+B2 (held every step)
+  std::string policy = "random";  ///< random, buttons:B1+B2 (held every step) or turret
   int episodes = 100;             ///< episodes to play
   std::uint64_t seed = 0;         ///< seed of the episodes and of the random policy
 
   void describe(ConfigSchema& schema) {
     schema.section("env", &env, "the environment");
-    schema.add("policy", &policy, "random, or buttons:B1+B2 to hold those buttons every step");
+    schema.add("policy", &policy,
+               "random, buttons:B1+B2 to hold those buttons every step, or turret (turn to the nearest visible "
+               "monster and fire; reads the game's state)");
     schema.add("episodes", &episodes, "episodes to play").min(1).max(10000000);
     schema.add("seed", &seed, "seed of the episodes and of the random policy");
   }
 };
 
-/// A fixed action for "buttons:B1+B2", or nothing for "random".
-std::optional<int> scripted_action(const std::string& policy, const envs::EnvSpec& spec) {
-  if (policy == "random") return std::nullopt;
+/// Each step's action for the rollout's one env.
+using ActionFn = std::function<int(const envs::VectorEnv& env)>;
+
+/// The action "buttons:B1+B2" holds.
+int held_action(const std::string& policy, const envs::EnvSpec& spec) {
   const std::string prefix = "buttons:";
   if (policy.rfind(prefix, 0) != 0) {
-    throw UsageError(fmt::format("--policy {}: unknown policy; use random or buttons:B1+B2", policy));
+    throw UsageError(fmt::format("--policy {}: unknown policy; use random, buttons:B1+B2 or turret", policy));
   }
   if (spec.buttons.empty()) {
     throw UsageError(fmt::format("--policy {}: '{}' has no buttons; use --policy random", policy, spec.name));
@@ -66,25 +73,57 @@ std::optional<int> scripted_action(const std::string& policy, const envs::EnvSpe
   }
 }
 
+/// The game inside `env` (under a frame pipeline, if any), or null for an env that is not a game.
+const envs::game::GameEnv* game_env_of(const envs::Env& env) {
+  if (const auto* pipeline = dynamic_cast<const envs::FramePipelineEnv*>(&env)) return game_env_of(pipeline->inner());
+  return dynamic_cast<const envs::game::GameEnv*>(&env);
+}
+
+/// The turret for env's game; a UsageError when env is not a first-person scenario or lacks its buttons.
+ActionFn turret(const envs::VectorEnv& env) {
+  const envs::game::GameEnv* game_env = game_env_of(env.env(0));
+  if (game_env == nullptr) {
+    throw UsageError(fmt::format("--policy turret: '{}' is not a first-person scenario", env.spec().name));
+  }
+  try {
+    return [game_env, policy = envs::game::TurretPolicy(env.spec().buttons)](const envs::VectorEnv&) {
+      return policy.action(game_env->game());
+    };
+  } catch (const EnvError& e) {
+    throw UsageError(fmt::format("--policy turret: {}", e.what()));
+  }
+}
+
+/// The policy --policy names for `env`: random (seeded from `seed`), a held set of buttons, or the turret.
+ActionFn make_policy(const std::string& policy, const envs::VectorEnv& env, std::uint64_t seed) {
+  if (policy == "random") {
+    auto rng = std::make_shared<Rng>(derive_seed(seed, "policy"));
+    const auto n = static_cast<std::uint32_t>(env.spec().num_actions);
+    return [rng, n](const envs::VectorEnv&) { return static_cast<int>(rng->below(n)); };
+  }
+  if (policy == "turret") return turret(env);
+  const int action = held_action(policy, env.spec());
+  return [action](const envs::VectorEnv&) { return action; };
+}
+
 int rollout(const RolloutConfig& config, const tools::EnvFlags& env_flags, const std::string& json_path,
             const std::string& video_path) {
   envs::VectorEnv env(envs::make_env_factory(config.env), envs::VectorEnvOptions{1, 1, config.seed});
   env_flags.check_applicable(env.spec());
   const envs::EnvSpec& spec = env.spec();
-  const std::optional<int> fixed = scripted_action(config.policy, spec);
+  const ActionFn choose = make_policy(config.policy, env, config.seed);
   std::unique_ptr<envs::VideoWriter> video;
   if (!video_path.empty()) {
     const double fps = 35.0 / spec.frame_skip;
     video = std::make_unique<envs::VideoWriter>(video_path, spec, fps, std::max(1, 480 / spec.obs_shape[2]));
   }
-  Rng policy_rng(derive_seed(config.seed, "policy"));
   std::vector<std::uint8_t> batch(env.batch_bytes());
   std::vector<int> action(1, 0);
   envs::EpisodeLog log;
   env.reset(batch);
   if (video) video->write(batch.data());
   while (log.size() < static_cast<std::size_t>(config.episodes)) {
-    action[0] = fixed ? *fixed : static_cast<int>(policy_rng.below(static_cast<std::uint32_t>(spec.num_actions)));
+    action[0] = choose(env);
     env.step(action, batch);
     if (env.done(0)) {
       log.add(env.episode(0));
@@ -118,7 +157,7 @@ int main(int argc, char** argv) {
     std::string policy, episodes, seed, json, video, config_file;
     std::vector<std::string> sets;
     env_flags.add_to(app, true);
-    app.add_option("--policy", policy, "random (default), or buttons:B1+B2 to hold those buttons");
+    app.add_option("--policy", policy, "random (default), buttons:B1+B2 to hold those buttons, or turret");
     app.add_option("--episodes", episodes, "episodes to play (default 100)");
     app.add_option("--seed", seed, "seed (default 0)");
     app.add_option("--json", json, "write the statistics to this JSON file");

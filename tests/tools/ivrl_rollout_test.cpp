@@ -47,6 +47,18 @@ TEST_F(IvrlRollout, ScriptedPolicyHoldsItsButtons) {
   EXPECT_NE(slurp(dir_.file("s.json")).find("\"final_ammo_mean\": 0,"), std::string::npos);
 }
 
+TEST_F(IvrlRollout, TheTurretShootsWhatItSees) {
+  // Random play kills 0.6 monsters per episode in DTC; turning to each visible one and firing uses the ammo.
+  const CommandResult result =
+      run("--env defend_the_center --policy turret --episodes 3 --seed 1 --json " + dir_.file("t.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("policy turret"), std::string::npos) << result.out;
+  const std::string json = slurp(dir_.file("t.json"));
+  const std::size_t at = json.find("\"kills_mean\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_GE(std::stod(json.substr(at + 14)), 10.0) << json;
+}
+
 TEST_F(IvrlRollout, ButtonsOverrideAndFrameSkip) {
   const CommandResult result =
       run("--env defend_the_center --buttons TURN_LEFT,TURN_RIGHT,ATTACK,MOVE_FORWARD --frame-skip 2 --episodes 1");
@@ -63,6 +75,8 @@ TEST_F(IvrlRollout, WritesAVideo) {
 
 TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("--env defend_the_center --policy greedy", "--policy greedy: unknown policy");
+  expect_bad_input("--env cartpole --policy turret", "--policy turret: 'cartpole' is not a first-person scenario");
+  expect_bad_input("--env take_cover --policy turret", "--policy turret: the turret policy needs TURN_LEFT");
   expect_bad_input("--env defend_the_center --policy buttons:JUMP", "button 'JUMP' is not in this env's button list");
   expect_bad_input("--env defend_the_center --buttons TURN_LEFT,JUMP", "--buttons TURN_LEFT,JUMP");
   expect_bad_input("--env defend_the_center --frame-skip 0", "--frame-skip 0: env.game.frame_skip = 0");
