@@ -7,7 +7,8 @@
 # Line 28.98 (target >= 22, random 13.05), Deadly Corridor 2065 with the vest in 88% of episodes (target
 # >= 50%, random 105 and 0%), Arena 4.34 (target >= 19.2, 5x random 3.84: missed by 4.4x). On the Arena the
 # policy stays uniform over the 128 actions (entropy ln 128 throughout); ent_coef 0.001 reached 3.48 and
-# n_steps 20 6.48 (docs/experiments/arena-tuning/).
+# n_steps 20 6.48 (docs/experiments/arena-tuning/). For scale: a scripted turret that reads the game state
+# scores 9.67 there (ivrl-rollout --env arena --policy turret; docs/results.md).
 # update_chunks 2: each update's gradient as two chunks on the two torch threads, summed in order (the same
 # math; on 2 cores PPO 1,081-1,256 -> 1,507-1,538 agent steps/s, A2C 2,616-3,244 -> 3,072-3,594;
 # ivrl-bench train --algo ALGO --env defend_the_center --set ac.update_chunks=1|2, interleaved).

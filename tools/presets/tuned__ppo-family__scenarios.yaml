@@ -7,7 +7,8 @@
 # docs/experiments/paper-rerun/run.sh tuned): Defend the Line 35.76 (target >= 22, random 13.05), Deadly
 # Corridor 2155 with the vest in 92% of episodes (target >= 50%, random 105 and 0%), Arena 6.48
 # (target >= 19.2, 5x random 3.84: missed by 3x; the training score ends at 4.6 and the policy entropy, down to
-# 2.6 at 190k steps, back at 4.78 of ln 128 = 4.85).
+# 2.6 at 190k steps, back at 4.78 of ln 128 = 4.85; a scripted turret reading the game state scores 9.67:
+# ivrl-rollout --env arena --policy turret, docs/results.md).
 # update_chunks 2: each update's gradient as two chunks on the two torch threads, summed in order (the same
 # math; on 2 cores PPO 1,081-1,256 -> 1,507-1,538 agent steps/s, A2C 2,616-3,244 -> 3,072-3,594;
 # ivrl-bench train --algo ALGO --env defend_the_center --set ac.update_chunks=1|2, interleaved).
