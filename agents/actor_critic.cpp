@@ -30,6 +30,7 @@ void AcConfig::describe(ConfigSchema& schema) {
   schema.add("rmsprop_alpha", &rmsprop_alpha, "RMSprop smoothing constant").greater_than(0).max(1);
   schema.add("anneal_lr", &anneal_lr, "learning rates fall linearly to 0 over the run");
   schema.add("ent_coef", &ent_coef, "entropy bonus coefficient").min(0);
+  schema.add("anneal_ent_coef", &anneal_ent_coef, "the entropy bonus falls linearly to 0 over the run");
   schema
       .add("entropy_reduction", &entropy_reduction,
            "entropy bonus over an update batch: mean, or sum (the reference A2C's: n_steps x the mean)")
@@ -213,7 +214,7 @@ void ActorCriticAgent::set_learning_rates(double scale) {
 }
 
 ActorCriticAgent::LossTerms ActorCriticAgent::loss_terms(const Batch& part, const torch::Tensor& advantage,
-                                                         bool clipped, std::int64_t batch_size) {
+                                                         bool clipped, double ent_coef, std::int64_t batch_size) {
   const auto mean = [&](const torch::Tensor& t) { return t.sum() / static_cast<double>(batch_size); };
   const networks::ActorCriticOutput out = forward(part.obs);
   const torch::Tensor log_p_all = torch::log_softmax(out.logits, 1);
@@ -243,7 +244,7 @@ ActorCriticAgent::LossTerms ActorCriticAgent::loss_terms(const Batch& part, cons
   // The bonus on the batch's mean entropy, or on its sum (the reference A2C's form, B times stronger).
   const double entropy_scale = entropy_sum_ ? static_cast<double>(batch_size) : 1.0;
   LossTerms terms;
-  terms.loss = policy_loss - config_.ent_coef * entropy_scale * entropy + config_.vf_coef * value_loss;
+  terms.loss = policy_loss - ent_coef * entropy_scale * entropy + config_.vf_coef * value_loss;
   if (config_.innate) {
     // The needs gradient: −π(a|s)·A_k per utility, through w only.
     const torch::Tensor needs_loss = -mean(log_p.exp().detach() * (out.weights * part.advantages).sum(1));
@@ -262,7 +263,7 @@ ActorCriticAgent::LossTerms ActorCriticAgent::loss_terms(const Batch& part, cons
   return terms;
 }
 
-AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
+AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped, double ent_coef) {
   // The scalar advantage: w·A with the weights the agent acted with (PPO's epochs move the needs head, and
   // the surrogate must score the actions by the reward they were taken for), or the baseline's one advantage;
   // normalised over the whole minibatch before it is split into chunks.
@@ -278,7 +279,7 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped) {
     const std::int64_t begin = size * c / chunks;
     const std::int64_t end = size * (c + 1) / chunks;
     LossTerms& part = terms[static_cast<std::size_t>(c)];
-    part = loss_terms(batch.slice(begin, end), advantage.slice(0, begin, end), clipped, size);
+    part = loss_terms(batch.slice(begin, end), advantage.slice(0, begin, end), clipped, ent_coef, size);
     return part.loss;
   });
   if (reducer_ != nullptr) reducer_->average_gradients(params);
@@ -323,7 +324,9 @@ void accumulate(AcMetrics& total, const AcMetrics& m, double share) {
 }  // namespace
 
 AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress) {
-  const double scale = config_.anneal_lr ? std::max(0.0, 1.0 - progress) : 1.0;
+  const double remaining = std::max(0.0, 1.0 - progress);
+  const double scale = config_.anneal_lr ? remaining : 1.0;
+  const double ent_coef = config_.ent_coef * (config_.anneal_ent_coef ? remaining : 1.0);
   set_learning_rates(scale);
   const std::int64_t size = static_cast<std::int64_t>(rollout.options().steps) * rollout.options().num_envs;
   const auto flat = [&](const torch::Tensor& t) { return t.flatten(0, 1).to(device_); };
@@ -340,7 +343,7 @@ AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress
 
   AcMetrics metrics;
   if (!ppo_) {
-    metrics = step(batch, false);
+    metrics = step(batch, false, ent_coef);
   } else {
     const int minibatches = static_cast<int>(std::min<std::int64_t>(config_.minibatches, size));
     const double share = 1.0 / (config_.epochs * minibatches);
@@ -354,7 +357,7 @@ AcMetrics ActorCriticAgent::update(const RolloutBuffer& rollout, double progress
       for (int m = 0; m < minibatches; ++m) {
         const std::int64_t begin = size * m / minibatches;
         const std::int64_t end = size * (m + 1) / minibatches;
-        accumulate(metrics, step(batch.select(permutation.slice(0, begin, end)), true), share);
+        accumulate(metrics, step(batch.select(permutation.slice(0, begin, end)), true, ent_coef), share);
       }
     }
   }

@@ -72,7 +72,7 @@ class ActorCriticAgent {
   /// themselves for the innate variants, else fixed weights · u (or the native reward).
   void reward(float native, const float* utilities, float* out) const;
   /// One A2C update, or PPO's epochs, on a rollout whose returns and advantages are computed. `progress`
-  /// in [0, 1] is the share of the run done (learning-rate annealing).
+  /// in [0, 1] is the share of the run done (learning-rate and entropy-bonus annealing).
   AcMetrics update(const RolloutBuffer& rollout, double progress);
 
   const AcConfig& config() const { return config_; }
@@ -102,10 +102,12 @@ class ActorCriticAgent {
     torch::Tensor clip_fraction;
   };
   networks::ActorCriticOutput forward(const torch::Tensor& obs);
-  /// The losses of `part` of an update batch of `batch_size` samples, with its (normalised) advantages.
-  LossTerms loss_terms(const Batch& part, const torch::Tensor& advantage, bool clipped, std::int64_t batch_size);
+  /// The losses of `part` of an update batch of `batch_size` samples, with its (normalised) advantages and
+  /// the entropy bonus `ent_coef`.
+  LossTerms loss_terms(const Batch& part, const torch::Tensor& advantage, bool clipped, double ent_coef,
+                       std::int64_t batch_size);
   /// One gradient step on `batch` (its gradient in config.update_chunks chunks); the batch's mean losses.
-  AcMetrics step(const Batch& batch, bool clipped);
+  AcMetrics step(const Batch& batch, bool clipped, double ent_coef);
   void set_learning_rates(double scale);
 
   AcConfig config_;

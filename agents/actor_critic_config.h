@@ -26,6 +26,7 @@ struct AcConfig {
   double rmsprop_alpha = 0.99;                      ///< RMSprop smoothing
   bool anneal_lr = false;                           ///< learning rates fall linearly to 0 over the run
   double ent_coef = 0.01;                           ///< entropy bonus
+  bool anneal_ent_coef = false;                     ///< the entropy bonus falls linearly to 0 over the run
   std::string entropy_reduction = "mean";           ///< mean or sum of the entropy over an update batch
   double vf_coef = 0.5;                             ///< critic loss weight
   double needs_coef = 1.0;                          ///< needs loss weight

@@ -168,6 +168,24 @@ TEST(ActorCriticAgent, AnnealingScalesTheLearningRate) {
   EXPECT_DOUBLE_EQ(agent.update(buffer, 0.75).lr, 0.001);
 }
 
+// With anneal_ent_coef a quarter of the way from the end, the bonus is a quarter of ent_coef: the update's loss
+// is bit for bit that of an agent configured with ent_coef / 4, and differs from the unannealed one's.
+TEST(ActorCriticAgent, AnnealingScalesTheEntropyBonus) {
+  const envs::CartPole cartpole;
+  const RolloutBuffer buffer = rollout({1.F}, 0);
+  const auto loss_after_update = [&](double ent_coef, bool anneal, double progress) {
+    AcConfig c = config("a2c", false);
+    c.ent_coef = ent_coef;
+    c.anneal_ent_coef = anneal;
+    ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
+    return agent.update(buffer, progress).loss;
+  };
+  const double annealed = loss_after_update(0.5, true, 0.75);
+  EXPECT_DOUBLE_EQ(annealed, loss_after_update(0.125, false, 0.75));
+  EXPECT_NE(annealed, loss_after_update(0.5, false, 0.75));
+  EXPECT_DOUBLE_EQ(loss_after_update(0.5, true, 1.0), loss_after_update(0.0, false, 1.0));
+}
+
 // The acceptance check on the needs gradient: with an advantage that favours one utility, one needs update
 // moves weight toward it (and away from the others), whichever utility it is.
 TEST(ActorCriticAgent, OneNeedsUpdateMovesWeightTowardTheFavouredUtility) {
