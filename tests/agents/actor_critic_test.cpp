@@ -173,17 +173,18 @@ TEST(ActorCriticAgent, AnnealingScalesTheLearningRate) {
 TEST(ActorCriticAgent, AnnealingScalesTheEntropyBonus) {
   const envs::CartPole cartpole;
   const RolloutBuffer buffer = rollout({1.F}, 0);
-  const auto loss_after_update = [&](double ent_coef, bool anneal, double progress) {
+  // The loss of a fresh agent's first update (taken before its step, so only the entropy term differs).
+  const auto update_loss = [&](double ent_coef, bool anneal, double progress) {
     AcConfig c = config("a2c", false);
     c.ent_coef = ent_coef;
     c.anneal_ent_coef = anneal;
     ActorCriticAgent agent(cartpole.spec(), c, torch::kCPU, 5);
     return agent.update(buffer, progress).loss;
   };
-  const double annealed = loss_after_update(0.5, true, 0.75);
-  EXPECT_DOUBLE_EQ(annealed, loss_after_update(0.125, false, 0.75));
-  EXPECT_NE(annealed, loss_after_update(0.5, false, 0.75));
-  EXPECT_DOUBLE_EQ(loss_after_update(0.5, true, 1.0), loss_after_update(0.0, false, 1.0));
+  const double annealed = update_loss(0.5, true, 0.75);
+  EXPECT_DOUBLE_EQ(annealed, update_loss(0.125, false, 0.75));
+  EXPECT_NE(annealed, update_loss(0.5, false, 0.75));
+  EXPECT_DOUBLE_EQ(update_loss(0.5, true, 1.0), update_loss(0.0, false, 1.0));
 }
 
 // The acceptance check on the needs gradient: with an advantage that favours one utility, one needs update

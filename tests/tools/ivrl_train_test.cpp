@@ -62,6 +62,8 @@ TEST_F(IvrlTrain, BadInputIsOneLineAndLeavesNoRunDirectory) {
   const std::string run = dir_.file("never");
   expect_bad_input("--algo dqm --env cartpole --run-dir " + run, "algo = 'dqm': did you mean 'dqn'?");
   expect_bad_input("--algo ppo --env cartpole --set ac.trunk=split --run-dir " + run, "ac.trunk = 'split'");
+  expect_bad_input("--algo ppo --env cartpole --set ac.anneal_ent_coef=maybe --run-dir " + run,
+                   "ac.anneal_ent_coef = 'maybe': expected true or false");
   expect_bad_input("--algo iv-a2c --env cartpole --preset papr --run-dir " + run, "--preset papr: none shipped");
   expect_bad_input("--algo dqn --env cartpol --run-dir " + run, "env 'cartpol' is unknown");
   expect_bad_input("--algo dqn --env cartpole --preset paper --run-dir " + run, "--preset paper: none shipped");
