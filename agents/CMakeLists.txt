@@ -6,6 +6,8 @@ add_library(ivrl_agents STATIC
   replay_buffer.cpp
   run_memory.cpp
   rollout_buffer.cpp
+  running_moments.cpp
+  novelty_bonus.cpp
   train_config.cpp
   training_log.cpp
   evaluation.cpp

@@ -61,6 +61,13 @@ void AcConfig::describe(ConfigSchema& schema) {
            "env sequences (0: none)")
       .min(0)
       .max(4096);
+  schema
+      .add("novelty", &novelty,
+           "exploration bonus: this times the novelty of each step's next observation (random network "
+           "distillation, normalised), added to the reward the agent learns from (0: none)")
+      .min(0)
+      .max(1000);
+  schema.add("novelty_lr", &novelty_lr, "the novelty predictor's Adam learning rate").greater_than(0).max(1);
   schema.add("mlp_hidden", &mlp_hidden, "encoder layer sizes for vector observations").min(1).max(65536).max_items(16);
   schema.add("reward", &reward, "baselines: fixed weights over the utilities, or the native reward")
       .choices({"fixed", "native"});

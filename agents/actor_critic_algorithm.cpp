@@ -2,9 +2,12 @@
 
 #include <torch/torch.h>
 
+#include "agents/archive.h"
 #include "agents/state_archive.h"
 #include "agents/train_config.h"
 #include "agents/training_loop.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace ivrl::agents {
 
@@ -29,6 +32,20 @@ RolloutBufferOptions rollout_options(const AcConfig& config, const envs::EnvSpec
   return options;
 }
 
+std::unique_ptr<NoveltyBonus> novelty_bonus(const TrainConfig& config, const envs::EnvSpec& spec, int n,
+                                            torch::Device device) {
+  if (config.ac.novelty <= 0) return nullptr;
+  NoveltyBonusOptions options;
+  options.obs_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
+  options.pixels = spec.obs_type == envs::ObsType::kPixels;
+  options.num_envs = n;
+  options.lr = config.ac.novelty_lr;
+  options.gamma = config.ac.gamma;
+  options.seed = derive_seed(config.seed, "novelty-init");
+  options.device = device;
+  return std::make_unique<NoveltyBonus>(options);
+}
+
 }  // namespace
 
 ActorCriticAlgorithm::ActorCriticAlgorithm(const TrainConfig& config, const envs::EnvSpec& spec, int num_envs,
@@ -43,6 +60,9 @@ ActorCriticAlgorithm::ActorCriticAlgorithm(const TrainConfig& config, const envs
   final_values_ = torch::zeros({num_envs, v});
   actions_ = torch::zeros({num_envs}, torch::kInt64);
   state_ = agent_.initial_state(num_envs);
+  novelty_ = novelty_bonus(config, spec, num_envs, device);
+  metric_names_ = actor_critic_metric_names();
+  if (novelty_) metric_names_.insert(metric_names_.end(), {"novelty_loss", "bonus"});
 }
 
 const Acting& ActorCriticAlgorithm::act(const torch::Tensor& obs, const RunClock& /*clock*/) {
@@ -90,6 +110,7 @@ void ActorCriticAlgorithm::observe(const StepBatch& step) {
 }
 
 void ActorCriticAlgorithm::update(const torch::Tensor& obs, const RunClock& clock) {
+  if (novelty_) rollout_.add_bonus(config_.novelty * novelty_->rollout_bonus(rollout_.obs(), obs, rollout_.dones()));
   rollout_.compute(agent_.values(obs, state_), config_.gamma, config_.gae_lambda);
   last_ = agent_.update(rollout_, static_cast<double>(clock.steps) / static_cast<double>(clock.total_steps));
   t_ = 0;
@@ -98,9 +119,11 @@ void ActorCriticAlgorithm::update(const torch::Tensor& obs, const RunClock& cloc
 }
 
 std::vector<double> ActorCriticAlgorithm::metrics() const {
-  return {last_.loss,       last_.policy_loss,   last_.value_loss,
-          last_.needs_loss, last_.entropy,       last_.explained_variance,
-          last_.approx_kl,  last_.clip_fraction, last_.lr};
+  std::vector<double> row = {last_.loss,       last_.policy_loss,   last_.value_loss,
+                             last_.needs_loss, last_.entropy,       last_.explained_variance,
+                             last_.approx_kl,  last_.clip_fraction, last_.lr};
+  if (novelty_) row.insert(row.end(), {novelty_->last_loss(), config_.novelty * novelty_->last_bonus()});
+  return row;
 }
 
 std::vector<int> ActorCriticAlgorithm::greedy(const torch::Tensor& obs, const std::vector<std::uint8_t>& starts) {
@@ -111,11 +134,18 @@ std::vector<int> ActorCriticAlgorithm::greedy(const torch::Tensor& obs, const st
 void ActorCriticAlgorithm::save(Archive& archive) {
   agent_.save_state(archive.add_child("agent"));
   if (state_.defined()) put_tensor(archive, "recurrent_state", state_);
+  if (novelty_) novelty_->save(archive.add_child("novelty"));
 }
 
 void ActorCriticAlgorithm::load(const Archive& archive, const torch::Tensor& /*obs*/, std::int64_t steps) {
   agent_.load_state(archive.child("agent"));
   if (state_.defined()) get_tensor(archive, "recurrent_state", state_);
+  if (novelty_) {
+    if (!archive.has_child("novelty")) {
+      throw CheckpointError("checkpoint has no novelty bonus state; it was written with ac.novelty: 0");
+    }
+    novelty_->load(archive.child("novelty"));
+  }
   t_ = 0;
   updates_ = steps / (static_cast<std::int64_t>(config_.n_steps) * rewards_.size(0));  // one per full rollout
 }

@@ -1,22 +1,26 @@
 #pragma once
 // A2C, PPO, IV-A2C and IV-PPO behind the Algorithm interface: T steps of N envs collected into the rollout
 // buffer (the critic's rewards: the utility vector for the innate variants, the fixed-weight sum for the
-// baselines), truncated episodes bootstrapped from their final observation, GAE(λ) returns, one update per
-// full rollout. Its state saves between rollouts.
+// baselines), truncated episodes bootstrapped from their final observation, an optional novelty bonus
+// added to every step's rewards (agents/novelty_bonus.h), GAE(λ) returns, one update per full rollout. Its
+// state saves between rollouts.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "agents/actor_critic.h"
 #include "agents/algorithm.h"
+#include "agents/novelty_bonus.h"
 #include "agents/rollout_buffer.h"
 
 namespace ivrl::agents {
 
 struct TrainConfig;
 
-/// The metrics an actor-critic progress row carries, in order.
+/// The metrics an actor-critic progress row carries, in order (with the novelty bonus on, two more follow:
+/// novelty_loss and bonus).
 const std::vector<std::string>& actor_critic_metric_names();
 
 class ActorCriticAlgorithm : public Algorithm {
@@ -30,7 +34,7 @@ class ActorCriticAlgorithm : public Algorithm {
   void update(const torch::Tensor& obs, const RunClock& clock) override;
   bool at_safe_point() const override { return t_ == 0; }
 
-  const std::vector<std::string>& metric_names() const override { return actor_critic_metric_names(); }
+  const std::vector<std::string>& metric_names() const override { return metric_names_; }
   std::vector<double> metrics() const override;
   std::int64_t updates() const override { return updates_; }
   RewardRule reward_rule() const override { return agent_.reward_rule(); }
@@ -53,6 +57,8 @@ class ActorCriticAlgorithm : public Algorithm {
   torch::Tensor rewards_, terminated_, truncated_, final_values_, actions_;
   std::vector<torch::Tensor> final_obs_;
   std::vector<int> truncated_envs_;
+  std::unique_ptr<NoveltyBonus> novelty_;  ///< the exploration bonus (null when ac.novelty is 0)
+  std::vector<std::string> metric_names_;
   AcMetrics last_;
   std::int64_t updates_ = 0;
 };

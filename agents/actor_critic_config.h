@@ -43,6 +43,8 @@ struct AcConfig {
   std::int64_t trunk_fc = 0;                        ///< a Linear + ReLU closing each trunk (0: none)
   std::int64_t hidden = 512;                        ///< head hidden size (0: linear heads)
   std::int64_t gru = 0;                             ///< GRU units after the shared trunk (0: memoryless policy)
+  double novelty = 0;                               ///< exploration bonus: RND novelty coefficient (0: none)
+  double novelty_lr = 1e-4;                         ///< the novelty predictor's Adam learning rate
   std::vector<std::int64_t> mlp_hidden = {64, 64};  ///< encoder layers for vector observations
   std::string reward = "fixed";                     ///< baselines: fixed weights over the utilities, or native
   double fixed_weight = 0.25;                       ///< the baselines' weight on every utility

@@ -36,13 +36,22 @@ void RolloutBuffer::record_state(const torch::Tensor& state) {
   state_.copy_(state);
 }
 
+torch::Tensor RolloutBuffer::dones() const {
+  return torch::clamp(terminated_ + truncated_, 0, 1);
+}
+
 torch::Tensor RolloutBuffer::episode_starts() const {
   torch::Tensor starts = torch::zeros({options_.steps, options_.num_envs});
-  if (options_.steps > 1) {
-    const torch::Tensor done = torch::clamp(terminated_ + truncated_, 0, 1);
-    starts.slice(0, 1).copy_(done.slice(0, 0, options_.steps - 1));
-  }
+  if (options_.steps > 1) starts.slice(0, 1).copy_(dones().slice(0, 0, options_.steps - 1));
   return starts;
+}
+
+void RolloutBuffer::add_bonus(const torch::Tensor& bonus) {
+  if (bonus.dim() != 2 || bonus.size(0) != options_.steps || bonus.size(1) != options_.num_envs) {
+    throw std::invalid_argument("RolloutBuffer: a bonus must be [T, N]");
+  }
+  torch::NoGradGuard no_grad;
+  rewards_.add_(bonus.to(torch::kFloat32).unsqueeze(2));
 }
 
 void RolloutBuffer::record_action(int t, const torch::Tensor& obs, const torch::Tensor& actions,

@@ -40,6 +40,11 @@ class RolloutBuffer {
            const torch::Tensor& truncated, const torch::Tensor& final_values, const torch::Tensor& weights = {});
   /// Stores the recurrent states [N, H] the envs start step 0 from (the options' state_size > 0).
   void record_state(const torch::Tensor& state);
+  /// Adds `bonus` [T, N] to every one of the K rewards of each step (before compute(); for the innate
+  /// variants w·(u + b·1) = w·u + b, since the needs weights sum to 1).
+  void add_bonus(const torch::Tensor& bonus);
+  /// [T, N]: 1 where step t ended its episode (terminated or truncated).
+  torch::Tensor dones() const;
   /// Fills advantages() and returns() from `last_values` [N, K] = V(s_T).
   void compute(const torch::Tensor& last_values, double gamma, double lambda);
 

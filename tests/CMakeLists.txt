@@ -80,6 +80,8 @@ ivrl_add_test(agents_dqn_algorithm_test TORCH SOURCES agents/dqn_algorithm_test.
 ivrl_add_test(agents_train_config_test SOURCES agents/train_config_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_run_memory_test SOURCES agents/run_memory_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_rollout_buffer_test TORCH SOURCES agents/rollout_buffer_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_running_moments_test TORCH SOURCES agents/running_moments_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_novelty_bonus_test TORCH SOURCES agents/novelty_bonus_test.cpp LIBS ivrl_agents)
 ivrl_add_test(networks_actor_critic_test TORCH SOURCES networks/actor_critic_test.cpp LIBS ivrl_networks)
 ivrl_add_test(networks_recurrent_core_test TORCH SOURCES networks/recurrent_core_test.cpp LIBS ivrl_networks)
 ivrl_add_test(networks_chunked_gradients_test TORCH SOURCES networks/chunked_gradients_test.cpp LIBS ivrl_networks)

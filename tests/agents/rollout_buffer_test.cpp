@@ -105,5 +105,19 @@ TEST(RolloutBuffer, EpisodeStartsFollowTheDonesAndTheStartStateIsKept) {
   EXPECT_THROW(memoryless.record_state(state), std::invalid_argument);
 }
 
+TEST(RolloutBuffer, ABonusAddsToEveryUtilityBeforeTheReturns) {
+  RolloutBuffer buffer = make(2, 2);
+  put(buffer, 0, {0.F, 0.F}, {1.F, 2.F}, /*term=*/1);
+  put(buffer, 1, {0.F, 0.F}, {3.F, 4.F}, 0, /*trunc=*/1);
+  EXPECT_TRUE(torch::equal(buffer.dones(), torch::tensor({{1.F}, {1.F}})));
+  buffer.add_bonus(torch::tensor({{0.5F}, {0.25F}}));
+  EXPECT_TRUE(torch::equal(buffer.rewards(), torch::tensor({{{1.5F, 2.5F}}, {{3.25F, 4.25F}}})));
+  buffer.compute(torch::zeros({1, 2}), 0.9, 1.0);
+  // Both steps end their episodes (the truncation's final value is 0): each return is its own reward.
+  EXPECT_FLOAT_EQ(buffer.returns()[0][0][1].item<float>(), 2.5F);
+  EXPECT_FLOAT_EQ(buffer.returns()[1][0][0].item<float>(), 3.25F);
+  EXPECT_THROW(buffer.add_bonus(torch::zeros({2})), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ivrl::agents

@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agents/train_config.h"
@@ -47,11 +48,13 @@ void trains_and_evaluates_every_algorithm(torch::Device device) {
   networks::configure_torch(1);
   const envs::CartPole probe;
   for (const std::string& algo : algorithm_names()) {
-    for (const std::int64_t gru : {0, 8}) {  // the actor-critics also recurrent (ac.gru)
-      if (gru > 0 && is_dqn_family(algo)) continue;
-      SCOPED_TRACE(algo + " gru " + std::to_string(gru));
+    // The actor-critics also recurrent (ac.gru) and with the novelty bonus (ac.novelty).
+    for (const auto& [gru, novelty] : std::vector<std::pair<std::int64_t, double>>{{0, 0.0}, {8, 0.0}, {0, 0.5}}) {
+      if ((gru > 0 || novelty > 0) && is_dqn_family(algo)) continue;
+      SCOPED_TRACE(algo + " gru " + std::to_string(gru) + " novelty " + std::to_string(novelty));
       TrainConfig config = tiny(algo);
       config.ac.gru = gru;
+      config.ac.novelty = novelty;
       const std::unique_ptr<TrainingLoop> loop = make_training_loop(config, probe.spec(), device);
       EXPECT_EQ(loop->network().parameters().front().device().type(), device.type());
       const std::vector<torch::Tensor> before = parameters_of(loop->network());

@@ -81,7 +81,9 @@ TEST_F(IvrlTrainResume, HalfRunPlusResumeGivesBitIdenticalParameters) {
       // recurrent: the envs' GRU states mid-episode travel in the checkpoint
       {"ppo",
        "--set ac.n_steps=32 --set num_envs=4 --set ac.epochs=2 --set ac.gru=16 --set ac.minibatches=2 --set "
-       "ac.trunk=shared"}};
+       "ac.trunk=shared"},
+      // the novelty bonus: its networks, optimizer and running moments travel in the checkpoint
+      {"ppo", "--set ac.n_steps=32 --set num_envs=4 --set ac.epochs=2 --set ac.novelty=0.5"}};
   int case_index = 0;
   for (const auto& [algo, extra] : cases) {
     const std::string name = algo + std::to_string(case_index++);

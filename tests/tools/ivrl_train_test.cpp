@@ -67,6 +67,9 @@ TEST_F(IvrlTrain, BadInputIsOneLineAndLeavesNoRunDirectory) {
   expect_bad_input("--algo ppo --env cartpole --set ac.gru=100000 --run-dir " + run, "ac.gru");
   expect_bad_input("--algo ppo --env cartpole --set ac.gru=16 --run-dir " + run,
                    "ac.gru is 16 but ac.trunk is separate");
+  expect_bad_input("--algo ppo --env cartpole --set ac.novelty=-1 --run-dir " + run, "ac.novelty");
+  expect_bad_input("--algo ppo --env basic --set ac.novelty=0.1 --set env.frames.width=30 --run-dir " + run,
+                   "too small for the novelty networks");
   expect_bad_input("--algo iv-a2c --env cartpole --preset papr --run-dir " + run, "--preset papr: none shipped");
   expect_bad_input("--algo dqn --env cartpol --run-dir " + run, "env 'cartpol' is unknown");
   expect_bad_input("--algo dqn --env cartpole --preset paper --run-dir " + run, "--preset paper: none shipped");
