@@ -13,6 +13,10 @@ namespace {
 
 constexpr std::int64_t kMinFrameSide = 36;  // the pooling and three convolutions' smallest input
 constexpr double kClip = 5.0;
+// The share of the novelty-sum moments forgotten per rollout (a half-life of ~14 rollouts): the bonus is
+// novelty relative to the recent typical novelty, which falls by orders of magnitude as the predictor
+// learns (my_way_home: 27x in the first 50k agent steps), so cumulative moments would let it vanish.
+constexpr double kReturnForget = 0.05;
 
 /// A small CNN on one plane: 2x2 average pooling (84x84 -> 42x42), then 8@4x4/2, 16@4x4/2, 16@3x3/2, leaky
 /// ReLUs, a Linear to 256 (about 0.3 M multiply-adds per frame: a fifth of the light actor-critic CNN's).
@@ -71,7 +75,7 @@ struct NoveltyBonus::Networks : torch::nn::Module {
 NoveltyBonus::NoveltyBonus(NoveltyBonusOptions options)
     : options_(std::move(options)),
       obs_moments_(input_shape(options_)),
-      return_moments_({}),
+      return_moments_({}, kReturnForget),
       novelty_sums_(torch::zeros({options_.num_envs}, torch::kFloat64)) {
   torch::manual_seed(options_.seed);
   networks_ = std::make_unique<Networks>(options_, input_shape(options_));

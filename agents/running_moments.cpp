@@ -2,13 +2,17 @@
 
 #include <torch/torch.h>
 
+#include <stdexcept>
+
 #include "agents/archive.h"
 #include "agents/state_archive.h"
 
 namespace ivrl::agents {
 
-RunningMoments::RunningMoments(std::vector<std::int64_t> shape)
-    : mean_(torch::zeros(shape, torch::kFloat64)), var_(torch::ones(shape, torch::kFloat64)) {}
+RunningMoments::RunningMoments(std::vector<std::int64_t> shape, double forget)
+    : mean_(torch::zeros(shape, torch::kFloat64)), var_(torch::ones(shape, torch::kFloat64)), forget_(forget) {
+  if (!(forget >= 0 && forget < 1)) throw std::invalid_argument("RunningMoments: forget must be in [0, 1)");
+}
 
 void RunningMoments::update(const torch::Tensor& batch) {
   const std::int64_t rows = batch.size(0);
@@ -23,6 +27,7 @@ void RunningMoments::update(const torch::Tensor& batch) {
     count_ = static_cast<double>(rows);
     return;
   }
+  count_ *= 1.0 - forget_;
   const double n = static_cast<double>(rows);
   const double total = count_ + n;
   const torch::Tensor delta = batch_mean - mean_;

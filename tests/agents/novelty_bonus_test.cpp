@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <vector>
+
 #include "agents/archive.h"
 #include "core/error.h"
 
@@ -35,6 +37,24 @@ TEST(NoveltyBonus, ARepeatedObservationLosesItsNoveltyAndAnUnseenOneKeepsIt) {
   const double after = bonus.novelty(seen).mean().item<double>();
   EXPECT_LT(after, 0.05 * before) << before << " -> " << after;
   EXPECT_GT(bonus.novelty(unseen).item<double>(), 10 * after);
+}
+
+TEST(NoveltyBonus, TheBonusKeepsItsScaleAsNoveltyFalls) {
+  // Revisiting the same frames, their novelty falls by orders of magnitude; the bonus is divided by the
+  // recent spread of the novelty sums, so it falls far less (cumulative moments would let it vanish too).
+  torch::manual_seed(5);
+  NoveltyBonus bonus(pixel_options(4));
+  const torch::Tensor seen = frames(torch::zeros({4, 36, 36}), torch::randint(0, 256, {4, 36, 36}));
+  const torch::Tensor rollout = seen.unsqueeze(0).expand({8, 4, 2, 36, 36});
+  const torch::Tensor no_done = torch::zeros({8, 4});
+  std::vector<double> losses, bonuses;
+  for (int i = 0; i < 300; ++i) {
+    bonus.rollout_bonus(rollout, seen, no_done);
+    losses.push_back(bonus.last_loss());
+    bonuses.push_back(bonus.last_bonus());
+  }
+  EXPECT_LT(losses[299], 0.05 * losses[20]);   // measured: 1/377
+  EXPECT_GT(bonuses[299], 0.3 * bonuses[20]);  // measured: 1/1.9 (cumulative moments: 1/364)
 }
 
 TEST(NoveltyBonus, ScoresOnlyTheNewestPlane) {

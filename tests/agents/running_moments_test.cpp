@@ -49,5 +49,16 @@ TEST(RunningMoments, SavesAndLoadsExactly) {
   EXPECT_THROW(other.load(archive), CheckpointError);
 }
 
+TEST(RunningMoments, ForgettingWeightsEarlierBatchesLess) {
+  RunningMoments moments({}, 0.5);
+  moments.update(torch::tensor({0.0, 0.0}, torch::kFloat64));  // weight 2, then 1 after the next update
+  moments.update(torch::tensor({3.0, 3.0}, torch::kFloat64));  // weight 2
+  // Rows 0 (weight 1) and 3 (weight 2): mean 2, variance (1·4 + 2·1) / 3 = 2.
+  EXPECT_DOUBLE_EQ(moments.mean().item<double>(), 2.0);
+  EXPECT_NEAR(moments.var().item<double>(), 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(moments.count(), 3.0);
+  EXPECT_THROW(RunningMoments({}, 1.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ivrl::agents

@@ -4,7 +4,10 @@
 # pushes into a corner. The bonus pays for reaching frames the predictor has not yet learned, so the
 # policy is pushed through the maze's rooms rather than around its start. Two strengths: the bonus is
 # episodic and reaching the vest ends the episode, so a bonus worth more than the vest's +1 over an episode
-# would teach the agent to avoid it (0.05 gave ~0.0003 per agent step, ~0.16 per full episode, early on).
+# would teach the agent to avoid it. A first start (build 24d8f48, cumulative moments for the bonus scale)
+# was stopped at 230k steps: the predictor's error fell 27x in 50k steps and the bonus with it (1e-5 per
+# agent step at 0.05), so those runs were the gamma run again (score 0.03 / -0.05 at 230k); the moments now
+# forget 5% per rollout (build 7ad0f5c and later).
 #   ivrl-sweep docs/experiments/standard-scenarios/grid-my-way-home-novelty.yaml --jobs 2 \
 #     --root runs/standard-scenarios-my-way-home-novelty \
 #     --export docs/experiments/standard-scenarios/runs-my-way-home-novelty
