@@ -7,7 +7,7 @@
 # would teach the agent to avoid it. A first start (build 24d8f48, cumulative moments for the bonus scale)
 # was stopped at 230k steps: the predictor's error fell 27x in 50k steps and the bonus with it (1e-5 per
 # agent step at 0.05), so those runs were the gamma run again (score 0.03 / -0.05 at 230k); the moments now
-# forget 5% per rollout (build 7ad0f5c and later).
+# forget 5% per rollout (build e734734).
 #   ivrl-sweep docs/experiments/standard-scenarios/grid-my-way-home-novelty.yaml --jobs 2 \
 #     --root runs/standard-scenarios-my-way-home-novelty \
 #     --export docs/experiments/standard-scenarios/runs-my-way-home-novelty
