@@ -7,7 +7,11 @@
 # would teach the agent to avoid it. A first start (build 24d8f48, cumulative moments for the bonus scale)
 # was stopped at 230k steps: the predictor's error fell 27x in 50k steps and the bonus with it (1e-5 per
 # agent step at 0.05), so those runs were the gamma run again (score 0.03 / -0.05 at 230k); the moments now
-# forget 5% per rollout (build e734734).
+# forget 5% per rollout (build e734734). With those, 0.05 and 0.2 were stopped at 540k steps (progress in
+# runs-my-way-home-novelty-strong/): the baselines learn 0.25 x the scenario reward, so the vest is worth
+# 0.25 to them, and the bonus came to ~0.37 (0.05) and ~1.4 (0.2) per full episode: both then learned to
+# wander (0.2: explained variance 0.95 on the bonus, score -0.17, episodes 2,048 of 2,100 tics at 520k).
+# So 0.005 and 0.02 below (~0.03 and ~0.14 per full episode).
 #   ivrl-sweep docs/experiments/standard-scenarios/grid-my-way-home-novelty.yaml --jobs 2 \
 #     --root runs/standard-scenarios-my-way-home-novelty \
 #     --export docs/experiments/standard-scenarios/runs-my-way-home-novelty
@@ -17,5 +21,5 @@ seeds: [1]
 steps: 1000000
 set: ["eval_episodes=50", "ac.gamma=0.995"]
 variants:
-  novelty0.05: ["ac.novelty=0.05"]
-  novelty0.2: ["ac.novelty=0.2"]
+  novelty0.005: ["ac.novelty=0.005"]
+  novelty0.02: ["ac.novelty=0.02"]
