@@ -12,6 +12,12 @@
 # 0.25 to them, and the bonus came to ~0.37 (0.05) and ~1.4 (0.2) per full episode: both then learned to
 # wander (0.2: explained variance 0.95 on the bonus, score -0.17, episodes 2,048 of 2,100 tics at 520k).
 # So 0.005 and 0.02 below (~0.03 and ~0.14 per full episode).
+# Result (build e734734, runs-my-way-home-novelty/): no help. Greedy at 1M -0.209, vest 0% for both (every
+# episode stuck until the timeout); sampled (ivrl-eval --checkpoint RUN/checkpoints/latest --episodes 200
+# --actions sample: eval-sampled.json) 0.179 +- 0.530, vest 35% (0.005) and 0.076 +- 0.481, 26% (0.02),
+# against the bonus-free gamma run's 0.273 / 44%; the best periodic checkpoint greedy over 50 fresh episodes
+# (eval-best-greedy.json) -0.094 / 10% and -0.162 / 4%. Training score over the last 10 rows 0.089 and
+# 0.078, explained variance -1.80 and -0.28 (the critic still does not predict the vest).
 #   ivrl-sweep docs/experiments/standard-scenarios/grid-my-way-home-novelty.yaml --jobs 2 \
 #     --root runs/standard-scenarios-my-way-home-novelty \
 #     --export docs/experiments/standard-scenarios/runs-my-way-home-novelty
