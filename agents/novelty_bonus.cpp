@@ -19,7 +19,7 @@ constexpr double kClip = 5.0;
 constexpr double kReturnForget = 0.05;
 
 /// A small CNN on one plane: 2x2 average pooling (84x84 -> 42x42), then 8@4x4/2, 16@4x4/2, 16@3x3/2, leaky
-/// ReLUs, a Linear to 256 (about 0.3 M multiply-adds per frame: a fifth of the light actor-critic CNN's).
+/// ReLUs, a Linear to 256 (about 0.3 M multiply-adds per frame, under a fifth of the light actor-critic CNN).
 torch::nn::Sequential pixel_body(std::int64_t height, std::int64_t width) {
   torch::nn::Sequential body(torch::nn::AvgPool2d(torch::nn::AvgPool2dOptions(2)),
                              torch::nn::Conv2d(torch::nn::Conv2dOptions(1, 8, 4).stride(2)), torch::nn::LeakyReLU(),
