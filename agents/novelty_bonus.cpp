@@ -78,7 +78,7 @@ NoveltyBonus::NoveltyBonus(NoveltyBonusOptions options)
       return_moments_({}, kReturnForget),
       novelty_sums_(torch::zeros({options_.num_envs}, torch::kFloat64)) {
   torch::manual_seed(options_.seed);
-  networks_ = std::make_unique<Networks>(options_, input_shape(options_));
+  networks_ = std::make_unique<Networks>(options_, obs_moments_.mean().sizes().vec());
   networks_->to(options_.device);
   networks_->optimizer =
       std::make_unique<torch::optim::Adam>(networks_->predictor->parameters(), torch::optim::AdamOptions(options_.lr));
@@ -124,19 +124,14 @@ torch::Tensor NoveltyBonus::rollout_bonus(const torch::Tensor& obs, const torch:
   const torch::Tensor inputs = torch::cat({inputs_of(obs.flatten(0, 1)).slice(0, envs), inputs_of(last_obs)});
   obs_moments_.update(inputs);
   const torch::Tensor x = normalised(inputs);
-  torch::Tensor raw;
-  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
-    const torch::Tensor loss_per_sample = errors(x);
-    const torch::Tensor loss = loss_per_sample.mean();
-    if (epoch == 0) {
-      raw = loss_per_sample.detach().to(torch::kCPU, torch::kFloat64).view({steps, envs});
-      last_loss_ = loss.item<double>();
-    }
-    networks_->optimizer->zero_grad();
-    loss.backward();
-    networks_->optimizer->step();
-  }
-  raw = raw * (1.0 - done.to(torch::kFloat64));  // a final observation is the next episode's business
+  const torch::Tensor per_sample = errors(x);
+  const torch::Tensor loss = per_sample.mean();
+  last_loss_ = loss.item<double>();
+  networks_->optimizer->zero_grad();
+  loss.backward();
+  networks_->optimizer->step();
+  const torch::Tensor raw = per_sample.detach().to(torch::kCPU, torch::kFloat64).view({steps, envs}) *
+                            (1.0 - done.to(torch::kFloat64));  // a final observation is the next episode's business
   torch::Tensor sums = torch::empty_like(raw);
   for (std::int64_t t = 0; t < steps; ++t) {
     novelty_sums_ = novelty_sums_ * options_.gamma + raw[t];

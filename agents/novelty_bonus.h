@@ -28,7 +28,6 @@ struct NoveltyBonusOptions {
   std::int64_t features = 128;          ///< the target's output size
   double lr = 1e-4;                     ///< the predictor's Adam learning rate
   double gamma = 0.99;                  ///< discount of the novelty sums that scale the bonus
-  int epochs = 1;                       ///< predictor steps per rollout (on the whole rollout each)
   std::uint64_t seed = 0;               ///< initialises both networks
   torch::Device device = torch::kCPU;
 };
@@ -46,7 +45,7 @@ class NoveltyBonus {
   /// The bonus [T, N] of a rollout of observations `obs` [T, N, obs...], `last_obs` [N, obs...] (the ones after
   /// its last step) and `done` [T, N] (0/1 where step t ended its episode): step t's is the novelty of the
   /// observation it led to. Merges those observations into the normalising moments, scores them, then takes
-  /// `epochs` predictor steps on them (their mean error) and scales the scores.
+  /// one predictor step on them (their mean error) and scales the scores.
   torch::Tensor rollout_bonus(const torch::Tensor& obs, const torch::Tensor& last_obs, const torch::Tensor& done);
   /// The predictor's mean error in the last rollout_bonus() call, before its step (0 before any).
   double last_loss() const { return last_loss_; }
