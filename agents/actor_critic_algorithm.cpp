@@ -142,7 +142,9 @@ void ActorCriticAlgorithm::load(const Archive& archive, const torch::Tensor& /*o
   if (state_.defined()) get_tensor(archive, "recurrent_state", state_);
   if (novelty_) {
     if (!archive.has_child("novelty")) {
-      throw CheckpointError("checkpoint has no novelty bonus state; it was written with ac.novelty: 0");
+      throw CheckpointError(
+          "checkpoint has no novelty bonus state (it was written with ac.novelty: 0): load it with ac.novelty: 0, "
+          "or start a new run");
     }
     novelty_->load(archive.child("novelty"));
   }

@@ -86,6 +86,7 @@ ivrl_add_test(networks_actor_critic_test TORCH SOURCES networks/actor_critic_tes
 ivrl_add_test(networks_recurrent_core_test TORCH SOURCES networks/recurrent_core_test.cpp LIBS ivrl_networks)
 ivrl_add_test(networks_chunked_gradients_test TORCH SOURCES networks/chunked_gradients_test.cpp LIBS ivrl_networks)
 ivrl_add_test(agents_actor_critic_test TORCH SOURCES agents/actor_critic_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_actor_critic_algorithm_test TORCH SOURCES agents/actor_critic_algorithm_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_actor_critic_learning_test TORCH SOURCES agents/actor_critic_learning_test.cpp
               LIBS ivrl_agents ivrl_presets)
 ivrl_add_test(core_crc32c_test SOURCES core/crc32c_test.cpp LIBS ivrl_core)
