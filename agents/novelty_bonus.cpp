@@ -14,7 +14,7 @@ namespace {
 constexpr std::int64_t kMinFrameSide = 36;  // the pooling and three convolutions' smallest input
 constexpr double kClip = 5.0;
 // The share of the novelty-sum moments forgotten per rollout (a half-life of ~14 rollouts): the bonus is
-// novelty relative to the recent typical novelty, which falls by orders of magnitude as the predictor
+// novelty relative to the recent typical novelty sum, which falls by orders of magnitude as the predictor
 // learns (my_way_home: 27x in the first 50k agent steps), so cumulative moments would let it vanish.
 constexpr double kReturnForget = 0.05;
 
@@ -138,7 +138,13 @@ torch::Tensor NoveltyBonus::rollout_bonus(const torch::Tensor& obs, const torch:
     sums[t].copy_(novelty_sums_);
   }
   return_moments_.update(sums.flatten());
-  const torch::Tensor bonus = (raw / std::sqrt(return_moments_.var().item<double>() + 1e-8)).to(torch::kFloat32);
+  // The root mean square of the sums, not their standard deviation: where every frame is about equally novel
+  // the sums are about equal, their spread vanishes, and dividing by it made the bonus explode (my_way_home:
+  // a mean bonus of 140-475 novelty units per step from 70k to 190k agent steps, once the moments had
+  // forgotten the sums' ramp-up from 0). With the RMS, a steady novelty earns 1 - gamma per step.
+  const double mean = return_moments_.mean().item<double>();
+  const double rms = std::sqrt(return_moments_.var().item<double>() + mean * mean + 1e-12);
+  const torch::Tensor bonus = (raw / rms).to(torch::kFloat32);
   last_bonus_ = bonus.mean().item<double>();
   return bonus;
 }

@@ -5,9 +5,9 @@
 // is that observation's novelty: high where the agent has rarely been, falling as it returns. Pixel
 // observations are scored on their newest plane, normalised per pixel by running moments and clipped to
 // ±5; vectors on the whole vector. The bonus for a rollout step is the novelty of the observation it led
-// to, 0 where the episode ended there, divided by the recent standard deviation of each env's discounted
+// to, 0 where the episode ended there, divided by the recent root mean square of each env's discounted
 // sum of novelties (moments that forget: the bonus keeps its scale as the predictor learns and novelty
-// everywhere falls, so it says which frames are new now).
+// everywhere falls, so it says which frames are new now; a steady novelty earns 1 - gamma per step).
 
 #include <torch/types.h>
 

@@ -41,7 +41,7 @@ TEST(NoveltyBonus, ARepeatedObservationLosesItsNoveltyAndAnUnseenOneKeepsIt) {
 
 TEST(NoveltyBonus, TheBonusKeepsItsScaleAsNoveltyFalls) {
   // Revisiting the same frames, their novelty falls by orders of magnitude; the bonus is divided by the
-  // recent spread of the novelty sums, so it falls far less (cumulative moments would let it vanish too).
+  // recent size of the novelty sums, so it falls far less (cumulative moments would let it vanish too).
   torch::manual_seed(5);
   NoveltyBonus bonus(pixel_options(4));
   const torch::Tensor seen = frames(torch::zeros({4, 36, 36}), torch::randint(0, 256, {4, 36, 36}));
@@ -54,7 +54,28 @@ TEST(NoveltyBonus, TheBonusKeepsItsScaleAsNoveltyFalls) {
     bonuses.push_back(bonus.last_bonus());
   }
   EXPECT_LT(losses[299], 0.05 * losses[20]);   // measured: 1/377
-  EXPECT_GT(bonuses[299], 0.3 * bonuses[20]);  // measured: 1/1.9 (cumulative moments: 1/364)
+  EXPECT_GT(bonuses[299], 0.3 * bonuses[20]);  // measured: 2.3x (cumulative moments: 1/364)
+  EXPECT_LT(bonuses[299], 5 * bonuses[20]);
+}
+
+TEST(NoveltyBonus, AnEquallyNovelWorldEarnsOneMinusGammaPerStep) {
+  // One frame in every env and a predictor that barely learns: every step is as novel as every other, the
+  // envs' discounted sums settle at novelty / (1 - gamma) and their spread vanishes. The bonus is novelty
+  // over the sums' root mean square: 1 - gamma per step (dividing by their standard deviation instead gave
+  // 29 here, as my_way_home's runs before this test earned 140-475 novelty units per step).
+  torch::manual_seed(7);
+  NoveltyBonusOptions options = pixel_options(4);
+  options.lr = 1e-9;
+  options.gamma = 0.99;
+  NoveltyBonus bonus(options);
+  const torch::Tensor frame = torch::randint(0, 256, {1, 36, 36}).expand({4, 36, 36});
+  const torch::Tensor seen = frames(torch::zeros({4, 36, 36}), frame);
+  const torch::Tensor rollout = seen.unsqueeze(0).expand({8, 4, 2, 36, 36});
+  const torch::Tensor no_done = torch::zeros({8, 4});
+  torch::Tensor last;
+  for (int i = 0; i < 300; ++i) last = bonus.rollout_bonus(rollout, seen, no_done);
+  EXPECT_NEAR(bonus.last_bonus(), 0.01, 0.001);
+  EXPECT_LT(last.max().item<float>(), 0.011F);
 }
 
 TEST(NoveltyBonus, ScoresOnlyTheNewestPlane) {
@@ -84,7 +105,7 @@ TEST(NoveltyBonus, AStepThatEndsAnEpisodeEarnsNothingAndTheRestAreScaledNoveltie
 
 TEST(NoveltyBonus, TheBonusScaleDoesNotDependOnTheNoveltyScale) {
   // The same observations give the same first-rollout bonus whatever the frames' brightness: inputs are
-  // standardised and the scores divided by the spread of their discounted sums.
+  // standardised and the scores divided by the size of their discounted sums.
   NoveltyBonus dim(pixel_options(2));
   NoveltyBonus bright(pixel_options(2));
   const torch::Tensor pattern = torch::randint(0, 64, {4, 2, 2, 36, 36});
