@@ -139,9 +139,8 @@ torch::Tensor NoveltyBonus::rollout_bonus(const torch::Tensor& obs, const torch:
   }
   return_moments_.update(sums.flatten());
   // The root mean square of the sums, not their standard deviation: where every frame is about equally novel
-  // the sums are about equal, their spread vanishes, and dividing by it made the bonus explode (my_way_home:
-  // a mean bonus of 140-475 novelty units per step from 70k to 190k agent steps, once the moments had
-  // forgotten the sums' ramp-up from 0). With the RMS, a steady novelty earns 1 - gamma per step.
+  // the sums are about equal, their spread vanishes once the moments have forgotten the sums' ramp-up from 0,
+  // and dividing by it makes the bonus explode. With the RMS, a steady novelty earns 1 - gamma per step.
   const double mean = return_moments_.mean().item<double>();
   const double rms = std::sqrt(return_moments_.var().item<double>() + mean * mean + 1e-12);
   const torch::Tensor bonus = (raw / rms).to(torch::kFloat32);

@@ -62,7 +62,7 @@ TEST(NoveltyBonus, AnEquallyNovelWorldEarnsOneMinusGammaPerStep) {
   // One frame in every env and a predictor that barely learns: every step is as novel as every other, the
   // envs' discounted sums settle at novelty / (1 - gamma) and their spread vanishes. The bonus is novelty
   // over the sums' root mean square: 1 - gamma per step (dividing by their standard deviation instead gave
-  // 29 here, as my_way_home's runs before this test earned 140-475 novelty units per step).
+  // 29 here).
   torch::manual_seed(7);
   NoveltyBonusOptions options = pixel_options(4);
   options.lr = 1e-9;

@@ -18,10 +18,9 @@
 # against the bonus-free gamma run's 0.273 / 44%; the best periodic checkpoint greedy over 50 fresh episodes
 # (eval-best-greedy.json) -0.094 / 10% and -0.162 / 4%. Training score over the last 10 rows 0.089 and
 # 0.078, explained variance -1.80 and -0.28 (the critic still does not predict the vest).
-# These runs had the bonus scale's failure fixed in 00450f0 (the spread of the novelty sums vanished where
-# every frame was about equally novel: the `bonus` column reads 2.8-9.5 per step at 0.02 from 70k to 190k
-# steps, 140-475 novelty units, with explained variance down to -2.4); grid-my-way-home-novelty-rms.yaml
-# reruns them with the fixed scale.
+# Built before 00450f0, which divides by the novelty sums' root mean square instead of their standard
+# deviation (that can vanish where every frame is equally novel); these runs did not meet that case: their
+# bonus stayed between 0.001 and 0.023 per step per unit of c (the `bonus` column / c).
 #   ivrl-sweep docs/experiments/standard-scenarios/grid-my-way-home-novelty.yaml --jobs 2 \
 #     --root runs/standard-scenarios-my-way-home-novelty \
 #     --export docs/experiments/standard-scenarios/runs-my-way-home-novelty
