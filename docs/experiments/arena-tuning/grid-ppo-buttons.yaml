@@ -5,7 +5,8 @@
 # Random play stays the scenario's own 7 buttons (the target's baseline). One seed, the default budget,
 # greedy over 50 episodes; the rest of the tuned PPO preset unchanged.
 # Result (pinned build cba4053, 2026-12-21): neither helps. turn-attack 2.56 +- 3.09 (1.18 kills, 683 tics):
-# its policy collapsed onto one action (entropy 0.0 from ~250k steps to ~800k) and the greedy episodes are
+# its policy collapsed onto one action (entropy 0.11 at 250k steps, 0.00 at 500k and 750k, 1.93 at the end of
+# ln 8 = 2.08) and the greedy episodes are
 # those of holding it (the A2C gamma-0.995 cell's argmax gives the very same 2.56 / 1.18 / 683);
 # turn-forward-attack 4.34 +- 5.57 (2.02 kills; entropy 2.77 -> 0.05 -> 2.72, training score 3.6-4.8),
 # against the 7-button PPO's 6.48 and random play's 3.84.
