@@ -6,7 +6,6 @@
 #include "agents/state_archive.h"
 #include "agents/train_config.h"
 #include "agents/training_loop.h"
-#include "core/error.h"
 #include "core/rng.h"
 
 namespace ivrl::agents {
@@ -140,14 +139,7 @@ void ActorCriticAlgorithm::save(Archive& archive) {
 void ActorCriticAlgorithm::load(const Archive& archive, const torch::Tensor& /*obs*/, std::int64_t steps) {
   agent_.load_state(archive.child("agent"));
   if (state_.defined()) get_tensor(archive, "recurrent_state", state_);
-  if (novelty_) {
-    if (!archive.has_child("novelty")) {
-      throw CheckpointError(
-          "checkpoint has no novelty bonus state (it was written with ac.novelty: 0): load it with ac.novelty: 0, "
-          "or start a new run");
-    }
-    novelty_->load(archive.child("novelty"));
-  }
+  if (novelty_) novelty_->load(archive.child("novelty"));  // a checkpoint without it: CheckpointError
   t_ = 0;
   updates_ = steps / (static_cast<std::int64_t>(config_.n_steps) * rewards_.size(0));  // one per full rollout
 }

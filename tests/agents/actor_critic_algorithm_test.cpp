@@ -1,5 +1,5 @@
 // The actor-critic algorithm's checkpoint contract: what it saves is what it needs to load, and a checkpoint
-// that lacks a part the config asks for is refused with the key to change.
+// that lacks a part the config asks for is refused, naming the part (ivrl-train adds the fix: a new --run-dir).
 
 #include "agents/actor_critic_algorithm.h"
 
@@ -54,8 +54,7 @@ TEST(ActorCriticAlgorithm, RefusesACheckpointWithoutTheNoveltyStateTheConfigAsks
     FAIL() << "loaded a checkpoint without the novelty state";
   } catch (const CheckpointError& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("no novelty bonus state"), std::string::npos) << message;
-    EXPECT_NE(message.find("ac.novelty: 0"), std::string::npos) << message;  // the fix names the key
+    EXPECT_NE(message.find("checkpoint has no 'novelty'"), std::string::npos) << message;  // names the part
   }
   // The same checkpoint loads into the config that wrote it.
   ActorCriticAlgorithm without(small_ppo(0.0), probe.spec(), 2, torch::kCPU);

@@ -214,6 +214,24 @@ TEST_F(IvrlTrainSafety, StateFilesInAnotherFormatAreOneLineErrors) {
   }
 }
 
+// A novelty run's checkpoint whose state (checksums made to match) was written without the bonus: resuming is
+// one line naming the missing part and the fix, exit 2, and the run's files stay as they were.
+TEST_F(IvrlTrainSafety, ANoveltyRunsStateWithoutTheBonusIsRefusedOnResume) {
+  const std::string common = " --algo ppo --env cartpole --set eval_episodes=0 --set eval_interval=0 --run-dir ";
+  const std::string plain = dir_.file("plain");
+  const std::string novelty = dir_.file("novelty");
+  ASSERT_EQ(this->run("--steps 2048" + common + plain).exit_code, 0);
+  ASSERT_EQ(this->run("--steps 2048 --set ac.novelty=0.5" + common + novelty).exit_code, 0);
+  const std::string latest = novelty + "/checkpoints/latest";
+  forge_state(latest, slurp(plain + "/checkpoints/latest/state.pt"));
+  const std::string progress = slurp(novelty + "/progress.csv");
+  const std::string meta = slurp(latest + "/meta.yaml");
+  expect_bad_input("--steps 4096 --set ac.novelty=0.5" + common + novelty,
+                   "state.pt: does not fit this run (checkpoint has no 'novelty'); use a new --run-dir");
+  EXPECT_EQ(slurp(novelty + "/progress.csv"), progress);
+  EXPECT_EQ(slurp(latest + "/meta.yaml"), meta);
+}
+
 // Item 11: a utility named like a metric would make two columns of one name.
 TEST_F(IvrlTrainSafety, UtilitiesThatCollideWithMetricsOrAreNotNamesAreRefused) {
   const std::string loss = scenario("loss.yaml", "{name: kills,", "{name: loss,");
