@@ -8,7 +8,7 @@
 
 namespace ivrl {
 
-std::map<std::string, double> read_json_numbers(const std::string& path) {
+std::map<std::string, double> read_json_numbers(const std::string& path, std::set<std::string>* others) {
   const YAML::Node json = parse_yaml_document(read_file(path, kMaxJsonFileBytes), path);  // JSON is YAML
   if (!json.IsMap()) throw ConfigError(fmt::format("{}: not a JSON object; the file is damaged", path));
   std::map<std::string, double> numbers;
@@ -17,6 +17,8 @@ std::map<std::string, double> read_json_numbers(const std::string& path) {
     const bool quoted = item.second.Tag() == "!";  // "1" is a string in JSON, not a number
     if (item.second.IsScalar() && !quoted && YAML::convert<double>::decode(item.second, value)) {
       numbers[item.first.Scalar()] = value;
+    } else if (others != nullptr) {
+      others->insert(item.first.IsScalar() ? item.first.Scalar() : std::string("?"));
     }
   }
   return numbers;

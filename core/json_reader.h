@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <map>
+#include <set>
 #include <string>
 
 namespace ivrl {
@@ -12,8 +13,8 @@ namespace ivrl {
 inline constexpr std::size_t kMaxJsonFileBytes = std::size_t{1} << 20;
 
 /// The members of the JSON object in the file at `path` whose values are numbers (strings, nulls, lists and
-/// objects are left out). Throws IoError when the file cannot be read or exceeds kMaxJsonFileBytes, and
-/// ConfigError naming the file when it is not one JSON object.
-std::map<std::string, double> read_json_numbers(const std::string& path);
+/// objects are left out, and named in `others` when given). Throws IoError when the file cannot be read or
+/// exceeds kMaxJsonFileBytes, and ConfigError naming the file when it is not one JSON object.
+std::map<std::string, double> read_json_numbers(const std::string& path, std::set<std::string>* others = nullptr);
 
 }  // namespace ivrl

@@ -35,6 +35,13 @@ const BuiltinText* builtin_scenario(const std::string& name) {
   return nullptr;
 }
 
+[[noreturn]] void throw_unknown_env(const std::string& name) {
+  const std::vector<std::string> names = builtin_env_names();
+  const std::string hint = closest_match(name, names);
+  throw EnvError(fmt::format("env '{}' is unknown{}; choose one of: {} (or a path to a scenario .yaml)", name,
+                             hint.empty() ? "" : "; did you mean '" + hint + "'?", fmt::join(names, ", ")));
+}
+
 std::shared_ptr<const game::Scenario> find_scenario(const EnvConfig& config) {
   if (!config.scenario_text.empty()) {
     return game::parse_scenario(config.scenario_text, config.name);
@@ -80,10 +87,13 @@ EnvFactory make_env_factory(const EnvConfig& config) {
       return std::make_unique<FramePipelineEnv>(make_game(index), frames);
     };
   }
-  const std::vector<std::string> names = builtin_env_names();
-  const std::string hint = closest_match(config.name, names);
-  throw EnvError(fmt::format("env '{}' is unknown{}; choose one of: {} (or a path to a scenario .yaml)", config.name,
-                             hint.empty() ? "" : "; did you mean '" + hint + "'?", fmt::join(names, ", ")));
+  throw_unknown_env(config.name);
+}
+
+void check_env_config(const EnvConfig& config) {
+  if (!is_scenario(config)) return;
+  if (!find_scenario(config)) throw_unknown_env(config.name);
+  game::render_options(config.game);
 }
 
 }  // namespace ivrl::envs

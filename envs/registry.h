@@ -41,6 +41,11 @@ bool is_scenario(const EnvConfig& config);
 /// file's contents (read once, at most 1 MiB); "" for an env without a scenario. Throws EnvError.
 std::string scenario_text_of(const EnvConfig& config);
 
+/// Checks what make_env_factory(config) checks before it builds an env (the frame pipeline's crop aside, which
+/// needs a frame): the name is known or its scenario file parses, and the game settings are valid. Generates no
+/// art. Throws EnvError.
+void check_env_config(const EnvConfig& config);
+
 /// A factory for the env `config` names; scenario files are parsed and art is generated once, then shared
 /// by every env the factory builds. Throws EnvError naming the value and the choices if unknown.
 EnvFactory make_env_factory(const EnvConfig& config);

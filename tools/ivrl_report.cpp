@@ -7,13 +7,19 @@
 // scenario, the paper's 100 x innate return, the needs weights, and a performance profile. Unfinished runs are listed
 // and left out; a damaged run is named and left out.
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -57,11 +63,30 @@ struct Sweep {
 struct ReportOptions {
   std::string root, out;
   int bootstrap = 10000;
-  std::uint64_t seed = 0;
+  std::int64_t seed = 0;
 };
 
-/// The most progress.csv bytes one report reads (the tables are kept in memory).
-constexpr std::uintmax_t kMaxProgressBytes = std::uintmax_t{2} << 30;
+/// The most progress.csv bytes one report reads in all (the tables are kept in memory, ~9x the bytes at
+/// worst), and from one run (what ivrl-sweep --export copies).
+constexpr std::uintmax_t kMaxProgressBytes = std::uintmax_t{256} << 20;
+constexpr std::uintmax_t kMaxRunProgressBytes = std::uintmax_t{64} << 20;
+
+/// The largest magnitude a value the report averages may have (scores, kills, tics, health, ammo and needs
+/// weights are far below it): a run with a larger one is damaged, not an outlier to average into infinity.
+constexpr double kMaxReportedMagnitude = 1e12;
+
+/// The most points a curve of the figures has (evenly spaced progress rows of its first run, the last kept):
+/// each is a bootstrap over the runs.
+constexpr std::size_t kMaxCurvePoints = 500;
+
+/// The eval.json members the report reads.
+constexpr const char* kEvalKeys[] = {
+    "steps", "score_mean", "kills_mean", "episode_tics_mean", "final_health_mean", "final_ammo_mean", "goal_mean"};
+
+/// Whether `column` of progress.csv is one the report averages (the others are not read).
+bool reported_column(const std::string& column) {
+  return column == "score_mean" || column == "innate_return_mean" || column.rfind("needs_", 0) == 0;
+}
 
 /// The algorithms in the order the tables list them (a group ALGO@VARIANT by its algorithm); others follow.
 int algo_rank(const std::string& group) {
@@ -81,10 +106,18 @@ std::vector<std::string> ordered_algos(const AlgoRuns& runs) {
   return algos;
 }
 
-std::vector<fs::path> subdirectories(const fs::path& dir) {
+/// The subdirectories of `dir`, sorted. Symbolic links to directories are named in `links` (as `prefix` +
+/// their name) and left out: a report reads only a sweep's own directories, as ivrl-sweep writes only into its
+/// own.
+std::vector<fs::path> subdirectories(const fs::path& dir, const std::string& prefix, std::vector<std::string>* links) {
   std::vector<fs::path> dirs;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.symlink_status().type() == fs::file_type::directory) dirs.push_back(entry.path());
+    std::error_code error;
+    if (entry.symlink_status().type() == fs::file_type::directory) {
+      dirs.push_back(entry.path());
+    } else if (entry.is_symlink() && fs::is_directory(entry.path(), error)) {
+      links->push_back(prefix + entry.path().filename().string());
+    }
   }
   std::sort(dirs.begin(), dirs.end());
   return dirs;
@@ -111,6 +144,7 @@ double last_value(const Run& run, const std::string& column) {
 /// What the report needs from a run's config.yaml, read leniently (keys other versions add or drop are
 /// ignored), so that committed outputs stay readable.
 struct RunIdentity {
+  std::string env;  ///< env.name ("" in a config without it)
   std::string algo;
   std::int64_t seed = -1;
   std::int64_t steps = 0;
@@ -124,6 +158,7 @@ RunIdentity read_identity(const fs::path& path, const std::string& dir) {
     id.algo = yaml["algo"].as<std::string>();
     id.seed = yaml["seed"].as<std::int64_t>();
     id.steps = yaml["steps"].as<std::int64_t>();
+    if (yaml["env"] && yaml["env"]["name"]) id.env = yaml["env"]["name"].as<std::string>();
   } catch (const YAML::Exception&) {
     throw UsageError(fmt::format("{}/config.yaml: needs algo, seed and steps", dir));
   }
@@ -133,6 +168,12 @@ RunIdentity read_identity(const fs::path& path, const std::string& dir) {
         fmt::format("{}/config.yaml: is algo {} seed {}, which is not where it lies; move it to "
                     "ENV/{}[@VARIANT]/seed{}",
                     dir, printable(id.algo), id.seed, printable(id.algo), id.seed));
+  }
+  const std::string env_dir = path.parent_path().parent_path().filename().string();
+  if (!id.env.empty() && sweep_env_dir_name(id.env) != env_dir) {
+    throw UsageError(fmt::format("{}/config.yaml: is a run on env {}, which is not where it lies; move it to {}/{}/{}",
+                                 dir, printable(id.env), printable(sweep_env_dir_name(id.env)), algo_dir,
+                                 path.filename().string()));
   }
   return id;
 }
@@ -150,6 +191,33 @@ void check_progress(const CsvTable& table, const std::string& dir) {
     }
     last = steps;
   }
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    if (!reported_column(table.columns[c])) continue;
+    for (std::size_t i = 0; i < table.rows.size(); ++i) {
+      const double v = table.rows[i][c];
+      if (std::isfinite(v) && std::abs(v) > kMaxReportedMagnitude) {
+        throw UsageError(fmt::format("{}/progress.csv:{}: {} is {}, beyond any score; the file is damaged", dir, i + 2,
+                                     table.columns[c], v));
+      }
+    }
+  }
+}
+
+/// eval.json's numbers; throws naming the member when one the report reads is not a number or is out of range.
+std::map<std::string, double> read_eval(const fs::path& file, const std::string& dir) {
+  std::set<std::string> others;
+  std::map<std::string, double> eval = read_json_numbers(file.string(), &others);
+  for (const char* key : kEvalKeys) {
+    if (others.count(key) != 0) {
+      throw UsageError(fmt::format("{}/eval.json: '{}' is not a number; the file is damaged", dir, key));
+    }
+    const auto it = eval.find(key);
+    if (it != eval.end() && !(std::abs(it->second) <= kMaxReportedMagnitude)) {
+      throw UsageError(
+          fmt::format("{}/eval.json: '{}' is {}, out of range; the file is damaged", dir, key, it->second));
+    }
+  }
+  return eval;
 }
 
 /// Reads one run directory; nothing when it has not finished: no eval.json, or one from fewer steps than the
@@ -161,7 +229,7 @@ std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::s
   check_progress(run.progress, dir);
   const fs::path eval = path / "eval.json";
   std::error_code error;
-  if (fs::is_regular_file(eval, error)) run.eval = read_json_numbers(eval.string());
+  if (fs::is_regular_file(eval, error)) run.eval = read_eval(eval, dir);
   const auto steps = run.eval.find("steps");
   if (steps == run.eval.end() || !(steps->second >= static_cast<double>(id.steps))) {
     const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
@@ -181,23 +249,31 @@ Sweep read_sweep(const std::string& root) {
   Sweep sweep;
   std::size_t seen = 0;
   std::uintmax_t bytes = 0;  // of the progress files read: the tables are kept in memory
-  for (const fs::path& env : subdirectories(root)) {
-    for (const fs::path& algo : subdirectories(env)) {
-      for (const fs::path& seed : subdirectories(algo)) {
-        if (!fs::exists(seed / "config.yaml")) continue;
+  std::vector<std::string> links;
+  for (const fs::path& env : subdirectories(root, "", &links)) {
+    const std::string env_name = env.filename().string();
+    for (const fs::path& algo : subdirectories(env, env_name + "/", &links)) {
+      const std::string algo_name = env_name + "/" + algo.filename().string();
+      for (const fs::path& seed : subdirectories(algo, algo_name + "/", &links)) {
+        std::error_code error;
+        const bool has_run_file = fs::exists(seed / "config.yaml", error) || fs::exists(seed / "eval.json", error) ||
+                                  fs::exists(seed / "progress.csv", error);
+        if (!has_run_file) continue;
         if (++seen > kMaxSweepCells) {
           throw UsageError(fmt::format("{}: holds more than {} runs; report on a smaller sweep", root, kMaxSweepCells));
         }
-        const std::string dir =
-            fmt::format("{}/{}/{}", env.filename().string(), algo.filename().string(), seed.filename().string());
-        std::error_code error;
+        const std::string dir = algo_name + "/" + seed.filename().string();
         const std::uintmax_t size = fs::file_size(seed / "progress.csv", error);
-        bytes += error ? 0 : size;
+        bytes += error ? 0 : std::min(size, kMaxRunProgressBytes + 1);
         if (bytes > kMaxProgressBytes) {
           throw UsageError(fmt::format("{}: its progress.csv files exceed {} in all; report on a smaller sweep", root,
                                        format_bytes(kMaxProgressBytes)));
         }
         try {
+          if (!error && size > kMaxRunProgressBytes) {
+            throw UsageError(fmt::format("{}/progress.csv: is larger than {}, more than any run logs", dir,
+                                         format_bytes(kMaxRunProgressBytes)));
+          }
           std::string unfinished;
           std::optional<Run> run = read_run(seed, dir, &unfinished);
           if (!run) {
@@ -212,6 +288,11 @@ Sweep read_sweep(const std::string& root) {
         }
       }
     }
+  }
+  for (const std::string& link : links) {
+    const std::string why = "is a symbolic link (a report reads only the sweep's own directories)";
+    sweep.skipped.push_back(fmt::format("{}: {}", link, why));
+    fmt::print(stderr, "ivrl-report: left out {}: {}\n", printable(link), why);
   }
   if (sweep.finished == 0) {
     throw UsageError(
@@ -243,13 +324,21 @@ std::vector<double> eval_values(const std::vector<Run>& runs, const std::string&
 
 class Report {
  public:
-  Report(const Sweep& sweep, const ReportOptions& options) : sweep_(sweep), options_(options) {}
+  /// Writes the figures into `figures_dir` (the staging directory of --out).
+  Report(const Sweep& sweep, const ReportOptions& options, std::string figures_dir)
+      : sweep_(sweep), options_(options), figures_dir_(std::move(figures_dir)) {}
 
   std::string markdown();
+  /// The PNG files markdown() wrote into `figures_dir`.
+  const std::vector<std::string>& figures() const { return figures_; }
 
  private:
+  void render(const std::string& script, const std::string& file) {
+    tools::render_gnuplot_png(script, (fs::path(figures_dir_) / file).string());
+    figures_.push_back(file);
+  }
   BootstrapOptions bootstrap(double confidence = 0.95) const {
-    return BootstrapOptions{options_.bootstrap, confidence, options_.seed};
+    return BootstrapOptions{options_.bootstrap, confidence, static_cast<std::uint64_t>(options_.seed)};
   }
   /// "mean · IQM [low, high]" of `values` over seeds, or "–".
   std::string summary(const std::vector<double>& values) const;
@@ -270,7 +359,8 @@ class Report {
 
   const Sweep& sweep_;
   const ReportOptions& options_;
-  int figures_ = 0;
+  std::string figures_dir_;
+  std::vector<std::string> figures_;  ///< the PNG files written, in order
 };
 
 std::string Report::summary(const std::vector<double>& values) const {
@@ -420,7 +510,10 @@ std::optional<std::string> Report::datablock(const std::string& name, const std:
   const std::string& column = runs.front().progress.columns[static_cast<std::size_t>(column_of_first)];
   std::string text = fmt::format("${} << EOD\n", name);
   bool any = false;
-  for (const auto& row : runs.front().progress.rows) {
+  const std::vector<std::vector<double>>& rows = runs.front().progress.rows;
+  const std::size_t points = std::min(rows.size(), kMaxCurvePoints);
+  for (std::size_t p = 0; p < points; ++p) {
+    const std::vector<double>& row = rows[points == 1 ? rows.size() - 1 : p * (rows.size() - 1) / (points - 1)];
     std::vector<double> values;
     for (const Run& r : runs) {
       const int col = r.progress.column(column);
@@ -433,7 +526,7 @@ std::optional<std::string> Report::datablock(const std::string& name, const std:
     if (values.empty()) continue;
     const Estimate e = stratified_bootstrap(
         TaskScores{values}, [](const TaskScores& t) { return mean_of(flatten(t)); },
-        BootstrapOptions{std::min(options_.bootstrap, 1000), 0.95, options_.seed});
+        BootstrapOptions{std::min(options_.bootstrap, 1000), 0.95, static_cast<std::uint64_t>(options_.seed)});
     text += fmt::format("{} {} {} {}\n", static_cast<std::int64_t>(row[0]), e.value, e.low, e.high);
     any = true;
   }
@@ -466,8 +559,7 @@ std::string Report::curve_figure(const std::string& env, const AlgoRuns& runs, c
       fmt::format("set title {}\nset ylabel {}\nplot {}\n", tools::gnuplot_quoted(fmt::format("{}: {}", env, ylabel)),
                   tools::gnuplot_quoted(ylabel + " (mean over runs, 95% band)"), plot);
   const std::string file = fmt::format("{}_{}.png", name, env);
-  tools::render_gnuplot_png(script, (fs::path(options_.out) / file).string());
-  ++figures_;
+  render(script, file);
   return fmt::format("![{} on {}]({})\n\n", ylabel, env, file);
 }
 
@@ -502,8 +594,7 @@ std::string Report::needs_figure(const std::string& env, const AlgoRuns& runs) {
   if (panels.empty()) return "";
   script += fmt::format("set multiplot layout 1,{}\n{}unset multiplot\n", algos.size(), panels);
   const std::string file = fmt::format("needs_{}.png", env);
-  tools::render_gnuplot_png(script, (fs::path(options_.out) / file).string());
-  ++figures_;
+  render(script, file);
   return fmt::format("![needs weights on {}]({})\n\n", env, file);
 }
 
@@ -574,8 +665,7 @@ std::string Report::profile_figure() {
     ++index;
   }
   script += "set title 'performance profile over all scenarios'\nplot " + plot + "\n";
-  tools::render_gnuplot_png(script, (fs::path(options_.out) / "profile.png").string());
-  ++figures_;
+  render(script, "profile.png");
   return "![performance profile](profile.png)\n\n";
 }
 
@@ -621,15 +711,71 @@ std::string Report::markdown() {
   return md;
 }
 
+/// Where a report's files are written until all of them are (OUT/.report.tmp-PID): removed with whatever is in
+/// it when it goes out of scope, so a failure (gnuplot, a full disk) leaves OUT as it was; publish() moves the
+/// files into OUT. Staging directories of reports that were killed are removed when the next one starts.
+class StagedOutput {
+ public:
+  explicit StagedOutput(const std::string& out) : out_(out) {
+    remove_leftovers();
+    path_ = (fs::path(out) / fmt::format("{}{}", kPrefix, ::getpid())).string();
+    fs::remove_all(path_);
+    fs::create_directory(path_);
+  }
+  ~StagedOutput() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  StagedOutput(const StagedOutput&) = delete;
+  StagedOutput& operator=(const StagedOutput&) = delete;
+
+  const std::string& path() const { return path_; }
+
+  /// Renames `files` (names in the staging directory) into OUT, in order: put report.md last.
+  void publish(const std::vector<std::string>& files) const {
+    for (const std::string& f : files) fs::rename(fs::path(path_) / f, fs::path(out_) / f);
+  }
+
+ private:
+  static constexpr const char* kPrefix = ".report.tmp-";
+
+  void remove_leftovers() const {
+    for (const auto& entry : fs::directory_iterator(out_)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind(kPrefix, 0) != 0 || entry.symlink_status().type() != fs::file_type::directory) continue;
+      const std::string pid = name.substr(std::string(kPrefix).size());
+      const bool digits = !pid.empty() && pid.size() < 10 && std::all_of(pid.begin(), pid.end(), ::isdigit);
+      if (digits && ::kill(std::stoi(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path());
+    }
+  }
+
+  std::string out_, path_;
+};
+
+/// --seed's value: a non-negative integer below 2^63, or UsageError.
+std::int64_t parse_seed(const std::string& text) {
+  std::int64_t seed = -1;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, seed);
+  if (error != std::errc() || stop != end || seed < 0) {
+    throw UsageError(fmt::format("--seed {}: expected a non-negative integer below 2^63", printable(text)));
+  }
+  return seed;
+}
+
 int report(const ReportOptions& options) {
   if (fs::exists(options.out) && !fs::is_directory(options.out)) {
     throw UsageError(fmt::format("--out {}: exists and is not a directory; choose a directory", options.out));
   }
   const Sweep sweep = read_sweep(options.root);
   fs::create_directories(options.out);
-  Report report(sweep, options);
+  const StagedOutput staged(options.out);
+  Report report(sweep, options, staged.path());
   const std::string md = report.markdown();
-  write_file_atomic((fs::path(options.out) / "report.md").string(), md);
+  write_file_atomic((fs::path(staged.path()) / "report.md").string(), md);
+  std::vector<std::string> files = report.figures();
+  files.push_back("report.md");
+  staged.publish(files);
   fmt::print("report: {}/report.md ({} finished runs, {} scenarios{})\n", options.out, sweep.finished,
              sweep.envs.size(),
              sweep.unfinished.empty() ? "" : fmt::format(", {} unfinished", sweep.unfinished.size()));
@@ -646,8 +792,10 @@ int main(int argc, char** argv) {
     app.add_option("--out", options.out, "the directory for report.md and its figures")->required();
     app.add_option("--bootstrap", options.bootstrap, "bootstrap resamples (default 10000)")
         ->check(CLI::Range(100, 1000000));
-    app.add_option("--seed", options.seed, "the bootstrap's seed (default 0)");
+    std::string seed = "0";
+    app.add_option("--seed", seed, "the bootstrap's seed (default 0)");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
+    options.seed = parse_seed(seed);
     return report(options);
   });
 }

@@ -62,6 +62,7 @@ struct Cell {
   SweepCell cell;
   std::string run_dir;
   CellState state = CellState::kNew;
+  bool export_finished = false;  ///< the export directory holds this cell's finished run: it is not overwritten
   std::vector<std::string> argv;
 };
 
@@ -130,7 +131,7 @@ agents::TrainConfig resolve_cell(const SweepGrid& grid, const SweepCell& cell, c
   config.describe(schema);
   try {
     flags.resolve(config, schema);
-    envs::scenario_text_of(config.env);  // the scenario file exists and is readable
+    envs::check_env_config(config.env);  // a known env, or a scenario file that parses
   } catch (const Error& e) {
     throw ConfigError(fmt::format("{}: run {}: {}", source, cell.dir, tools::one_line(e.what())));
   }
@@ -179,28 +180,60 @@ void check_same_settings(const agents::TrainConfig& resolved, const std::string&
   }
 }
 
+/// Throws UsageError when a path the sweep would write for cell directory `dir` below `root` (the ENV and ALGO
+/// directories, the run directory, and with `log` its .log beside it) is a symbolic link or the wrong kind of
+/// file: a sweep writes only into directories of its own, never through a link.
+void check_cell_paths(const std::string& root, const std::string& dir, bool log, const std::string& flag) {
+  fs::path at = root;
+  for (const fs::path& part : fs::path(dir)) {
+    at /= part;
+    const fs::file_status status = fs::symlink_status(at);
+    if (!fs::exists(status)) break;
+    if (fs::is_symlink(status) || !fs::is_directory(status)) {
+      throw UsageError(fmt::format("{}: is {}, where the sweep keeps a run directory; remove it or choose another {}",
+                                   at.string(), fs::is_symlink(status) ? "a symbolic link" : "not a directory", flag));
+    }
+  }
+  if (!log) return;
+  const fs::path log_path = fs::path(root) / (dir + ".log");
+  const fs::file_status status = fs::symlink_status(log_path);
+  if (fs::exists(status) && (fs::is_symlink(status) || !fs::is_regular_file(status))) {
+    throw UsageError(fmt::format("{}: is {}, where the sweep writes the run's log; remove it or choose another {}",
+                                 log_path.string(), fs::is_symlink(status) ? "a symbolic link" : "not a regular file",
+                                 flag));
+  }
+}
+
 /// Every cell resolved and checked, with its state and command; throws on the first bad one. A cell that
-/// finished in `export_dir` (a run exported by an earlier sweep, maybe on another machine) is not run again.
+/// finished in `export_dir` (a run exported by an earlier sweep, maybe on another machine) is not run again,
+/// and an exported run made with other settings than the grid's is refused, never overwritten.
 std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, const std::string& source, int share,
                              const std::string& train, const std::string& export_dir) {
   std::vector<Cell> cells;
   for (const SweepCell& c : sweep_cells(grid)) {
-    Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, {}};
+    Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, false, {}};
     const agents::TrainConfig resolved = resolve_cell(grid, c, c.sets, source);
+    check_cell_paths(root, c.dir, true, "--root");
     const std::optional<double> done = finished_steps(cell.run_dir);
-    const std::optional<double> exported =
-        export_dir.empty() ? std::nullopt : finished_steps((fs::path(export_dir) / c.dir).string());
+    std::optional<double> exported;
+    if (!export_dir.empty()) {
+      check_cell_paths(export_dir, c.dir, false, "--export");
+      const std::string exported_dir = (fs::path(export_dir) / c.dir).string();
+      if (fs::exists(fs::path(exported_dir) / "config.yaml")) {
+        check_same_settings(resolved, exported_dir, "choose another --export");
+      }
+      exported = finished_steps(exported_dir);
+    }
+    cell.export_finished = exported && *exported >= static_cast<double>(grid.steps);
     if (done && *done >= static_cast<double>(grid.steps)) {
       cell.state = CellState::kDone;
-    } else if (exported && *exported >= static_cast<double>(grid.steps)) {
+    } else if (cell.export_finished) {
       cell.state = CellState::kExported;
     } else if (fs::exists(fs::path(cell.run_dir) / "config.yaml")) {
       cell.state = CellState::kPartial;
     }
     if (cell.state == CellState::kDone || cell.state == CellState::kPartial) {
       check_same_settings(resolved, cell.run_dir, "choose another --root");
-    } else if (cell.state == CellState::kExported) {
-      check_same_settings(resolved, (fs::path(export_dir) / c.dir).string(), "choose another --export");
     }
     std::vector<std::string> sets = thread_sets(resolved, cell, share);
     sets.insert(sets.end(), c.sets.begin(), c.sets.end());
@@ -341,12 +374,20 @@ std::string export_cell(const Cell& cell, const std::string& export_root) {
   }
 }
 
-/// Claims the sweep root: creates it, or accepts an empty directory or an earlier sweep's root, and locks it.
-LockFile claim_root(const std::string& root) {
+/// Throws UsageError when --root or --export cannot be a directory of runs (checked before anything is printed
+/// or written).
+void check_output_dirs(const std::string& root, const std::string& export_dir) {
   RunDir::check_path(root);
   if (fs::exists(root) && !fs::is_directory(root)) {
     throw UsageError(fmt::format("--root {}: exists and is not a directory; choose another --root", root));
   }
+  if (!export_dir.empty() && fs::exists(export_dir) && !fs::is_directory(export_dir)) {
+    throw UsageError(fmt::format("--export {}: exists and is not a directory; choose a directory", export_dir));
+  }
+}
+
+/// Claims the sweep root: creates it, or accepts an empty directory or an earlier sweep's root, and locks it.
+LockFile claim_root(const std::string& root) {
   const fs::path marker = fs::path(root) / kRootMarker;
   std::error_code error;
   if (fs::exists(root) && !fs::exists(fs::symlink_status(marker)) && !fs::is_empty(root, error)) {
@@ -395,6 +436,7 @@ int sweep(const SweepFlags& flags) {
   const int jobs = flags.jobs > 0 ? flags.jobs : std::max(1, cores / 2);
   const int share = std::max(1, cores / jobs);
   const std::string train = train_program();
+  check_output_dirs(root, flags.export_dir);
   std::vector<Cell> cells = plan_cells(grid, root, flags.grid, share, train, flags.export_dir);
   const auto count = [&](CellState s) {
     return std::count_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.state == s; });
@@ -407,20 +449,7 @@ int sweep(const SweepFlags& flags) {
     return kExitSuccess;
   }
 
-  if (!flags.export_dir.empty() && fs::exists(flags.export_dir) && !fs::is_directory(flags.export_dir)) {
-    throw UsageError(fmt::format("--export {}: exists and is not a directory; choose a directory", flags.export_dir));
-  }
   const LockFile lock = claim_root(root);
-  write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);
-  wait_for_busy_runs(cells);
-  std::vector<std::string> failures;
-  if (!flags.export_dir.empty()) {
-    for (const Cell& cell : cells) {
-      if (cell.state != CellState::kDone) continue;
-      const std::string why = export_cell(cell, flags.export_dir);
-      if (!why.empty()) failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));
-    }
-  }
   std::vector<JobSpec> specs;
   std::vector<std::size_t> cell_of;
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -428,6 +457,16 @@ int sweep(const SweepFlags& flags) {
     fs::create_directories(fs::path(cells[i].run_dir).parent_path());
     specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log"});
     cell_of.push_back(i);
+  }
+  write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);
+  wait_for_busy_runs(cells);
+  std::vector<std::string> failures;
+  if (!flags.export_dir.empty()) {
+    for (const Cell& cell : cells) {
+      if (cell.state != CellState::kDone || cell.export_finished) continue;
+      const std::string why = export_cell(cell, flags.export_dir);
+      if (!why.empty()) failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));
+    }
   }
 
   StopSignals::install();

@@ -34,7 +34,7 @@ class IvrlReport : public ToolTest {
     fs::create_directories(dir);
     write_text(dir + "/.ivrl-run", "");
     write_text(dir + "/config.yaml",
-               fmt::format("algo: {}\nenv: {{name: cartpole}}\nsteps: 2000\nseed: {}\n", algo, seed));
+               fmt::format("algo: {}\nenv: {{name: {}}}\nsteps: 2000\nseed: {}\n", algo, env, seed));
     write_text(dir + "/progress.csv",
                fmt::format("env_steps,episodes,score_mean,innate_return_mean,needs_health,needs_kills\n"
                            "1000,5,nan,0.1,0.5,0.5\n2000,9,{},0.2,0.3,0.7\n",
@@ -46,6 +46,11 @@ class IvrlReport : public ToolTest {
                              "\"final_ammo_mean\": 12, \"episodes\": 10}}",
                              algo, greedy, greedy + 1));
     }
+  }
+  // A finished run ENV/ppo/seedS (greedy 2, training 20) whose `file` then holds `content`.
+  void add_run_with(const std::string& env, int seed, const std::string& file, const std::string& content) {
+    add_run(env, "ppo", seed, 2, 20);
+    write_text(fmt::format("{}/{}/ppo/seed{}/{}", root(), env, seed, file), content);
   }
 };
 
@@ -144,17 +149,12 @@ TEST_F(IvrlReport, TheGoalColumnIsTheMeanShareOfGreedyEpisodesThatReachedTheGoal
 
 TEST_F(IvrlReport, DamagedMisplacedAndStaleRunsAreNamedAndLeftOut) {
   add_run("cartpole", "ppo", 1, 1, 10);
-  add_run("cartpole", "ppo", 2, 2, 20);
-  write_text(root() + "/cartpole/ppo/seed2/progress.csv", "env_steps,score_mean\n1000,abc\n");
-  add_run("cartpole", "ppo", 3, 2, 20);
-  write_text(root() + "/cartpole/ppo/seed3/progress.csv", "env_steps,score_mean\n2000,1\n1000,2\n");
-  add_run("cartpole", "ppo", 4, 2, 20);
-  write_text(root() + "/cartpole/ppo/seed4/progress.csv", "env_steps,score_mean\nnan,1\n");
-  add_run("cartpole", "ppo", 5, 2, 20);
-  write_text(root() + "/cartpole/ppo/seed5/config.yaml", "algo: a2c\nseed: 5\nsteps: 2000\n");
+  add_run_with("cartpole", 2, "progress.csv", "env_steps,score_mean\n1000,abc\n");
+  add_run_with("cartpole", 3, "progress.csv", "env_steps,score_mean\n2000,1\n1000,2\n");
+  add_run_with("cartpole", 4, "progress.csv", "env_steps,score_mean\nnan,1\n");
+  add_run_with("cartpole", 5, "config.yaml", "algo: a2c\nseed: 5\nsteps: 2000\n");
   // Resumed to a larger total: its eval.json is from 2,000 steps, so the run has not finished.
-  add_run("cartpole", "ppo", 6, 2, 20);
-  write_text(root() + "/cartpole/ppo/seed6/config.yaml", "algo: ppo\nseed: 6\nsteps: 4000\n");
+  add_run_with("cartpole", 6, "config.yaml", "algo: ppo\nseed: 6\nsteps: 4000\n");
   const CommandResult r = run(root() + " --out " + out());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("left out cartpole/ppo/seed2:"), std::string::npos) << r.err;
@@ -170,6 +170,61 @@ TEST_F(IvrlReport, DamagedMisplacedAndStaleRunsAreNamedAndLeftOut) {
       << md;
   EXPECT_NE(md.find("cartpole/ppo/seed6 (2,000 of 4,000 steps)"), std::string::npos) << md;
   EXPECT_NE(md.find("| ppo | 1 |"), std::string::npos) << md;
+}
+
+TEST_F(IvrlReport, OutOfRangeWrongTypedMissingMisplacedAndLinkedRunsAreNamedAndLeftOut) {
+  add_run("cartpole", "ppo", 1, 1, 10);
+  add_run("cartpole", "ppo", 2, 2, 1e308);  // finite, but its mean with any other score is not
+  add_run_with("cartpole", 3, "eval.json", "{\"steps\": 2000, \"score_mean\": \"high\"}");
+  add_run_with("cartpole", 4, "eval.json", "{\"steps\": \"2000\", \"score_mean\": 2}");
+  add_run_with("cartpole", 5, "eval.json", "{\"steps\": 2000, \"score_mean\": -1e300}");
+  add_run("cartpole", "ppo", 6, 2, 20);
+  fs::remove(root() + "/cartpole/ppo/seed6/config.yaml");
+  add_run_with("defend_the_center", 7, "config.yaml", "algo: ppo\nenv: {name: cartpole}\nsteps: 2000\nseed: 7\n");
+  add_run("elsewhere", "ppo", 8, 2, 20);
+  fs::rename(root() + "/elsewhere", dir_.file("elsewhere"));
+  fs::create_directory_symlink(dir_.file("elsewhere/ppo/seed8"), root() + "/cartpole/ppo/seed8");
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line : {"left out cartpole/ppo/seed2: cartpole/ppo/seed2/progress.csv:3: score_mean is 1e+308",
+                           "left out cartpole/ppo/seed3: cartpole/ppo/seed3/eval.json: 'score_mean' is not a number",
+                           "left out cartpole/ppo/seed4: cartpole/ppo/seed4/eval.json: 'steps' is not a number",
+                           "left out cartpole/ppo/seed5: cartpole/ppo/seed5/eval.json: 'score_mean' is -1e+300",
+                           "left out cartpole/ppo/seed6: ", "seed6/config.yaml",
+                           "left out defend_the_center/ppo/seed7: defend_the_center/ppo/seed7/config.yaml: is a run on "
+                           "env cartpole, which is not where it lies; move it to cartpole/ppo/seed7",
+                           "left out cartpole/ppo/seed8: is a symbolic link"}) {
+    EXPECT_NE(r.err.find(line), std::string::npos) << line << "\n" << r.err;
+  }
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("1 finished runs in 1 scenarios; 7 damaged (left out)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ppo | 1 | 10.00 · 10.00 [10.00, 10.00] | 1.00 · 1.00 [1.00, 1.00] |"), std::string::npos) << md;
+}
+
+TEST_F(IvrlReport, AReportThatFailsLeavesItsOutputDirectoryAsItWas) {
+  add_run("cartpole", "ppo", 1, 1, 10);
+  add_run("cartpole", "ppo", 2, 3, 20);
+  ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
+  const std::string md = slurp(out() + "/report.md");
+  const std::string png = slurp(out() + "/score_cartpole.png");
+  add_run("cartpole", "ppo", 3, 5, 30);
+  // A gnuplot that fails (as one does on data it cannot draw): the new report is not half written.
+  const std::string bin = dir_.file("bin");
+  fs::create_directories(bin);
+  write_text(bin + "/gnuplot", "#!/bin/sh\ncat >/dev/null\necho 'line 4: all points y value undefined!' >&2\nexit 1\n");
+  fs::permissions(bin + "/gnuplot", fs::perms::owner_all);
+  const CommandResult r =
+      run_command("PATH=" + bin + ":$PATH " + std::string(IVRL_REPORT_PATH) + " " + root() + " --out " + out(), dir_);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("gnuplot failed (exit 1): line 4: all points y value undefined!"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out() + "/report.md"), md);
+  EXPECT_EQ(slurp(out() + "/score_cartpole.png"), png);
+  for (const auto& entry : fs::directory_iterator(out())) {
+    EXPECT_EQ(entry.path().filename().string().rfind(".report.tmp-", 0), std::string::npos) << entry.path();
+  }
+  // The next report replaces it whole.
+  ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
+  EXPECT_NE(slurp(out() + "/report.md").find("3 finished runs"), std::string::npos);
 }
 
 TEST_F(IvrlReport, AScenarioWithoutAnEndedTrainingEpisodeStillGetsItsTables) {
@@ -191,6 +246,9 @@ TEST_F(IvrlReport, BadInputIsOneLine) {
   write_text(dir_.file("file"), "x");
   expect_bad_input(root() + " --out " + dir_.file("file"), "--out");
   expect_bad_input(root() + " --out " + out() + " --bootstrap 5", "--bootstrap");
+  for (const char* seed : {"-1", "99999999999999999999", "1x"}) {
+    expect_bad_input(root() + " --out " + out() + " --seed " + seed, std::string("--seed ") + seed);
+  }
   EXPECT_FALSE(fs::exists(out()));
 }
 

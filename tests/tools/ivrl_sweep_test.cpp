@@ -188,6 +188,15 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   expect_bad_input(dir_.file("bad-set.yaml") + " --root " + root(), "ac.lr");
   write_text(dir_.file("bad-env.yaml"), "algos: [ppo]\nenvs: [missing/scenario.yaml]\nseeds: [1]\nsteps: 100\n");
   expect_bad_input(dir_.file("bad-env.yaml") + " --root " + root(), "missing/scenario.yaml");
+  // An env with a typo, or a scenario file that does not parse, is refused before the good cells run.
+  write_text(dir_.file("typo-env.yaml"), "algos: [ppo]\nenvs: [cartpole, defend_the_centre]\nseeds: [1]\nsteps: 100\n");
+  expect_bad_input(dir_.file("typo-env.yaml") + " --root " + root(),
+                   "typo-env.yaml: run defend_the_centre/ppo/seed1: env 'defend_the_centre' is unknown; did you mean "
+                   "'defend_the_center'?");
+  write_text(dir_.file("broken.yaml"), "this: is: not a scenario\n");
+  write_text(dir_.file("broken-env.yaml"),
+             "algos: [ppo]\nenvs: [cartpole, " + dir_.file("broken.yaml") + "]\nseeds: [1]\nsteps: 100\n");
+  expect_bad_input(dir_.file("broken-env.yaml") + " --root " + root() + " --dry-run", "broken.yaml:1: YAML syntax");
   write_text(dir_.file("no-steps.yaml"), "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\n");
   expect_bad_input(dir_.file("no-steps.yaml") + " --root " + root(), "'steps' is missing");
   expect_bad_input(dir_.file("absent.yaml"), "absent.yaml");
@@ -206,6 +215,56 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   const std::optional<LockFile> other = LockFile::try_lock(busy + "/.ivrl-sweep", "ivrl sweep root", "marker");
   ASSERT_TRUE(other.has_value());
   expect_bad_input(grid(100) + " --root " + busy, "another ivrl-sweep (pid " + std::to_string(::getpid()) + ")");
+}
+
+TEST_F(IvrlSweep, WritesOnlyIntoDirectoriesOfItsOwnNeverThroughALink) {
+  fs::create_directories(cell("cartpole/ppo"));
+  write_text(root() + "/.ivrl-sweep", "");
+  const std::string elsewhere = dir_.file("elsewhere");
+  fs::create_directories(elsewhere);
+  fs::create_directory_symlink(elsewhere, cell("cartpole/ppo/seed1"));
+  expect_bad_input(grid(1000) + " --root " + root() + " --dry-run", "cartpole/ppo/seed1: is a symbolic link");
+  expect_bad_input(grid(1000) + " --root " + root(), "cartpole/ppo/seed1: is a symbolic link");
+  EXPECT_TRUE(fs::is_empty(elsewhere));
+  fs::remove(cell("cartpole/ppo/seed1"));
+  write_text(cell("cartpole/ppo/seed1"), "x");
+  expect_bad_input(grid(1000) + " --root " + root(), "cartpole/ppo/seed1: is not a directory");
+  fs::remove(cell("cartpole/ppo/seed1"));
+  fs::create_directory_symlink(elsewhere, cell("cartpole/ppo/seed1.log"));
+  expect_bad_input(grid(1000) + " --root " + root(), "cartpole/ppo/seed1.log: is a symbolic link");
+  fs::remove(cell("cartpole/ppo/seed1.log"));
+  fs::remove(cell("cartpole/ppo"));
+  fs::create_directory_symlink(elsewhere, cell("cartpole/ppo"));
+  expect_bad_input(grid(1000) + " --root " + root(), "cartpole/ppo: is a symbolic link");
+  // Refused before the root's grid.yaml or any run was written.
+  EXPECT_FALSE(fs::exists(root() + "/grid.yaml"));
+  EXPECT_FALSE(fs::exists(cell("cartpole/a2c")));
+  EXPECT_TRUE(fs::is_empty(elsewhere));
+}
+
+TEST_F(IvrlSweep, AnExportIsNeverOverwrittenByARunWithOtherSettingsOrReplacedOnceFinished) {
+  const std::string one = dir_.file("one.yaml");
+  write_text(one, "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 1000\nset: [\"eval_episodes=2\"]\n");
+  const std::string exported = dir_.file("export");
+  const std::string run_files = exported + "/cartpole/ppo/seed1";
+  ASSERT_EQ(run(one + " --root " + root() + " --export " + exported).exit_code, 0);
+  // A finished export (here edited, as a committed one may be) is kept as it is, not copied over again.
+  const std::string eval = slurp(run_files + "/eval.json") + "\n";
+  write_text(run_files + "/eval.json", eval);
+  const CommandResult again = run(one + " --root " + root() + " --export " + exported);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(slurp(run_files + "/eval.json"), eval);
+  // The same cell finished with other settings on another root: refused, the export untouched.
+  const std::string other = dir_.file("other.yaml");
+  write_text(other,
+             "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 1000\nset: [\"eval_episodes=2\", "
+             "\"ac.lr=0.002\"]\n");
+  ASSERT_EQ(run(other + " --root " + dir_.file("other-root")).exit_code, 0);
+  const std::string config = slurp(run_files + "/config.yaml");
+  expect_bad_input(other + " --root " + dir_.file("other-root") + " --export " + exported,
+                   "cartpole/ppo/seed1: holds a run made with other settings than the grid's");
+  EXPECT_EQ(slurp(run_files + "/config.yaml"), config);
+  EXPECT_EQ(slurp(run_files + "/eval.json"), eval);
 }
 
 }  // namespace
