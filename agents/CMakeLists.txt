@@ -9,6 +9,7 @@ add_library(ivrl_agents STATIC
   running_moments.cpp
   novelty_bonus.cpp
   train_config.cpp
+  update_sizes.cpp
   training_log.cpp
   evaluation.cpp
   actor_critic.cpp

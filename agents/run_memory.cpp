@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -24,10 +25,38 @@ std::uint64_t bytes_per_env(const TrainConfig& config, const envs::EnvSpec& spec
   return 3 * render + planes + 4 * obs_bytes + (256 << 10);
 }
 
+// a * b, or the largest value when that overflows (a size estimate saturates instead of wrapping).
+std::uint64_t saturating_product(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t product = 0;
+  return __builtin_mul_overflow(a, b, &product) ? std::numeric_limits<std::uint64_t>::max() : product;
+}
+
+// Parameters of a GRU of `units` over `features` inputs: three gates, input and recurrent weights, two biases.
+std::uint64_t gru_parameters(std::uint64_t features, std::uint64_t units) {
+  return 3 * (features * units + units * units + 2 * units);
+}
+
+// Parameters of the exploration bonus's two networks (agents/novelty_bonus.cpp): a small CNN on the newest plane
+// (its last conv 16 channels at about 1/16 of the frame's side) or an MLP to 64, then a Linear to 256 each, the
+// target's Linear to 128 features and the predictor's to 256 and 128.
+std::uint64_t novelty_parameters(const envs::EnvSpec& spec) {
+  std::uint64_t body = 0;
+  if (spec.obs_type == envs::ObsType::kPixels && spec.obs_shape.size() == 3) {
+    const auto h = static_cast<std::uint64_t>(spec.obs_shape[1]);
+    const auto w = static_cast<std::uint64_t>(spec.obs_shape[2]);
+    body = 16 * (h / 16 + 1) * (w / 16 + 1) * 256 + 4000;
+  } else {
+    body = spec.obs_elements() * 64 + 64 * 256;
+  }
+  return 2 * body + 256 * 128 + 256 * 256 + 256 * 128;
+}
+
 // Parameters of the network: the vector encoder's layers, or a CNN whose output grows with the frame, then
-// one hidden layer per head (`heads` of them, each of `hidden` units, outputs ignored).
+// one hidden layer per head (`heads` of them, each of `hidden` units, outputs ignored); `gru_out`, when not
+// null, receives the GRU's share (the heads then read its `gru` units).
 std::uint64_t parameters(const envs::EnvSpec& spec, const std::vector<std::int64_t>& mlp_hidden, std::int64_t hidden,
-                         std::int64_t trunk_fc, std::uint64_t heads) {
+                         std::int64_t trunk_fc, std::uint64_t heads, std::int64_t gru = 0,
+                         std::uint64_t* gru_out = nullptr) {
   std::uint64_t count = 0;
   std::uint64_t features = 0;
   if (spec.obs_type == envs::ObsType::kPixels && spec.obs_shape.size() == 3) {
@@ -45,6 +74,10 @@ std::uint64_t parameters(const envs::EnvSpec& spec, const std::vector<std::int64
   if (trunk_fc > 0) {
     count += features * static_cast<std::uint64_t>(trunk_fc);
     features = static_cast<std::uint64_t>(trunk_fc);
+  }
+  if (gru > 0) {
+    *gru_out = gru_parameters(features, static_cast<std::uint64_t>(gru));
+    features = static_cast<std::uint64_t>(gru);
   }
   return count + heads * features * static_cast<std::uint64_t>(std::max<std::int64_t>(hidden, 1));
 }
@@ -70,7 +103,7 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
     const std::uint64_t frame = elements / stack * (pixels ? 1 : 4);
     const auto capacity =
         static_cast<std::uint64_t>(std::max<std::int64_t>(config.dqn.buffer_size, 4 * config.num_envs));
-    estimate.buffer = capacity * (frame + 9);
+    estimate.buffer = saturating_product(capacity, frame + 9);
     estimate.update = static_cast<std::uint64_t>(config.dqn.batch_size) * 2 * float_sample;
     // Parameters, gradients, Adam's two moments and the target network: 5 copies of 4 bytes.
     estimate.network = 20 * parameters(spec, config.dqn.mlp_hidden, config.dqn.hidden, config.dqn.trunk_fc, 2);
@@ -81,7 +114,14 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
         config.ac.method == "ppo" ? samples / static_cast<std::uint64_t>(std::max(config.ac.minibatches, 1)) : samples;
     estimate.update = std::max<std::uint64_t>(minibatch, 1) * float_sample;
     const std::uint64_t trunks = config.ac.trunk == "separate" ? 3 : 1;
-    estimate.network = 16 * trunks * parameters(spec, config.ac.mlp_hidden, config.ac.hidden, config.ac.trunk_fc, 3);
+    std::uint64_t gru = 0;
+    estimate.network =
+        16 * trunks *
+        parameters(spec, config.ac.mlp_hidden, config.ac.hidden, config.ac.trunk_fc, 3, config.ac.gru, &gru);
+    // The recurrent core also keeps its weights' transposes and per-sequence gradient products: 40 bytes per
+    // GRU parameter in all (measured: peak RSS on CartPole with ac.gru 1024 and 2048).
+    estimate.network += 40 * gru;
+    if (config.ac.novelty > 0) estimate.network += 16 * novelty_parameters(spec);
   }
   return estimate;
 }
@@ -95,7 +135,8 @@ void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std:
   std::string advice;
   const std::uint64_t largest = std::max({estimate.envs, estimate.buffer, estimate.update, estimate.network});
   if (largest == estimate.network) {
-    advice = fmt::format("the network ({}.mlp_hidden, {}.hidden, {}.trunk_fc)", section, section, section);
+    advice = fmt::format("the network ({}.mlp_hidden, {}.hidden, {}.trunk_fc{})", section, section, section,
+                         dqn ? "" : ", ac.gru");
   } else if (largest == estimate.buffer) {
     advice =
         dqn ? fmt::format("dqn.buffer_size (now {}) or --num-envs (now {})", config.dqn.buffer_size, config.num_envs)

@@ -3,6 +3,7 @@
 // cannot fit is refused with the numbers instead of dying in the allocator half-way. Torch-free.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "agents/train_config.h"
@@ -20,7 +21,14 @@ struct MemoryEstimate {
   std::uint64_t update = 0;           ///< one update's batch as floats with its activations and gradients
   std::uint64_t network = 0;          ///< parameters with their gradients, optimizer moments and target copy
 
-  std::uint64_t total() const { return process + envs + buffer + update + network; }
+  /// The sum, saturating at the largest value (a hostile size must not wrap round to a small one).
+  std::uint64_t total() const {
+    std::uint64_t sum = 0;
+    for (const std::uint64_t part : {process, envs, buffer, update, network}) {
+      if (__builtin_add_overflow(sum, part, &sum)) return std::numeric_limits<std::uint64_t>::max();
+    }
+    return sum;
+  }
   /// "libraries 200 MB + envs 1.2 GB + replay buffer 7.1 GB + updates 30 MB + network 20 MB = 8.5 GB".
   std::string describe(const std::string& buffer_name) const;
 };

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "agents/update_sizes.h"
 #include "core/config.h"
 #include "core/error.h"
 
@@ -67,32 +68,6 @@ constexpr ImpliedSwitch kImpliedSwitches[] = {
     {"ac.method", "a2c or ppo"},    {"ac.innate", "iv-a2c or iv-ppo"},
 };
 
-// Where `key` was set ("the preset" when the user did not set it).
-std::string source_of(const ConfigSchema& schema, const std::string& key) {
-  for (const AssignedField& field : assigned_fields(schema)) {
-    if (field.key == key) return field.source;
-  }
-  return "the preset";
-}
-
-// A recurrent actor-critic's GRU sits on one shared trunk, and a PPO minibatch holds whole env sequences.
-void check_recurrent_settings(const TrainConfig& config, const ConfigSchema& schema) {
-  const AcConfig& ac = config.ac;
-  if (ac.gru == 0) return;
-  if (ac.trunk != "shared") {
-    throw ConfigError(
-        fmt::format("{}: ac.gru is {} but ac.trunk is {}; a recurrent policy needs one shared trunk, "
-                    "so set ac.trunk=shared (or ac.gru=0)",
-                    source_of(schema, "ac.gru"), ac.gru, ac.trunk));
-  }
-  if (ac.method == "ppo" && ac.minibatches > config.num_envs) {
-    throw ConfigError(
-        fmt::format("{}: ac.minibatches is {} but num_envs is {}; a recurrent PPO minibatch holds whole "
-                    "env sequences, so set ac.minibatches to at most {} (or more envs)",
-                    source_of(schema, "ac.gru"), ac.minibatches, config.num_envs, config.num_envs));
-  }
-}
-
 }  // namespace
 
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema) {
@@ -125,7 +100,7 @@ void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema)
       throw ConfigError(fmt::format("{}: {} is {}; it would be ignored, so remove it", field.source, field.key, why));
     }
   }
-  if (!dqn) check_recurrent_settings(config, schema);
+  check_update_sizes(config, schema);
 }
 
 namespace {

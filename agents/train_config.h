@@ -49,8 +49,8 @@ struct TrainConfig {
 
 /// Throws ConfigError naming the first key the user set in `schema` (its assigned fields) that this run
 /// would ignore: dqn.* for an actor-critic, ac.* for the DQN family, env.game.* and env.frames.* on
-/// CartPole, env.cartpole.* on a scenario. A setting that silently does nothing is a mistake. Also refuses a
-/// recurrent policy (ac.gru) on separate trunks or with more PPO minibatches than envs.
+/// CartPole, env.cartpole.* on a scenario. A setting that silently does nothing is a mistake. Then checks the
+/// update sizes (agents/update_sizes.h).
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema);
 
 /// The first setting in which two configs differ, as their plain YAML lines ("" past the end of one).

@@ -94,6 +94,12 @@ void sync_directory(const std::string& dir) {
 }  // namespace
 
 void write_file_atomic(const std::string& path, std::string_view content) {
+  // A rename would replace a device node, FIFO or socket itself (as root, /dev/null with a regular file).
+  struct stat node {};
+  if (::lstat(path.c_str(), &node) == 0 && !S_ISREG(node.st_mode) && !S_ISLNK(node.st_mode)) {
+    throw IoError(fmt::format("{}: is {}, not a regular file; give a file name", path,
+                              S_ISDIR(node.st_mode) ? "a directory" : "a device, FIFO or socket"));
+  }
   const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
   write_synced(path, tmp, content);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, -1, errno);
@@ -110,6 +116,11 @@ void check_output_path(const std::string& path, const std::string& flag) {
   std::error_code error;
   if (fs::is_directory(path, error)) {
     throw IoError(fmt::format("{} {}: is a directory; give a file name", flag, shown));
+  }
+  const fs::file_type node = fs::symlink_status(path, error).type();
+  if (node != fs::file_type::not_found && node != fs::file_type::none && node != fs::file_type::regular &&
+      node != fs::file_type::symlink) {
+    throw IoError(fmt::format("{} {}: is a device, FIFO or socket, not a regular file; give a file name", flag, shown));
   }
   const fs::path folder = fs::absolute(path, error).parent_path();
   if (!fs::is_directory(folder, error)) {

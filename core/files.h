@@ -18,14 +18,16 @@ std::string read_file(const std::string& path, std::size_t max_bytes = kMaxTextF
 /// Replaces `path` with `content` atomically: writes `path.tmp-<pid>` in the same directory, flushes it to
 /// disk, then renames it over `path`. A crash or a full disk leaves either the old file or the new one,
 /// never a mix; on failure the temporary is removed and IoError is thrown (exit 1 for a full disk or an I/O
-/// error, 2 for a path that cannot be written).
+/// error, 2 for a path that cannot be written). A `path` that is a directory, device, FIFO or socket is refused
+/// (exit 2) rather than replaced; a symbolic link is replaced by the file, its target left alone.
 void write_file_atomic(const std::string& path, std::string_view content);
 
 /// Writes `content` to `path` (a new file) and flushes it to disk. Throws IoError naming the path.
 void write_file_synced(const std::string& path, std::string_view content);
 
 /// Throws IoError (exit 2) naming `flag` unless an output file can be written at `path`: no control
-/// characters, not a directory, its folder exists and is writable, an existing file is writable. Tools call
+/// characters, not a directory, device, FIFO or socket, its folder exists and is writable, an existing file is
+/// writable. Tools call
 /// it before doing any work, so a bad output path is reported at once rather than after a long run.
 void check_output_path(const std::string& path, const std::string& flag);
 

@@ -271,6 +271,7 @@ bool end_to_end_mode(const CLI::App& train) {
 
 /// One end-to-end repetition: agent steps/s after the warm-up and where the time went.
 struct LoopSample {
+  std::int64_t steps = 0;  ///< agent steps timed: from the first safe point at or past the warm-up to the end
   double agent_steps_per_s = 0;
   agents::LoopTimes share;  ///< fractions of the timed wall time (total = 1)
   std::int64_t updates = 0;
@@ -295,7 +296,12 @@ LoopSample time_loop(const agents::TrainConfig& config, const envs::EnvSpec& spe
   const agents::LoopTimes end = loop->times();
   const double wall = end.total - start.total;
   LoopSample sample;
-  sample.agent_steps_per_s = static_cast<double>(loop->steps() - start_steps) / wall;
+  sample.steps = start_steps < 0 ? 0 : loop->steps() - start_steps;
+  if (sample.steps == 0) {
+    throw Error("ivrl-bench: no agent steps were timed after the warm-up (the loop's safe points fell short)",
+                kExitFailure);
+  }
+  sample.agent_steps_per_s = static_cast<double>(sample.steps) / wall;
   sample.share = agents::LoopTimes{(end.env - start.env) / wall, (end.act - start.act) / wall,
                                    (end.observe - start.observe) / wall, (end.update - start.update) / wall, 1.0};
   sample.updates = loop->updates() - start_updates;
@@ -310,14 +316,26 @@ int bench_loop(const TrainBenchFlags& flags) {
   config.describe(schema);
   flags.loop.resolve(config, schema);
   config.steps = flags.warmup + flags.loop_steps;
+  // Timing starts and stops at safe points (a vector step, or an actor-critic's whole rollout): fewer
+  // --loop-steps than one period could time nothing.
+  const std::int64_t period =
+      static_cast<std::int64_t>(config.num_envs) * (agents::is_dqn_family(config.algo) ? 1 : config.ac.n_steps);
+  if (flags.loop_steps < period) {
+    throw UsageError(
+        fmt::format("--loop-steps {}: fewer than the {} agent steps between the loop's safe points "
+                    "(a vector step, or an actor-critic's rollout of ac.n_steps x num_envs); give "
+                    "--loop-steps {} or more",
+                    flags.loop_steps, period, period));
+  }
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(config.torch_threads);
   const envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
   agents::check_run_memory(config, spec, available_memory_bytes());
   std::vector<double> rates, env, act, buffer, update, other;
-  std::int64_t updates = 0;
+  std::int64_t updates = 0, timed = 0;
   for (int r = 0; r < flags.loop_repeats; ++r) {
     const LoopSample s = time_loop(config, spec, device, flags.warmup);
+    timed = s.steps;
     rates.push_back(s.agent_steps_per_s);
     env.push_back(s.share.env);
     act.push_back(s.share.act);
@@ -332,7 +350,7 @@ int bench_loop(const TrainBenchFlags& flags) {
       config.algo, spec.name, config.num_envs, config.env_threads, config.torch_threads, device.str(),
       format_count(std::llround(median(rates))), flags.loop_repeats,
       format_count(std::llround(*std::min_element(rates.begin(), rates.end()))),
-      format_count(std::llround(*std::max_element(rates.begin(), rates.end()))), format_count(flags.loop_steps),
+      format_count(std::llround(*std::max_element(rates.begin(), rates.end()))), format_count(timed),
       format_count(flags.warmup), format_count(updates));
   fmt::print("  time: env {:.1f}%, acting {:.1f}%, buffer {:.1f}%, update {:.1f}%, other {:.1f}% (medians)\n",
              100 * median(env), 100 * median(act), 100 * median(buffer), 100 * median(update), 100 * median(other));
@@ -340,8 +358,7 @@ int bench_loop(const TrainBenchFlags& flags) {
     JsonObject json;
     json.add("algo", config.algo).add("env", spec.name).add("num_envs", config.num_envs);
     json.add("env_threads", config.env_threads).add("torch_threads", config.torch_threads);
-    json.add("steps_per_repeat", static_cast<double>(flags.loop_steps))
-        .add("warmup", static_cast<double>(flags.warmup));
+    json.add("steps_per_repeat", static_cast<double>(timed)).add("warmup", static_cast<double>(flags.warmup));
     json.add("repeats", flags.loop_repeats).add("updates_per_repeat", static_cast<double>(updates));
     json.add("agent_steps_per_s", median(rates));
     json.add("env_share", median(env)).add("act_share", median(act)).add("buffer_share", median(buffer));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/error.h"
 #include "envs/registry.h"
 
@@ -47,6 +49,46 @@ TEST(RunMemory, ARunThatCannotFitIsRefusedWithWhatToLower) {
   }
   config.num_envs = 8;
   EXPECT_NO_THROW(check_run_memory(config, pixels(4), 8ULL << 30));
+}
+
+TEST(RunMemory, AHugeReplayBufferSaturatesInsteadOfWrappingToASmallEstimate) {
+  TrainConfig config;
+  config.algo = "dqn";
+  config.dqn.buffer_size = 737869762948382065;  // x (4 floats + 9 bytes) wraps round to 2^64 + 21
+  envs::EnvSpec spec;
+  spec.obs_shape = {4};
+  spec.num_actions = 2;
+  const MemoryEstimate estimate = estimate_run_memory(config, spec);
+  EXPECT_EQ(estimate.buffer, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(estimate.total(), std::numeric_limits<std::uint64_t>::max());
+  EXPECT_THROW(check_run_memory(config, spec, 1ULL << 40), UsageError);
+}
+
+TEST(RunMemory, TheRecurrentCoreAndTheNoveltyNetworksAreCounted) {
+  TrainConfig config;
+  config.algo = "ppo";
+  config.ac.trunk_fc = 8192;
+  envs::EnvSpec spec;
+  spec.obs_shape = {4};
+  spec.num_actions = 2;
+  const std::uint64_t memoryless = estimate_run_memory(config, spec).network;
+  config.ac.gru = 2048;
+  // 3 gates x (8192 inputs + 2048 recurrent + 2 biases) x 2048 units, 40 bytes each (measured peak RSS on
+  // CartPole: 2.70 GB in all, where the estimate said 234 MB without the GRU).
+  const std::uint64_t gru = 3ULL * (8192 * 2048 + 2048 * 2048 + 2 * 2048);
+  // The three heads read the GRU's 2048 units instead of the trunk's 8192.
+  const std::uint64_t heads_saved = 16ULL * 3 * (8192 - 2048) * static_cast<std::uint64_t>(config.ac.hidden);
+  EXPECT_EQ(estimate_run_memory(config, spec).network, memoryless - heads_saved + 40 * gru);
+  EXPECT_GT(estimate_run_memory(config, spec).total(), 2400000000ULL);
+  const std::uint64_t recurrent = estimate_run_memory(config, spec).network;
+  config.ac.novelty = 0.1;
+  EXPECT_GT(estimate_run_memory(config, spec).network, recurrent);
+  try {
+    check_run_memory(config, spec, 1ULL << 30);
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("ac.gru"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

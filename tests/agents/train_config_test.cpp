@@ -8,26 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "core/config.h"
-#include "core/error.h"
+#include "tests/agents/config_error.h"
 
 namespace ivrl::agents {
 namespace {
 
-// Loads `yaml` as the user's file for `algo` and returns check_settings_apply's message ("" if none).
 std::string settings_error(const std::string& algo, const std::string& yaml) {
-  TrainConfig config;
-  ConfigSchema schema;
-  config.describe(schema);
-  config.algo = algo;
-  load_yaml_string(yaml, "user.yaml", schema);
-  config.apply_algorithm();
-  try {
-    check_settings_apply(config, schema);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return config_error(algo, yaml, check_settings_apply);
 }
 
 // Issue 12, bug 4: a file carrying double_q, dueling or innate no longer trains another algorithm.
@@ -105,7 +92,7 @@ TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibat
             "user.yaml:2: ac.gru is 64 but ac.trunk is separate; a recurrent policy needs one shared trunk, so set "
             "ac.trunk=shared (or ac.gru=0)");
   EXPECT_EQ(settings_error("ppo", "num_envs: 2\nac:\n  gru: 64\n  minibatches: 4\n"),
-            "user.yaml:3: ac.minibatches is 4 but num_envs is 2; a recurrent PPO minibatch holds whole env sequences, "
+            "user.yaml:4: ac.minibatches is 4 but num_envs is 2; a recurrent PPO minibatch holds whole env sequences, "
             "so set ac.minibatches to at most 2 (or more envs)");
   EXPECT_EQ(settings_error("a2c", "num_envs: 2\nac:\n  gru: 64\n  minibatches: 4\n"), "") << "A2C has no minibatches";
   EXPECT_EQ(settings_error("iv-ppo", "num_envs: 4\nac:\n  gru: 64\n  minibatches: 4\n"), "");

@@ -1,5 +1,7 @@
 #include "core/files.h"
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -12,6 +14,7 @@ namespace ivrl {
 namespace {
 
 using ivrl::testing::ScratchDir;
+using ivrl::testing::write_text;
 
 TEST(Files, AtomicWriteReplacesAndLeavesNoTemporary) {
   ScratchDir dir;
@@ -70,6 +73,32 @@ TEST(Files, OutputPathsAreCheckedBeforeWork) {
   EXPECT_THROW(check_output_path(dir.path().string(), "--json"), IoError);
   EXPECT_THROW(check_output_path(dir.file("missing/out.json"), "--json"), IoError);
   EXPECT_THROW(check_output_path(dir.file("a\nb"), "--json"), IoError);
+}
+
+// A rename over a FIFO (or, as root, a device such as /dev/null) would replace the node itself.
+TEST(Files, AFifoOrDeviceIsRefusedNotReplaced) {
+  ScratchDir dir;
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  try {
+    check_output_path(fifo, "--json");
+    ADD_FAILURE() << "accepted a FIFO";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "--json " + fifo +
+                                         ": is a device, FIFO or socket, not a regular file; give a "
+                                         "file name");
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+  EXPECT_THROW(write_file_atomic(fifo, "{}"), IoError);
+  EXPECT_THROW(write_file_atomic("/dev/null", "{}"), IoError);
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  // A symbolic link is replaced by the file; its target is left alone.
+  write_text(dir.file("target"), "mine");
+  std::filesystem::create_symlink(dir.file("target"), dir.file("link"));
+  write_file_atomic(dir.file("link"), "new");
+  EXPECT_EQ(read_file(dir.file("link")), "new");
+  EXPECT_EQ(read_file(dir.file("target")), "mine");
 }
 
 TEST(Files, BinaryContentSurvives) {

@@ -102,8 +102,9 @@ TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
       << result.out;
   EXPECT_NE(result.out.find("time: env "), std::string::npos) << result.out;
   const std::string json = slurp(dir_.file("loop.json"));
-  for (const char* key : {"\"agent_steps_per_s\": ", "\"env_share\": ", "\"act_share\": ", "\"buffer_share\": ",
-                          "\"update_share\": ", "\"other_share\": ", "\"updates_per_repeat\": 16,"}) {
+  for (const char* key :
+       {"\"agent_steps_per_s\": ", "\"env_share\": ", "\"act_share\": ", "\"buffer_share\": ", "\"update_share\": ",
+        "\"other_share\": ", "\"updates_per_repeat\": 16,", "\"steps_per_repeat\": 2048,"}) {
     EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
   }
   // Bad input is one line and exit 2, as everywhere.
@@ -112,6 +113,14 @@ TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
   expect_bad_input("train --algo ppo --env cartpole --preset paper", "--preset paper: none shipped");
   expect_bad_input("train --algo sac --env cartpole", "sac");
   expect_bad_input("train --algo ppo --env cartpole --loop-steps 0", "--loop-steps");
+  // Timing starts and ends on whole rollouts (here 4 envs x 32 steps): the steps reported are those timed.
+  const CommandResult rounded =
+      run("train --algo ppo --env cartpole --loop-steps 200 --warmup 256 --loop-repeats 1 --set ac.n_steps=32 "
+          "--set num_envs=4");
+  ASSERT_EQ(rounded.exit_code, 0) << rounded.err;
+  EXPECT_NE(rounded.out.find("256 steps after 256 of warm-up"), std::string::npos) << rounded.out;
+  expect_bad_input("train --algo ppo --env cartpole --loop-steps 100 --set ac.n_steps=32 --set num_envs=4",
+                   "--loop-steps 100: fewer than the 128 agent steps between the loop's safe points");
   expect_bad_input("train --algo ppo --env nowhere/missing.yaml", "missing.yaml");
   // A flag of the other mode would do nothing: refused, naming it.
   expect_bad_input("train --algo ppo --env cartpole --batch 64", "--batch: a flag of the micro-benchmarks");
