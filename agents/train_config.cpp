@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <sstream>
 
 #include "agents/update_sizes.h"
@@ -68,6 +69,41 @@ constexpr ImpliedSwitch kImpliedSwitches[] = {
     {"ac.method", "a2c or ppo"},    {"ac.innate", "iv-a2c or iv-ppo"},
 };
 
+bool is_any(const std::string& key, std::initializer_list<const char*> keys) {
+  return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; });
+}
+
+// Why `key`, a setting of the run's own section, does nothing in this config ("" when it applies).
+std::string inert_because(const TrainConfig& config, const std::string& key) {
+  const bool vectors = config.env.name == "cartpole";
+  const bool pixels = envs::is_scenario(config.env);
+  if (is_any(key, {"ac.epochs", "ac.minibatches", "ac.clip_range", "ac.clip_range_vf", "ac.normalize_advantage"}) &&
+      config.ac.method != "ppo") {
+    return fmt::format("a PPO setting, and --algo {} is A2C", config.algo);
+  }
+  if (key == "ac.novelty_lr" && config.ac.novelty == 0)
+    return "the novelty predictor's, and ac.novelty is 0 (no bonus)";
+  if (key == "ac.anneal_ent_coef" && config.ac.anneal_ent_coef && config.ac.ent_coef == 0) {
+    return "annealing ac.ent_coef, which is 0";
+  }
+  if (key == "dqn.tau" && config.dqn.target_update != "soft") return "the soft target update's, and it is hard";
+  if (key == "dqn.target_update_interval" && config.dqn.target_update == "soft") {
+    return "the hard target copies', and dqn.target_update is soft";
+  }
+  if (key == "dqn.epsilon_fraction" && config.dqn.epsilon_schedule != "steps") {
+    return "the steps schedule's, and dqn.epsilon_schedule is episodes";
+  }
+  if (key == "dqn.epsilon_episodes" && config.dqn.epsilon_schedule != "episodes") {
+    return "the episodes schedule's, and dqn.epsilon_schedule is steps";
+  }
+  if (is_any(key, {"ac.cnn", "dqn.cnn"}) && vectors)
+    return "a pixel encoder's, and CartPole's observations are vectors";
+  if (is_any(key, {"ac.mlp_hidden", "dqn.mlp_hidden"}) && pixels) {
+    return "the vector encoder's, and a scenario's observations are pixels";
+  }
+  return "";
+}
+
 }  // namespace
 
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema) {
@@ -95,6 +131,8 @@ void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema)
       why = fmt::format("a setting of the first-person scenarios, and the env is {}", config.env.name);
     } else if (starts("env.cartpole.") && !cartpole) {
       why = fmt::format("a CartPole setting, and the env is {}", config.env.name);
+    } else {
+      why = inert_because(config, field.key);
     }
     if (!why.empty()) {
       throw ConfigError(fmt::format("{}: {} is {}; it would be ignored, so remove it", field.source, field.key, why));

@@ -315,6 +315,12 @@ int bench_loop(const TrainBenchFlags& flags) {
   ConfigSchema schema;
   config.describe(schema);
   flags.loop.resolve(config, schema);
+  for (const AssignedField& field : assigned_fields(schema)) {
+    if (field.key == "steps") {
+      throw UsageError(
+          fmt::format("{}: ivrl-bench train runs --warmup + --loop-steps agent steps; remove it", field.source));
+    }
+  }
   config.steps = flags.warmup + flags.loop_steps;
   // Timing starts and stops at safe points (a vector step, or an actor-critic's whole rollout): fewer
   // --loop-steps than one period could time nothing.

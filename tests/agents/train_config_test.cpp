@@ -87,6 +87,36 @@ TEST(TrainConfig, SettingsTheRunWouldIgnoreAreRefused) {
   EXPECT_EQ(settings_error("ppo", "env:\n  name: defend_the_center\n  game:\n    frame_skip: 2\n"), "");
 }
 
+// A setting of the run's own section that this configuration of it ignores is refused as well.
+TEST(TrainConfig, SettingsTheirOwnSectionIgnoresHereAreRefused) {
+  EXPECT_EQ(settings_error("iv-a2c", "ac:\n  epochs: 10\n"),
+            "user.yaml:2: ac.epochs is a PPO setting, and --algo iv-a2c is A2C; it would be ignored, so remove it");
+  EXPECT_EQ(settings_error("ppo", "ac:\n  epochs: 10\n  clip_range: 0.1\n"), "");
+  EXPECT_NE(settings_error("ppo", "ac:\n  novelty_lr: 0.01\n")
+                .find("ac.novelty_lr is the novelty predictor's, and "
+                      "ac.novelty is 0 (no bonus)"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("ppo", "ac:\n  novelty: 0.1\n  novelty_lr: 0.01\n"), "");
+  EXPECT_NE(
+      settings_error("ppo", "ac:\n  ent_coef: 0\n  anneal_ent_coef: true\n").find("annealing ac.ent_coef, which is 0"),
+      std::string::npos);
+  EXPECT_NE(settings_error("dqn", "dqn:\n  tau: 0.5\n").find("dqn.tau is the soft target update's, and it is hard"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("dqn", "dqn:\n  target_update: soft\n  tau: 0.5\n"), "");
+  EXPECT_NE(settings_error("dqn", "dqn:\n  target_update: soft\n  target_update_interval: 10\n").find("soft"),
+            std::string::npos);
+  EXPECT_NE(settings_error("dqn", "dqn:\n  epsilon_episodes: 50\n").find("dqn.epsilon_schedule is steps"),
+            std::string::npos);
+  EXPECT_NE(settings_error("dqn", "dqn:\n  epsilon_schedule: episodes\n  epsilon_fraction: 0.5\n")
+                .find("dqn.epsilon_schedule is episodes"),
+            std::string::npos);
+  EXPECT_NE(settings_error("dqn", "dqn:\n  cnn: light\n").find("CartPole's observations are vectors"),
+            std::string::npos);
+  EXPECT_NE(settings_error("ppo", "env:\n  name: basic\nac:\n  mlp_hidden: [32]\n").find("observations are pixels"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("ppo", "env:\n  name: basic\nac:\n  cnn: light\n"), "");
+}
+
 TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibatch) {
   EXPECT_EQ(settings_error("ppo", "ac:\n  gru: 64\n  trunk: separate\n"),
             "user.yaml:2: ac.gru is 64 but ac.trunk is separate; a recurrent policy needs one shared trunk, so set "
@@ -94,7 +124,8 @@ TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibat
   EXPECT_EQ(settings_error("ppo", "num_envs: 2\nac:\n  gru: 64\n  minibatches: 4\n"),
             "user.yaml:4: ac.minibatches is 4 but num_envs is 2; a recurrent PPO minibatch holds whole env sequences, "
             "so set ac.minibatches to at most 2 (or more envs)");
-  EXPECT_EQ(settings_error("a2c", "num_envs: 2\nac:\n  gru: 64\n  minibatches: 4\n"), "") << "A2C has no minibatches";
+  EXPECT_EQ(settings_error("a2c", "num_envs: 2\nac:\n  gru: 64\n  minibatches: 4\n"),
+            "user.yaml:4: ac.minibatches is a PPO setting, and --algo a2c is A2C; it would be ignored, so remove it");
   EXPECT_EQ(settings_error("iv-ppo", "num_envs: 4\nac:\n  gru: 64\n  minibatches: 4\n"), "");
   EXPECT_EQ(settings_error("ppo", "ac:\n  trunk: separate\n"), "");
 }

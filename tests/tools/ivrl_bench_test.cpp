@@ -126,6 +126,7 @@ TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
   expect_bad_input("train --algo ppo --env cartpole --batch 64", "--batch: a flag of the micro-benchmarks");
   expect_bad_input("train --loop-steps 100", "--loop-steps: needs --algo");
   expect_bad_input("train --set torch_threads=2", "--set: needs --algo");
+  expect_bad_input("train --algo ppo --env cartpole --set steps=5", "--set steps=5: ivrl-bench train runs --warmup");
 }
 
 TEST_F(IvrlBench, HelpExitsZero) {
