@@ -83,7 +83,12 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
   std::error_code ignored;
   fs::remove_all(staged, ignored);
   try {
-    fs::create_directories(staged);
+    // mkdir itself, so that a directory or link planted at the staging name since the removal is not used.
+    fs::create_directories(fs::path(staged).parent_path());
+    if (!fs::create_directory(staged)) {
+      throw IoError(
+          fmt::format("{}: appeared while the checkpoint was being staged; another process is writing here", staged));
+    }
     write_file_synced(staged + "/state.pt", state);
     for (std::size_t r = 0; r < rank_states.size(); ++r) {
       write_file_synced(staged + "/" + rank_state_name(r + 1), rank_states[r]);

@@ -88,6 +88,18 @@ DistBackend choose_backend(const std::string& name, bool cuda_device) {
 
 WorldPlace world_place_from(const std::function<const char*(const char*)>& lookup) {
   WorldPlace place;
+  // The rendezvous address is read even without a world: --nproc launches its ranks on it.
+  if (const char* port = lookup("MASTER_PORT")) place.master_port = parse_variable("MASTER_PORT", port, 1, 65535);
+  if (const char* address = lookup("MASTER_ADDR")) {
+    const std::string text = address;
+    if (text.empty() || text.size() > kMaxAddressLength || !std::all_of(text.begin(), text.end(), is_host_character)) {
+      throw ConfigError(
+          fmt::format("environment variable MASTER_ADDR='{}' is not a host name or address; set rank "
+                      "0's host, e.g. MASTER_ADDR=10.0.0.1",
+                      printable(text)));
+    }
+    place.master_addr = text;
+  }
   const char* rank = lookup("RANK");
   const char* world = lookup("WORLD_SIZE");
   if (world == nullptr) {
@@ -102,17 +114,6 @@ WorldPlace world_place_from(const std::function<const char*(const char*)>& looku
   place.rank = rank == nullptr ? 0 : parse_variable("RANK", rank, 0, place.world_size - 1);
   if (const char* local = lookup("LOCAL_RANK"))
     place.local_rank = parse_variable("LOCAL_RANK", local, 0, kMaxWorldSize - 1);
-  if (const char* port = lookup("MASTER_PORT")) place.master_port = parse_variable("MASTER_PORT", port, 1, 65535);
-  if (const char* address = lookup("MASTER_ADDR")) {
-    const std::string text = address;
-    if (text.empty() || text.size() > kMaxAddressLength || !std::all_of(text.begin(), text.end(), is_host_character)) {
-      throw ConfigError(
-          fmt::format("environment variable MASTER_ADDR='{}' is not a host name or address; set rank "
-                      "0's host, e.g. MASTER_ADDR=10.0.0.1",
-                      printable(text)));
-    }
-    place.master_addr = text;
-  }
   return place;
 }
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 #include "core/error.h"
 #include "core/text.h"
@@ -66,9 +67,13 @@ namespace {
 
 namespace {
 
-// Writes `content` to `tmp` and fsyncs it; on failure removes `tmp` and throws naming `path`.
-void write_synced(const std::string& path, const std::string& tmp, std::string_view content) {
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+// Writes `content` to the new file `tmp` and fsyncs it; on failure removes `tmp` and throws naming `path`.
+// Returns false, writing nothing, when `tmp` already exists: the file is created exclusively and never
+// through a symbolic link, so a file or link planted at that name (in a directory another user can write)
+// cannot redirect the write.
+bool write_synced(const std::string& path, const std::string& tmp, std::string_view content) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0 && errno == EEXIST) return false;
   if (fd < 0) fail_write(path, tmp, -1, errno);
   std::size_t written = 0;
   while (written < content.size()) {
@@ -81,6 +86,7 @@ void write_synced(const std::string& path, const std::string& tmp, std::string_v
   }
   if (::fsync(fd) != 0) fail_write(path, tmp, fd, errno);
   if (::close(fd) != 0) fail_write(path, tmp, -1, errno);
+  return true;
 }
 
 // fsyncs directory `dir` so a rename inside it is durable.
@@ -100,13 +106,23 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     throw IoError(fmt::format("{}: is {}, not a regular file; give a file name", path,
                               S_ISDIR(node.st_mode) ? "a directory" : "a device, FIFO or socket"));
   }
-  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
-  write_synced(path, tmp, content);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, -1, errno);
+  // The temporary's name ends in a random number; a name already taken (a killed writer's leftover, or a
+  // planted link) is skipped, never written through.
+  std::random_device random;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const std::string tmp = fmt::format("{}.tmp-{}-{:08x}", path, ::getpid(), random());
+    if (!write_synced(path, tmp, content)) continue;
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, -1, errno);
+    return;
+  }
+  throw IoError(
+      fmt::format("{}: cannot write: 16 temporary names beside it are taken; remove the {}.tmp-* files", path, path));
 }
 
 void write_file_synced(const std::string& path, std::string_view content) {
-  write_synced(path, path, content);
+  if (!write_synced(path, path, content)) {
+    throw IoError(fmt::format("{}: exists already; a new file was expected here", path));
+  }
 }
 
 void check_output_path(const std::string& path, const std::string& flag) {

@@ -15,14 +15,16 @@ inline constexpr std::size_t kMaxTextFileBytes = std::size_t{256} << 20;
 /// or larger than `max_bytes`; the size is checked before anything is allocated.
 std::string read_file(const std::string& path, std::size_t max_bytes = kMaxTextFileBytes);
 
-/// Replaces `path` with `content` atomically: writes `path.tmp-<pid>` in the same directory, flushes it to
-/// disk, then renames it over `path`. A crash or a full disk leaves either the old file or the new one,
-/// never a mix; on failure the temporary is removed and IoError is thrown (exit 1 for a full disk or an I/O
-/// error, 2 for a path that cannot be written). A `path` that is a directory, device, FIFO or socket is refused
-/// (exit 2) rather than replaced; a symbolic link is replaced by the file, its target left alone.
+/// Replaces `path` with `content` atomically: writes `path.tmp-<pid>-<random>` in the same directory (created
+/// exclusively, never through a symbolic link), flushes it to disk, then renames it over `path`. A crash or a full disk
+/// leaves either the old file or the new one, never a mix; on failure the temporary is removed and IoError is thrown
+/// (exit 1 for a full disk or an I/O error, 2 for a path that cannot be written). A `path` that is a directory, device,
+/// FIFO or socket is refused (exit 2) rather than replaced; a symbolic link is replaced by the file, its target left
+/// alone.
 void write_file_atomic(const std::string& path, std::string_view content);
 
-/// Writes `content` to `path` (a new file) and flushes it to disk. Throws IoError naming the path.
+/// Writes `content` to `path`, a new file (created exclusively, never through a symbolic link), and flushes it
+/// to disk. Throws IoError naming the path, also when it exists already.
 void write_file_synced(const std::string& path, std::string_view content);
 
 /// Throws IoError (exit 2) naming `flag` unless an output file can be written at `path`: no control

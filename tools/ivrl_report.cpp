@@ -720,7 +720,9 @@ class StagedOutput {
     remove_leftovers();
     path_ = (fs::path(out) / fmt::format("{}{}", kPrefix, ::getpid())).string();
     fs::remove_all(path_);
-    fs::create_directory(path_);
+    if (!fs::create_directory(path_)) {  // mkdir itself: nothing planted at the name since the removal is used
+      throw IoError(fmt::format("{}: appeared while the report was starting; another process is writing here", path_));
+    }
   }
   ~StagedOutput() {
     std::error_code ignored;

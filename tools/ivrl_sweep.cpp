@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -427,7 +428,21 @@ void wait_for_busy_runs(const std::vector<Cell>& cells) {
   }
 }
 
+/// Throws UsageError when torchrun's world variables are set: every cell would inherit them and wait for a
+/// rendezvous with ranks that never come (a sweep's runs are single processes).
+void check_no_world() {
+  for (const char* name : {"WORLD_SIZE", "RANK", "LOCAL_RANK"}) {
+    if (std::getenv(name) != nullptr) {
+      throw UsageError(
+          fmt::format("environment variable {} is set (a torchrun world): a sweep's runs are single "
+                      "processes that would inherit it; unset WORLD_SIZE, RANK and LOCAL_RANK",
+                      name));
+    }
+  }
+}
+
 int sweep(const SweepFlags& flags) {
+  check_no_world();
   const std::string grid_text = read_file(flags.grid, kMaxConfigFileBytes);
   const SweepGrid grid = parse_sweep_grid(grid_text, flags.grid);
   const std::string root =

@@ -9,17 +9,33 @@
 // re-executes itself once with OMP_WAIT_POLICY=PASSIVE. A policy the environment sets is kept, either value
 // (ivrl-sweep-style launchers that share the cores by design should set PASSIVE).
 
+#include <strings.h>
 #include <unistd.h>
+
+#include <fmt/format.h>
 
 #include <cstdlib>
 #include <optional>
 
 #include "core/cpu_load.h"
+#include "core/error.h"
+#include "core/text.h"
 
 namespace ivrl::tools {
 
 /// Other processes' load, in cores, above which the training tools wait passively.
 inline constexpr double kPassiveOpenMpBusyCores = 0.5;
+
+/// Throws UsageError when OMP_WAIT_POLICY is set to something libgomp does not take (it would warn, use its
+/// default, and the load-chosen policy would be skipped as if the user had chosen one).
+inline void check_openmp_wait_policy() {
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  if (policy == nullptr || strcasecmp(policy, "ACTIVE") == 0 || strcasecmp(policy, "PASSIVE") == 0) return;
+  throw UsageError(
+      fmt::format("environment variable OMP_WAIT_POLICY='{}': expected ACTIVE or PASSIVE; set one "
+                  "or unset it (then the load at start chooses)",
+                  printable(policy)));
+}
 
 /// Re-executes this program with OMP_WAIT_POLICY=PASSIVE when the environment sets no policy and the
 /// machine is busy; returns otherwise (also when /proc/self/exe cannot be executed).

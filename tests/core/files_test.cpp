@@ -93,6 +93,11 @@ TEST(Files, AFifoOrDeviceIsRefusedNotReplaced) {
   EXPECT_THROW(write_file_atomic("/dev/null", "{}"), IoError);
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
   EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  // A new file is created exclusively: a link planted at its name is not written through.
+  write_text(dir.file("victim"), "precious");
+  std::filesystem::create_symlink(dir.file("victim"), dir.file("planted"));
+  EXPECT_THROW(write_file_synced(dir.file("planted"), "x"), IoError);
+  EXPECT_EQ(read_file(dir.file("victim")), "precious");
   // A symbolic link is replaced by the file; its target is left alone.
   write_text(dir.file("target"), "mine");
   std::filesystem::create_symlink(dir.file("target"), dir.file("link"));

@@ -203,6 +203,9 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   expect_bad_input(grid(100) + " --jobs 0", "--jobs");
   write_text(dir_.file("a-file"), "x");
   expect_bad_input(grid(100) + " --root " + root() + " --export " + dir_.file("a-file"), "--export");
+  // torchrun's variables would make every run wait for ranks that never come.
+  testing::expect_bad_input(run_command("WORLD_SIZE=2 RANK=0 " + binary_ + " " + grid(100) + " --root " + root(), dir_),
+                            "WORLD_SIZE", "environment variable WORLD_SIZE is set (a torchrun world)");
   EXPECT_FALSE(fs::exists(root()));
 
   // A root that holds someone else's files is refused; so is a root another sweep holds.

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -65,6 +66,29 @@ class IvrlTrainSafety : public ToolTest {
 };
 
 // Item 3: the scenario's name becomes a directory name, so it may not climb out of runs/.
+// The environment is input too: a wait policy libgomp would not take, or a rendezvous port that is not one,
+// is one line and exit 2 before a run directory exists.
+TEST_F(IvrlTrainSafety, MalformedEnvironmentVariablesAreRefusedBeforeTheRunDirectory) {
+  const std::string run_dir = dir_.file("run");
+  const std::string args = " --algo ppo --env cartpole --steps 100 --run-dir " + run_dir;
+  // libgomp reads the variable before main and warns on its own ("libgomp: Invalid value ..."); ivrl-train's
+  // refusal is the one line of its own.
+  const CommandResult omp = run_command("OMP_WAIT_POLICY=bogus " + binary_ + args, dir_);
+  EXPECT_EQ(omp.exit_code, 2) << omp.err;
+  std::istringstream lines(omp.err);
+  int own = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("libgomp: ", 0) == 0 || line.empty()) continue;
+    ++own;
+    EXPECT_NE(line.find("environment variable OMP_WAIT_POLICY='bogus': expected ACTIVE or PASSIVE"), std::string::npos)
+        << line;
+  }
+  EXPECT_EQ(own, 1) << omp.err;
+  testing::expect_bad_input(run_command("MASTER_PORT=abc " + binary_ + args + " --nproc 2", dir_), "MASTER_PORT",
+                            "environment variable MASTER_PORT='abc' is not an integer in [1, 65535]");
+  EXPECT_FALSE(fs::exists(run_dir));
+}
+
 TEST_F(IvrlTrainSafety, ScenarioNamesCannotChooseWhereTheRunIsWritten) {
   const std::string cwd = dir_.file("cwd");
   fs::create_directories(cwd);
