@@ -185,9 +185,18 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
     auto gloo = c10d::ProcessGroupGloo::Options::create(options.timeout);
     // As torch.distributed: the interface GLOO_SOCKET_IFNAME names, else the address this host's name resolves to.
     const char* interface = std::getenv("GLOO_SOCKET_IFNAME");
-    gloo->devices.push_back(interface != nullptr && *interface != '\0'
-                                ? c10d::ProcessGroupGloo::createDeviceForInterface(interface)
-                                : c10d::ProcessGroupGloo::createDefaultDevice());
+    if (interface != nullptr && *interface != '\0') {
+      try {
+        gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForInterface(interface));
+      } catch (const std::exception& e) {
+        throw ConfigError(
+            fmt::format("environment variable GLOO_SOCKET_IFNAME='{}': {}; name one of this host's "
+                        "network interfaces (ip -brief link) or unset it",
+                        printable(interface), first_line(e)));
+      }
+    } else {
+      gloo->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
+    }
     gloo->threads = 1;  // one collective at a time; the learners' own threads do the compute
     impl_->control = c10::make_intrusive<c10d::ProcessGroupGloo>(
         c10::make_intrusive<c10d::PrefixStore>("gloo", impl_->store), place.rank, place.world_size, gloo);

@@ -294,6 +294,18 @@ TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
+TEST(ProcessGroup, AnInterfaceThatDoesNotExistIsNamedAsTheVariableThatChoseIt) {
+  ::setenv("GLOO_SOCKET_IFNAME", "nosuchif0", 1);
+  try {
+    ProcessGroup group(place_of(0, 1, free_local_port()), ProcessGroupOptions{});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("environment variable GLOO_SOCKET_IFNAME='nosuchif0': ", 0), 0U) << e.what();
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+  ::unsetenv("GLOO_SOCKET_IFNAME");
+}
+
 TEST(ProcessGroup, ARankThatDiesEndsTheOtherWithinTheTimeout) {
   const int port = free_local_port();
   const auto start = std::chrono::steady_clock::now();
