@@ -187,12 +187,32 @@ CheckpointTexts read_verified_texts(const std::string& dir, const CheckpointMeta
   return texts;
 }
 
-// Reads checkpoint `dir`'s meta into `meta`, verifies its texts and returns state.pt's verified bytes.
+// meta.yaml's bytes, or "" when it cannot be read.
+std::string meta_bytes(const std::string& dir) {
+  try {
+    return read_file(dir + "/meta.yaml", kMaxConfigFileBytes);
+  } catch (const Error&) {
+    return "";
+  }
+}
+
+// Reads checkpoint `dir`'s meta into `meta`, verifies its texts and returns state.pt's verified bytes. A live
+// run swaps its `latest` for a new checkpoint in one rename while another process reads it (ivrl-eval on a
+// run in training), so a meta.yaml read from one checkpoint and a state.pt from the next would look damaged:
+// when the check fails and meta.yaml has changed meanwhile, the checkpoint is read again (at most 3 times).
 std::string read_verified_state(const std::string& dir, CheckpointMeta& meta, CheckpointTexts* texts) {
-  meta = read_checkpoint_meta(dir);
-  CheckpointTexts verified = read_verified_texts(dir, meta);
-  if (texts != nullptr) *texts = std::move(verified);
-  return read_verified(dir, "state.pt", meta.state_bytes, meta.state_crc32c);
+  for (int attempt = 1;; ++attempt) {
+    const std::string before = meta_bytes(dir);
+    try {
+      meta = read_checkpoint_meta(dir);
+      CheckpointTexts verified = read_verified_texts(dir, meta);
+      std::string state = read_verified(dir, "state.pt", meta.state_bytes, meta.state_crc32c);
+      if (texts != nullptr) *texts = std::move(verified);
+      return state;
+    } catch (const CheckpointError&) {
+      if (attempt == 3 || meta_bytes(dir) == before) throw;
+    }
+  }
 }
 
 }  // namespace
