@@ -13,9 +13,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/memory.h"
@@ -181,7 +183,13 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
     store_options.numWorkers = static_cast<std::size_t>(place.world_size);
     store_options.waitWorkers = true;
     store_options.timeout = options.timeout;
+    const auto start = std::chrono::steady_clock::now();
     impl_->store = c10::make_intrusive<c10d::TCPStore>(place.master_addr, store_options);
+    // Rank 0's store waits for the other ranks up to the timeout and returns either way; Gloo's setup would
+    // then wait as long again for ranks that did not come.
+    if (place.rank == 0 && place.world_size > 1 && std::chrono::steady_clock::now() - start >= options.timeout) {
+      throw std::runtime_error("not every rank reached the store");
+    }
     auto gloo = c10d::ProcessGroupGloo::Options::create(options.timeout);
     // As torch.distributed: the interface GLOO_SOCKET_IFNAME names, else the address this host's name resolves to.
     const char* interface = std::getenv("GLOO_SOCKET_IFNAME");

@@ -291,7 +291,8 @@ TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
         std::string::npos)
         << e.what();
   }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  // Within the timeout, not twice it (the store's wait, then Gloo's: 3.56 s before).
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(3000));
 }
 
 TEST(ProcessGroup, AnInterfaceThatDoesNotExistIsNamedAsTheVariableThatChoseIt) {
