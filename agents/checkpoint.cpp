@@ -82,6 +82,7 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
   const std::string staged = fmt::format("{}.tmp-{}", dir, ::getpid());
   std::error_code ignored;
   fs::remove_all(staged, ignored);
+  bool created = false;  // only this process's staging directory is removed on failure
   try {
     // mkdir itself, so that a directory or link planted at the staging name since the removal is not used.
     fs::create_directories(fs::path(staged).parent_path());
@@ -89,6 +90,7 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
       throw IoError(
           fmt::format("{}: appeared while the checkpoint was being staged; another process is writing here", staged));
     }
+    created = true;
     write_file_synced(staged + "/state.pt", state);
     for (std::size_t r = 0; r < rank_states.size(); ++r) {
       write_file_synced(staged + "/" + rank_state_name(r + 1), rank_states[r]);
@@ -98,11 +100,11 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
     write_file_synced(staged + "/meta.yaml", to_yaml(schema));  // last: its presence marks a whole checkpoint
     replace_directory(staged, dir);
   } catch (const fs::filesystem_error& e) {
-    fs::remove_all(staged, ignored);
+    if (created) fs::remove_all(staged, ignored);
     throw IoError(fmt::format("{}: cannot write the checkpoint: {}", dir, e.code().message()),
                   exit_code_for_errno(e.code().value()));
   } catch (...) {
-    fs::remove_all(staged, ignored);
+    if (created) fs::remove_all(staged, ignored);
     throw;
   }
 }

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "core/error.h"
 #include "core/memory.h"
@@ -88,10 +89,20 @@ DistBackend choose_backend(const std::string& name, bool cuda_device) {
   throw ConfigError(fmt::format("--dist-backend '{}': expected gloo, nccl or auto", printable(name)));
 }
 
+int master_port_from(const char* value) {
+  return parse_variable("MASTER_PORT", value, 1, 65535);
+}
+
 WorldPlace world_place_from(const std::function<const char*(const char*)>& lookup) {
   WorldPlace place;
-  // The rendezvous address is read even without a world: --nproc launches its ranks on it.
-  if (const char* port = lookup("MASTER_PORT")) place.master_port = parse_variable("MASTER_PORT", port, 1, 65535);
+  const char* rank = lookup("RANK");
+  const char* world = lookup("WORLD_SIZE");
+  if (world == nullptr) {
+    if (rank != nullptr)
+      throw ConfigError("environment variable RANK is set but WORLD_SIZE is not; set both, or neither");
+    return place;  // a single process: the rendezvous variables are not read
+  }
+  if (const char* port = lookup("MASTER_PORT")) place.master_port = master_port_from(port);
   if (const char* address = lookup("MASTER_ADDR")) {
     const std::string text = address;
     if (text.empty() || text.size() > kMaxAddressLength || !std::all_of(text.begin(), text.end(), is_host_character)) {
@@ -101,13 +112,6 @@ WorldPlace world_place_from(const std::function<const char*(const char*)>& looku
                       printable(text)));
     }
     place.master_addr = text;
-  }
-  const char* rank = lookup("RANK");
-  const char* world = lookup("WORLD_SIZE");
-  if (world == nullptr) {
-    if (rank != nullptr)
-      throw ConfigError("environment variable RANK is set but WORLD_SIZE is not; set both, or neither");
-    return place;
   }
   place.world_size = parse_variable("WORLD_SIZE", world, 1, kMaxWorldSize);
   if (rank == nullptr && place.world_size > 1) {
@@ -181,14 +185,19 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
     store_options.port = static_cast<std::uint16_t>(place.master_port);
     store_options.isServer = place.rank == 0;
     store_options.numWorkers = static_cast<std::size_t>(place.world_size);
-    store_options.waitWorkers = true;
+    store_options.waitWorkers = false;  // counted below, against one deadline
     store_options.timeout = options.timeout;
-    const auto start = std::chrono::steady_clock::now();
+    const auto deadline = std::chrono::steady_clock::now() + options.timeout;
     impl_->store = c10::make_intrusive<c10d::TCPStore>(place.master_addr, store_options);
-    // Rank 0's store waits for the other ranks up to the timeout and returns either way; Gloo's setup would
-    // then wait as long again for ranks that did not come.
-    if (place.rank == 0 && place.world_size > 1 && std::chrono::steady_clock::now() - start >= options.timeout) {
-      throw std::runtime_error("not every rank reached the store");
+    // Every rank counts itself in; rank 0 waits until all have, or the timeout (c10d's own wait returns at
+    // the timeout either way, and Gloo's setup would then wait as long again for ranks that never came).
+    impl_->store->add("ivrl/joined", 1);
+    while (place.rank == 0 && impl_->store->add("ivrl/joined", 0) < place.world_size) {
+      if (std::chrono::steady_clock::now() >= deadline) {
+        throw std::runtime_error(
+            fmt::format("{} of {} ranks reached the store", impl_->store->add("ivrl/joined", 0), place.world_size));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     auto gloo = c10d::ProcessGroupGloo::Options::create(options.timeout);
     // As torch.distributed: the interface GLOO_SOCKET_IFNAME names, else the address this host's name resolves to.

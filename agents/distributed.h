@@ -32,6 +32,9 @@ struct WorldPlace {
 /// and what is allowed when one is malformed or they disagree (RANK without WORLD_SIZE, RANK ≥ WORLD_SIZE).
 WorldPlace world_place_from(const std::function<const char*(const char*)>& lookup);
 
+/// MASTER_PORT's value as a port (for --nproc, which launches its ranks on it); throws ConfigError naming it.
+int master_port_from(const char* value);
+
 /// Which c10d group carries the gradients and parameters (the control traffic always goes through Gloo).
 enum class DistBackend {
   kGloo,  ///< ProcessGroupGloo: CPU tensors (CUDA ones are staged through the CPU)

@@ -75,7 +75,6 @@ bool is_any(const std::string& key, std::initializer_list<const char*> keys) {
 
 // Why `key`, a setting of the run's own section, does nothing in this config ("" when it applies).
 std::string inert_because(const TrainConfig& config, const std::string& key) {
-  const bool vectors = config.env.name == "cartpole";
   const bool pixels = envs::is_scenario(config.env);
   if (is_any(key, {"ac.epochs", "ac.minibatches", "ac.clip_range", "ac.clip_range_vf", "ac.normalize_advantage"}) &&
       config.ac.method != "ppo") {
@@ -96,8 +95,9 @@ std::string inert_because(const TrainConfig& config, const std::string& key) {
   if (key == "dqn.epsilon_episodes" && config.dqn.epsilon_schedule != "episodes") {
     return "the episodes schedule's, and dqn.epsilon_schedule is steps";
   }
-  if (is_any(key, {"ac.cnn", "dqn.cnn"}) && vectors)
-    return "a pixel encoder's, and CartPole's observations are vectors";
+  if (is_any(key, {"ac.cnn", "dqn.cnn"}) && !pixels) {
+    return fmt::format("a pixel encoder's, and {}'s observations are vectors", config.env.name);
+  }
   if (is_any(key, {"ac.mlp_hidden", "dqn.mlp_hidden"}) && pixels) {
     return "the vector encoder's, and a scenario's observations are pixels";
   }

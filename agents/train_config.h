@@ -51,7 +51,7 @@ struct TrainConfig {
 /// would ignore: dqn.* for an actor-critic, ac.* for the DQN family, env.game.* and env.frames.* on
 /// CartPole, env.cartpole.* on a scenario, and settings their own section ignores here (PPO's on A2C, the soft
 /// target's with hard copies, one epsilon schedule's with the other, ac.novelty_lr without the bonus, a pixel
-/// encoder's on CartPole, the vector encoder's on a scenario, annealing a zero ac.ent_coef). A setting that
+/// encoder's on a vector env, the vector encoder's on a scenario, annealing a zero ac.ent_coef). A setting that
 /// silently does nothing is a mistake. Then checks the
 /// update sizes (agents/update_sizes.h).
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema);

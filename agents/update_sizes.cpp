@@ -35,22 +35,26 @@ void check_replay_sizes(const TrainConfig& config, const ConfigSchema& schema) {
     throw ConfigError(fmt::format(
         "{}: dqn.buffer_size is {}, so each of the {} envs keeps {} transitions, fewer than one {}-step sample "
         "with its {}-frame stack needs ({}); set dqn.buffer_size to at least {} (or a smaller dqn.n_step)",
-        source_of(schema, {"dqn.buffer_size", "dqn.n_step", "num_envs"}), dqn.buffer_size, envs, ring, dqn.n_step,
-        stack, window, window * envs));
+        source_of(schema, {"dqn.buffer_size", "dqn.n_step", "num_envs", "env.frames.stack"}), dqn.buffer_size, envs,
+        ring, dqn.n_step, stack, window, window * envs));
   }
-  if (dqn.batch_size > dqn.buffer_size) {
+  const std::int64_t capacity = ring * envs;
+  if (dqn.batch_size > capacity) {
     throw ConfigError(fmt::format(
-        "{}: dqn.batch_size is {} but dqn.buffer_size is {}; a batch would draw the same transitions many times, "
-        "so set dqn.batch_size to at most {}",
-        source_of(schema, {"dqn.batch_size", "dqn.buffer_size"}), dqn.batch_size, dqn.buffer_size, dqn.buffer_size));
+        "{}: dqn.batch_size is {} but the replay buffer holds {}; a batch would draw the same transitions many "
+        "times, so set dqn.batch_size to at most {} (or raise dqn.buffer_size)",
+        source_of(schema, {"dqn.batch_size", "dqn.buffer_size"}), dqn.batch_size, capacity, capacity));
   }
-  const std::int64_t first = static_cast<std::int64_t>(dqn.n_step) * envs;
-  if (dqn.learning_starts < first) {
-    throw ConfigError(
-        fmt::format("{}: dqn.learning_starts is {}, but an env has its first {}-step return only after {} agent steps "
-                    "(dqn.n_step x num_envs {}); set dqn.learning_starts to at least {}",
-                    source_of(schema, {"dqn.learning_starts", "dqn.n_step", "num_envs"}), dqn.learning_starts,
-                    dqn.n_step, first, envs, first));
+  // The first update follows the first vector step at or past learning_starts (at least one): each env has
+  // then stepped that many times, and needs n_step steps for one whole n-step window.
+  const std::int64_t vector_steps = std::max<std::int64_t>(1, (dqn.learning_starts + envs - 1) / envs);
+  if (vector_steps < dqn.n_step) {
+    const std::int64_t least = (static_cast<std::int64_t>(dqn.n_step) - 1) * envs + 1;
+    throw ConfigError(fmt::format(
+        "{}: dqn.learning_starts is {}, but the first update would come after {} steps of each env, before any "
+        "{}-step return exists (dqn.n_step, num_envs {}); set dqn.learning_starts to at least {}",
+        source_of(schema, {"dqn.learning_starts", "dqn.n_step", "num_envs"}), dqn.learning_starts, vector_steps,
+        dqn.n_step, envs, least));
   }
 }
 
@@ -77,7 +81,8 @@ void check_rollout_sizes(const TrainConfig& config, const ConfigSchema& schema) 
                                 "num_envs); set ac.minibatches to at most {} (or a longer rollout)",
                                 source, ac.minibatches, units, units));
   }
-  const std::int64_t per_step = ppo ? units / ac.minibatches : units;
+  // The largest a minibatch gets (they differ by at most one when the rollout does not divide evenly).
+  const std::int64_t per_step = ppo ? (units + ac.minibatches - 1) / ac.minibatches : units;
   if (ac.update_chunks > per_step) {
     throw ConfigError(fmt::format(
         "{}: ac.update_chunks is {} but a gradient step has only {} {} to split; set ac.update_chunks to at most {}",

@@ -281,7 +281,7 @@ LoopSample time_loop(const agents::TrainConfig& config, const envs::EnvSpec& spe
                      std::int64_t warmup) {
   const std::unique_ptr<agents::TrainingLoop> loop = agents::make_training_loop(config, spec, device);
   agents::LoopTimes start;
-  std::int64_t start_steps = -1;
+  std::int64_t start_steps = warmup == 0 ? 0 : -1;  // no warm-up: timed from the start
   std::int64_t start_updates = 0;
   agents::LoopHooks hooks;
   hooks.at_boundary = [&](std::int64_t steps) {
@@ -298,8 +298,7 @@ LoopSample time_loop(const agents::TrainConfig& config, const envs::EnvSpec& spe
   LoopSample sample;
   sample.steps = start_steps < 0 ? 0 : loop->steps() - start_steps;
   if (sample.steps == 0) {
-    throw Error("ivrl-bench: no agent steps were timed after the warm-up (the loop's safe points fell short)",
-                kExitFailure);
+    throw Error("no agent steps were timed after the warm-up (the loop's safe points fell short)", kExitFailure);
   }
   sample.agent_steps_per_s = static_cast<double>(sample.steps) / wall;
   sample.share = agents::LoopTimes{(end.env - start.env) / wall, (end.act - start.act) / wall,

@@ -264,13 +264,14 @@ Sweep read_sweep(const std::string& root) {
         }
         const std::string dir = algo_name + "/" + seed.filename().string();
         const std::uintmax_t size = fs::file_size(seed / "progress.csv", error);
-        bytes += error ? 0 : std::min(size, kMaxRunProgressBytes + 1);
+        const bool oversized = !error && size > kMaxRunProgressBytes;  // left out below, unread
+        bytes += error || oversized ? 0 : size;
         if (bytes > kMaxProgressBytes) {
           throw UsageError(fmt::format("{}: its progress.csv files exceed {} in all; report on a smaller sweep", root,
                                        format_bytes(kMaxProgressBytes)));
         }
         try {
-          if (!error && size > kMaxRunProgressBytes) {
+          if (oversized) {
             throw UsageError(fmt::format("{}/progress.csv: is larger than {}, more than any run logs", dir,
                                          format_bytes(kMaxRunProgressBytes)));
           }
@@ -733,8 +734,19 @@ class StagedOutput {
 
   const std::string& path() const { return path_; }
 
-  /// Renames `files` (names in the staging directory) into OUT, in order: put report.md last.
+  /// Renames `files` (names in the staging directory) into OUT, in order: put report.md last. Every
+  /// destination is checked first (absent, a regular file or a link), so a refusal moves nothing.
   void publish(const std::vector<std::string>& files) const {
+    for (const std::string& f : files) {
+      const fs::path to = fs::path(out_) / f;
+      const fs::file_type type = fs::symlink_status(to).type();
+      if (type != fs::file_type::not_found && type != fs::file_type::regular && type != fs::file_type::symlink) {
+        throw UsageError(
+            fmt::format("{}: is not a regular file, and the report would write it; remove it or "
+                        "choose another --out",
+                        to.string()));
+      }
+    }
     for (const std::string& f : files) fs::rename(fs::path(path_) / f, fs::path(out_) / f);
   }
 
@@ -746,7 +758,8 @@ class StagedOutput {
       const std::string name = entry.path().filename().string();
       if (name.rfind(kPrefix, 0) != 0 || entry.symlink_status().type() != fs::file_type::directory) continue;
       const std::string pid = name.substr(std::string(kPrefix).size());
-      const bool digits = !pid.empty() && pid.size() < 10 && std::all_of(pid.begin(), pid.end(), ::isdigit);
+      const bool digits = !pid.empty() && pid.size() < 10 &&
+                          std::all_of(pid.begin(), pid.end(), [](char c) { return c >= '0' && c <= '9'; });
       if (digits && ::kill(std::stoi(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path());
     }
   }

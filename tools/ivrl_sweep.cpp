@@ -40,6 +40,7 @@
 #include "core/yaml_document.h"
 #include "envs/registry.h"
 #include "tools/cli.h"
+#include "tools/openmp_policy.h"
 #include "tools/train_flags.h"
 
 namespace {
@@ -431,18 +432,21 @@ void wait_for_busy_runs(const std::vector<Cell>& cells) {
 /// Throws UsageError when torchrun's world variables are set: every cell would inherit them and wait for a
 /// rendezvous with ranks that never come (a sweep's runs are single processes).
 void check_no_world() {
-  for (const char* name : {"WORLD_SIZE", "RANK", "LOCAL_RANK"}) {
-    if (std::getenv(name) != nullptr) {
-      throw UsageError(
-          fmt::format("environment variable {} is set (a torchrun world): a sweep's runs are single "
-                      "processes that would inherit it; unset WORLD_SIZE, RANK and LOCAL_RANK",
-                      name));
-    }
+  const char* world = std::getenv("WORLD_SIZE");
+  const char* name = world != nullptr && std::string(world) != "1"        ? "WORLD_SIZE"
+                     : world == nullptr && std::getenv("RANK") != nullptr ? "RANK"
+                                                                          : nullptr;
+  if (name != nullptr) {
+    throw UsageError(
+        fmt::format("environment variable {} is set (a torchrun world): a sweep's runs are single "
+                    "processes that would inherit it; unset WORLD_SIZE, RANK and LOCAL_RANK",
+                    name));
   }
 }
 
 int sweep(const SweepFlags& flags) {
   check_no_world();
+  tools::check_openmp_wait_policy();  // every run would refuse it
   const std::string grid_text = read_file(flags.grid, kMaxConfigFileBytes);
   const SweepGrid grid = parse_sweep_grid(grid_text, flags.grid);
   const std::string root =

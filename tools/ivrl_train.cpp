@@ -119,7 +119,7 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
     RankLaunch launch;
     launch.argv = rank_argv;
     launch.nproc = world.nproc;
-    if (std::getenv("MASTER_PORT") != nullptr) launch.master_port = place.master_port;
+    if (const char* port = std::getenv("MASTER_PORT")) launch.master_port = agents::master_port_from(port);
     // Ranks share this machine's cores: OpenMP threads that spin at barriers would take each other's.
     if (std::getenv("OMP_WAIT_POLICY") == nullptr && world.nproc > 1)
       launch.env.emplace_back("OMP_WAIT_POLICY", "PASSIVE");

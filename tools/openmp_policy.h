@@ -16,6 +16,7 @@
 
 #include <cstdlib>
 #include <optional>
+#include <string>
 
 #include "core/cpu_load.h"
 #include "core/error.h"
@@ -30,7 +31,11 @@ inline constexpr double kPassiveOpenMpBusyCores = 0.5;
 /// default, and the load-chosen policy would be skipped as if the user had chosen one).
 inline void check_openmp_wait_policy() {
   const char* policy = std::getenv("OMP_WAIT_POLICY");
-  if (policy == nullptr || strcasecmp(policy, "ACTIVE") == 0 || strcasecmp(policy, "PASSIVE") == 0) return;
+  if (policy == nullptr) return;
+  std::string value = policy;  // libgomp skips blanks around the word
+  value.erase(0, value.find_first_not_of(" \t"));
+  value.erase(value.find_last_not_of(" \t") + 1);
+  if (strcasecmp(value.c_str(), "ACTIVE") == 0 || strcasecmp(value.c_str(), "PASSIVE") == 0) return;
   throw UsageError(
       fmt::format("environment variable OMP_WAIT_POLICY='{}': expected ACTIVE or PASSIVE; set one "
                   "or unset it (then the load at start chooses)",

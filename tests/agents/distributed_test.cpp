@@ -58,9 +58,10 @@ TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
   EXPECT_EQ(error_of({{"RANK", "2"}, {"WORLD_SIZE", "2"}}),
             "environment variable RANK='2' is not an integer in [0, 1]; set it as torchrun does");
   EXPECT_NE(error_of({{"RANK", "0"}}).find("RANK is set but WORLD_SIZE is not"), std::string::npos);
-  // Without a world, --nproc launches its ranks on MASTER_PORT: it is read (and checked) then too.
-  EXPECT_EQ(with({{"MASTER_PORT", "23456"}}).master_port, 23456);
-  EXPECT_NE(error_of({{"MASTER_PORT", "abc"}}).find("MASTER_PORT='abc'"), std::string::npos);
+  // A single process does not read the rendezvous variables; --nproc reads MASTER_PORT itself.
+  EXPECT_EQ(error_of({{"MASTER_PORT", "abc"}, {"MASTER_ADDR", "[::1]"}}), "");
+  EXPECT_EQ(master_port_from("23456"), 23456);
+  EXPECT_THROW(master_port_from("abc"), ConfigError);
   EXPECT_NE(error_of({{"WORLD_SIZE", "2"}}).find("RANK is not set"), std::string::npos);
   EXPECT_NE(error_of({{"WORLD_SIZE", "two"}}).find("WORLD_SIZE='two' is not an integer in [1, 4096]"),
             std::string::npos);

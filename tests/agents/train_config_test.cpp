@@ -110,7 +110,7 @@ TEST(TrainConfig, SettingsTheirOwnSectionIgnoresHereAreRefused) {
   EXPECT_NE(settings_error("dqn", "dqn:\n  epsilon_schedule: episodes\n  epsilon_fraction: 0.5\n")
                 .find("dqn.epsilon_schedule is episodes"),
             std::string::npos);
-  EXPECT_NE(settings_error("dqn", "dqn:\n  cnn: light\n").find("CartPole's observations are vectors"),
+  EXPECT_NE(settings_error("dqn", "dqn:\n  cnn: light\n").find("cartpole's observations are vectors"),
             std::string::npos);
   EXPECT_NE(settings_error("ppo", "env:\n  name: basic\nac:\n  mlp_hidden: [32]\n").find("observations are pixels"),
             std::string::npos);

@@ -36,12 +36,16 @@ TEST(UpdateSizes, EveryEnvsReplayRingHoldsOneNStepSampleWithItsFrameStack) {
 
 TEST(UpdateSizes, ABatchNoLargerThanTheBufferAndLearningOnlyOnceAnNStepWindowExists) {
   EXPECT_EQ(sizes_error("double-dqn", "dqn:\n  batch_size: 1000\n  buffer_size: 100\n  learning_starts: 50\n"),
-            "user.yaml:2: dqn.batch_size is 1000 but dqn.buffer_size is 100; a batch would draw the same transitions "
-            "many times, so set dqn.batch_size to at most 100");
-  EXPECT_EQ(sizes_error("iv-dqn", "num_envs: 4\ndqn:\n  n_step: 3\n  learning_starts: 11\n"),
-            "user.yaml:4: dqn.learning_starts is 11, but an env has its first 3-step return only after 12 agent steps "
-            "(dqn.n_step x num_envs 4); set dqn.learning_starts to at least 12");
-  EXPECT_EQ(sizes_error("iv-dqn", "num_envs: 4\ndqn:\n  n_step: 3\n  learning_starts: 12\n"), "");
+            "user.yaml:2: dqn.batch_size is 1000 but the replay buffer holds 100; a batch would draw the same "
+            "transitions many times, so set dqn.batch_size to at most 100 (or raise dqn.buffer_size)");
+  // 4 envs, 3-step returns: the first update follows the vector step at or past learning_starts, and each env
+  // needs 3 steps: 8 agent steps (2 vector steps) are too few, 9 (3) enough.
+  EXPECT_EQ(sizes_error("iv-dqn", "num_envs: 4\ndqn:\n  n_step: 3\n  learning_starts: 8\n"),
+            "user.yaml:4: dqn.learning_starts is 8, but the first update would come after 2 steps of each env, "
+            "before any 3-step return exists (dqn.n_step, num_envs 4); set dqn.learning_starts to at least 9");
+  EXPECT_EQ(sizes_error("iv-dqn", "num_envs: 4\ndqn:\n  n_step: 3\n  learning_starts: 9\n"), "");
+  // 1-step returns can start at once (the first update follows the first step).
+  EXPECT_EQ(sizes_error("dqn", "dqn:\n  learning_starts: 0\n"), "");
 }
 
 TEST(UpdateSizes, MinibatchesAndUpdateChunksAreNoMoreThanTheSamplesOrSequencesTheySplit) {
@@ -57,6 +61,14 @@ TEST(UpdateSizes, MinibatchesAndUpdateChunksAreNoMoreThanTheSamplesOrSequencesTh
   EXPECT_EQ(sizes_error("a2c", "num_envs: 2\nac:\n  n_steps: 5\n  update_chunks: 10\n"), "");
   EXPECT_NE(sizes_error("iv-a2c", "num_envs: 2\nac:\n  gru: 8\n  update_chunks: 3\n")
                 .find("ac.update_chunks is 3 but a gradient step has only 2 env sequences to split"),
+            std::string::npos);
+}
+
+TEST(UpdateSizes, UpdateChunksAreCheckedAgainstTheLargestOfUnevenMinibatches) {
+  // 6 envs in 4 recurrent minibatches: 1, 2, 1, 2 sequences; 2 chunks still split the larger ones.
+  EXPECT_EQ(sizes_error("ppo", "num_envs: 6\nac:\n  gru: 8\n  minibatches: 4\n  update_chunks: 2\n"), "");
+  EXPECT_NE(sizes_error("ppo", "num_envs: 6\nac:\n  gru: 8\n  minibatches: 4\n  update_chunks: 3\n")
+                .find("a gradient step has only 2 env sequences to split"),
             std::string::npos);
 }
 

@@ -119,6 +119,11 @@ TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
           "--set num_envs=4");
   ASSERT_EQ(rounded.exit_code, 0) << rounded.err;
   EXPECT_NE(rounded.out.find("256 steps after 256 of warm-up"), std::string::npos) << rounded.out;
+  const CommandResult cold =
+      run("train --algo ppo --env cartpole --loop-steps 128 --warmup 0 --loop-repeats 1 --set ac.n_steps=32 --set "
+          "num_envs=4");
+  ASSERT_EQ(cold.exit_code, 0) << cold.err;
+  EXPECT_NE(cold.out.find("128 steps after 0 of warm-up"), std::string::npos) << cold.out;
   expect_bad_input("train --algo ppo --env cartpole --loop-steps 100 --set ac.n_steps=32 --set num_envs=4",
                    "--loop-steps 100: fewer than the 128 agent steps between the loop's safe points");
   expect_bad_input("train --algo ppo --env nowhere/missing.yaml", "missing.yaml");

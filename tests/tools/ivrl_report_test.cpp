@@ -222,6 +222,15 @@ TEST_F(IvrlReport, AReportThatFailsLeavesItsOutputDirectoryAsItWas) {
   for (const auto& entry : fs::directory_iterator(out())) {
     EXPECT_EQ(entry.path().filename().string().rfind(".report.tmp-", 0), std::string::npos) << entry.path();
   }
+  // A destination that is not a file is refused before anything moves in.
+  fs::remove(out() + "/profile.png");
+  fs::create_directory(out() + "/profile.png");
+  const CommandResult blocked = run(root() + " --out " + out());
+  EXPECT_EQ(blocked.exit_code, 2) << blocked.err;
+  EXPECT_NE(blocked.err.find(out() + "/profile.png: is not a regular file"), std::string::npos) << blocked.err;
+  EXPECT_EQ(slurp(out() + "/report.md"), md);
+  EXPECT_EQ(slurp(out() + "/score_cartpole.png"), png);
+  fs::remove_all(out() + "/profile.png");
   // The next report replaces it whole.
   ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
   EXPECT_NE(slurp(out() + "/report.md").find("3 finished runs"), std::string::npos);

@@ -206,6 +206,12 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   // torchrun's variables would make every run wait for ranks that never come.
   testing::expect_bad_input(run_command("WORLD_SIZE=2 RANK=0 " + binary_ + " " + grid(100) + " --root " + root(), dir_),
                             "WORLD_SIZE", "environment variable WORLD_SIZE is set (a torchrun world)");
+  // (libgomp warns about it on its own before main: the exit code and ivrl-sweep's line are the sweep's.)
+  const CommandResult omp =
+      run_command("OMP_WAIT_POLICY=bogus " + binary_ + " " + grid(100) + " --root " + root(), dir_);
+  EXPECT_EQ(omp.exit_code, 2) << omp.err;
+  EXPECT_NE(omp.err.find("ivrl-sweep: error: environment variable OMP_WAIT_POLICY='bogus'"), std::string::npos)
+      << omp.err;
   EXPECT_FALSE(fs::exists(root()));
 
   // A root that holds someone else's files is refused; so is a root another sweep holds.
