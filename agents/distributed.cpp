@@ -102,6 +102,13 @@ WorldPlace world_place_from(const std::function<const char*(const char*)>& looku
       throw ConfigError("environment variable RANK is set but WORLD_SIZE is not; set both, or neither");
     return place;  // a single process: the rendezvous variables are not read
   }
+  place.world_size = parse_variable("WORLD_SIZE", world, 1, kMaxWorldSize);
+  if (rank == nullptr && place.world_size > 1) {
+    throw ConfigError(fmt::format("WORLD_SIZE={} but RANK is not set; give every process its RANK", place.world_size));
+  }
+  place.rank = rank == nullptr ? 0 : parse_variable("RANK", rank, 0, place.world_size - 1);
+  if (const char* local = lookup("LOCAL_RANK"))
+    place.local_rank = parse_variable("LOCAL_RANK", local, 0, kMaxWorldSize - 1);
   if (const char* port = lookup("MASTER_PORT")) place.master_port = master_port_from(port);
   if (const char* address = lookup("MASTER_ADDR")) {
     const std::string text = address;
@@ -113,13 +120,6 @@ WorldPlace world_place_from(const std::function<const char*(const char*)>& looku
     }
     place.master_addr = text;
   }
-  place.world_size = parse_variable("WORLD_SIZE", world, 1, kMaxWorldSize);
-  if (rank == nullptr && place.world_size > 1) {
-    throw ConfigError(fmt::format("WORLD_SIZE={} but RANK is not set; give every process its RANK", place.world_size));
-  }
-  place.rank = rank == nullptr ? 0 : parse_variable("RANK", rank, 0, place.world_size - 1);
-  if (const char* local = lookup("LOCAL_RANK"))
-    place.local_rank = parse_variable("LOCAL_RANK", local, 0, kMaxWorldSize - 1);
   return place;
 }
 
