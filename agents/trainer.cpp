@@ -229,9 +229,20 @@ struct Trainer::State {
         "load its part of checkpoints/latest");
   }
 
+  // Throws Error (exit 1) when the run directory was removed, moved or replaced while this process trains:
+  // writing on would recreate a directory without config.yaml or progress.csv that no rerun can resume.
+  void check_run_dir() const {
+    if (run().intact()) return;
+    throw Error(fmt::format("{}: the run directory was removed or replaced while training in it; stopped "
+                            "without writing there (rerun the command to start the run again)",
+                            run().path()),
+                kExitFailure);
+  }
+
   // checkpoints/latest with every rank's state (rank 0 writes it).
   void write_latest() {
     if (group() == nullptr) {
+      check_run_dir();
       write_checkpoint(latest, *loop, texts, meta());
       return;
     }
@@ -243,6 +254,7 @@ struct Trainer::State {
     }
     std::vector<std::string> parts = group()->gather_bytes(mine);
     if (!leader()) return;
+    check_run_dir();
     parts.erase(parts.begin());
     write_checkpoint(latest, *loop, texts, meta(), parts);
   }
@@ -285,6 +297,7 @@ struct Trainer::State {
       best_score = score;
       CheckpointMeta m = meta();
       m.eval_score = score;
+      check_run_dir();
       write_checkpoint(best, *loop, texts, m);
     }
   }
@@ -296,6 +309,7 @@ struct Trainer::State {
       return loop->run(hooks);
     } catch (const NonFiniteError& e) {
       if (!leader()) throw;  // rank 0 owns the run directory; this rank's message names the value
+      check_run_dir();
       const fs::path diagnostic = fs::path(run().checkpoints_path()) / fmt::format("nonfinite-step{}", e.step());
       write_checkpoint(diagnostic.string(), *loop, texts, meta());
       throw Error(fmt::format("{} [diagnostic checkpoint: {}]", e.what(), diagnostic.string()), kExitFailure);
@@ -305,6 +319,7 @@ struct Trainer::State {
   // model.pt, the final greedy evaluation and eval.json.
   void finish(const TrainResult& result) {
     const TrainConfig& c = config();
+    check_run_dir();
     const std::string model_tmp = run().file("model.pt.tmp");
     loop->save_model(model_tmp);
     fs::rename(model_tmp, run().file("model.pt"));
@@ -333,6 +348,7 @@ struct Trainer::State {
       fmt::print("greedy evaluation over {} episodes: score {:.2f} +- {:.2f}\n", eval.size(), eval.summarize()[0].mean,
                  eval.summarize()[0].std);
     }
+    check_run_dir();  // the evaluation can take minutes
     json.write(run().file("eval.json"));
     fmt::print("results: {}/ (config.yaml, progress.csv, events.out.tfevents.*, checkpoints/, model.pt, eval.json)\n",
                run().path());
@@ -396,6 +412,7 @@ TrainOutcome Trainer::run() {
       row = world_row(sums, s.world_size(), own.metrics.size(), own.needs.size());
     }
     if (!s.leader()) return;
+    s.check_run_dir();
     const std::vector<double> values = progress_values(row);
     csv->write_row(values);
     std::vector<std::pair<std::string, float>> scalars;

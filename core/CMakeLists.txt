@@ -29,6 +29,7 @@ add_library(ivrl_core STATIC
   job_pool.cpp
   sweep_grid.cpp
   score_statistics.cpp
+  host_name.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")

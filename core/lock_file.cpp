@@ -78,6 +78,13 @@ bool LockFile::held_by_another(const std::string& path) {
   return held;
 }
 
+bool LockFile::is_at(const std::string& path) const {
+  struct stat held {
+  }, now{};
+  return ::fstat(fd_, &held) == 0 && held.st_nlink > 0 && ::lstat(path.c_str(), &now) == 0 &&
+         held.st_dev == now.st_dev && held.st_ino == now.st_ino;
+}
+
 LockFile::LockFile(LockFile&& other) noexcept : fd_(other.fd_) {
   other.fd_ = -1;
 }

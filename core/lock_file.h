@@ -19,6 +19,10 @@ class LockFile {
   /// True when another process holds the lock on `path` now (false when the file does not exist).
   static bool held_by_another(const std::string& path);
 
+  /// True while the locked file is still linked at `path`: false once it was deleted, or moved away and
+  /// `path` now names another file (the directory holding it was removed or replaced).
+  bool is_at(const std::string& path) const;
+
   LockFile(LockFile&& other) noexcept;
   LockFile& operator=(LockFile&&) = delete;
   LockFile(const LockFile&) = delete;

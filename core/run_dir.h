@@ -36,6 +36,9 @@ class RunDir {
   ~RunDir();
 
   const std::string& path() const { return path_; }
+  /// True while `path()` is still this directory: false once it was removed, moved or replaced (its marker,
+  /// which this object holds locked, is no longer there). Two system calls; cheap enough for every log row.
+  bool intact() const { return lock_.is_at(file(kMarker)); }
   /// The path of `name` inside the run directory.
   std::string file(std::string_view name) const;
   /// True if `name` exists inside the run directory.

@@ -12,6 +12,7 @@
 #include "core/crc32c.h"
 #include "core/error.h"
 #include "core/files.h"
+#include "core/host_name.h"
 
 namespace ivrl {
 
@@ -204,9 +205,7 @@ std::vector<TfEvent> read_tf_events(const std::string& path) {
 }
 
 TfEventWriter::TfEventWriter(const std::string& dir) {
-  char host[256] = "localhost";
-  ::gethostname(host, sizeof(host) - 1);
-  path_ = fmt::format("{}/events.out.tfevents.{}.{}", dir, static_cast<long long>(std::time(nullptr)), host);
+  path_ = fmt::format("{}/events.out.tfevents.{}.{}", dir, static_cast<long long>(std::time(nullptr)), host_name());
   file_ = std::fopen(path_.c_str(), "ab");
   if (file_ == nullptr) throw IoError(fmt::format("{}: cannot create: {}", path_, std::strerror(errno)));
   TfEvent first;

@@ -26,6 +26,7 @@
 #include "core/config.h"
 #include "core/csv_reader.h"
 #include "core/files.h"
+#include "core/host_name.h"
 #include "core/json_reader.h"
 #include "core/memory.h"
 #include "core/progress.h"
@@ -712,14 +713,15 @@ std::string Report::markdown() {
   return md;
 }
 
-/// Where a report's files are written until all of them are (OUT/.report.tmp-PID): removed with whatever is in
-/// it when it goes out of scope, so a failure (gnuplot, a full disk) leaves OUT as it was; publish() moves the
-/// files into OUT. Staging directories of reports that were killed are removed when the next one starts.
+/// Where a report's files are written until all of them are (OUT/.report.tmp-HOST-PID): removed with whatever
+/// is in it when it goes out of scope, so a failure (gnuplot, a full disk) leaves OUT as it was; publish() moves
+/// the files into OUT. Staging directories of killed reports on this host are removed when the next one starts
+/// (another host's are left alone: its pids are not this one's).
 class StagedOutput {
  public:
-  explicit StagedOutput(const std::string& out) : out_(out) {
+  explicit StagedOutput(const std::string& out) : out_(out), own_prefix_(kPrefix + host_name() + "-") {
     remove_leftovers();
-    path_ = (fs::path(out) / fmt::format("{}{}", kPrefix, ::getpid())).string();
+    path_ = (fs::path(out) / fmt::format("{}{}", own_prefix_, ::getpid())).string();
     fs::remove_all(path_);
     if (!fs::create_directory(path_)) {  // mkdir itself: nothing planted at the name since the removal is used
       throw IoError(fmt::format("{}: appeared while the report was starting; another process is writing here", path_));
@@ -756,15 +758,15 @@ class StagedOutput {
   void remove_leftovers() const {
     for (const auto& entry : fs::directory_iterator(out_)) {
       const std::string name = entry.path().filename().string();
-      if (name.rfind(kPrefix, 0) != 0 || entry.symlink_status().type() != fs::file_type::directory) continue;
-      const std::string pid = name.substr(std::string(kPrefix).size());
+      if (name.rfind(own_prefix_, 0) != 0 || entry.symlink_status().type() != fs::file_type::directory) continue;
+      const std::string pid = name.substr(own_prefix_.size());
       const bool digits = !pid.empty() && pid.size() < 10 &&
                           std::all_of(pid.begin(), pid.end(), [](char c) { return c >= '0' && c <= '9'; });
       if (digits && ::kill(std::stoi(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path());
     }
   }
 
-  std::string out_, path_;
+  std::string out_, own_prefix_, path_;
 };
 
 /// --seed's value: a non-negative integer below 2^63, or UsageError.

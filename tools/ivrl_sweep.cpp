@@ -456,7 +456,14 @@ int sweep(const SweepFlags& flags) {
   const int share = std::max(1, cores / jobs);
   const std::string train = train_program();
   check_output_dirs(root, flags.export_dir);
+  // Planned before anything is written (bad input leaves no root), and again under the root's lock: a sweep
+  // that held it until now may have finished or exported cells since.
   std::vector<Cell> cells = plan_cells(grid, root, flags.grid, share, train, flags.export_dir);
+  std::optional<LockFile> lock;
+  if (!flags.dry_run) {
+    lock.emplace(claim_root(root));
+    cells = plan_cells(grid, root, flags.grid, share, train, flags.export_dir);
+  }
   const auto count = [&](CellState s) {
     return std::count_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.state == s; });
   };
@@ -468,7 +475,6 @@ int sweep(const SweepFlags& flags) {
     return kExitSuccess;
   }
 
-  const LockFile lock = claim_root(root);
   std::vector<JobSpec> specs;
   std::vector<std::size_t> cell_of;
   for (std::size_t i = 0; i < cells.size(); ++i) {

@@ -42,6 +42,31 @@ TEST(RunDir, CreatesNestedDirectoriesMarksThemAndNamesContractFiles) {
   EXPECT_EQ(run.contents(), std::vector<std::string>{"config.yaml"});
 }
 
+// A trainer checks this before it writes: a directory removed, moved or replaced under it is not recreated.
+TEST(RunDir, KnowsWhenItsDirectoryWasRemovedMovedOrReplaced) {
+  namespace fs = std::filesystem;
+  ScratchDir scratch;
+  const std::string path = scratch.file("run");
+  {
+    const RunDir run = RunDir::claim(path);
+    EXPECT_TRUE(run.intact());
+    write_text(run.config_path(), "x: 1\n");
+    EXPECT_TRUE(run.intact());
+    fs::remove_all(path);
+    EXPECT_FALSE(run.intact());
+    fs::create_directories(path);  // a new directory of the same name, with a marker of its own
+    write_text(path + "/.ivrl-run", "");
+    EXPECT_FALSE(run.intact());
+  }
+  {
+    const RunDir run = RunDir::claim(scratch.file("other"));
+    fs::rename(scratch.file("other"), scratch.file("moved"));
+    EXPECT_FALSE(run.intact());
+    fs::rename(scratch.file("moved"), scratch.file("other"));  // moved back: the same directory again
+    EXPECT_TRUE(run.intact());
+  }
+}
+
 TEST(RunDir, ReclaimingAfterTheHolderEndedWorks) {
   ScratchDir scratch;
   { RunDir::claim(scratch.file("run")); }

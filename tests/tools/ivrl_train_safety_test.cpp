@@ -151,6 +151,49 @@ TEST_F(IvrlTrainSafety, ASecondProcessOnTheSameRunIsRefused) {
   EXPECT_NE(resumed.err.find("resuming at step"), std::string::npos) << resumed.err;
 }
 
+// A run directory removed under a training process is not recreated half-made (no config.yaml, no
+// progress.csv: nothing a rerun could resume) nor reported a success: the trainer stops, exit 1, one line.
+TEST_F(IvrlTrainSafety, ARunDirectoryRemovedWhileTrainingIsNotRecreated) {
+  const std::string run = dir_.file("run");
+  const std::string err = dir_.file("removed.err");
+  const pid_t trainer = ::fork();
+  if (trainer == 0) {
+    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    ::execl(IVRL_TRAIN_PATH, IVRL_TRAIN_PATH, "--algo", "ppo", "--env", "cartpole", "--steps", "100000000", "--set",
+            "log_interval=2048", "--run-dir", run.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the first progress row: training is under way.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto lines = [&] {
+    const std::string text = fs::exists(run + "/progress.csv") ? slurp(run + "/progress.csv") : std::string();
+    return std::count(text.begin(), text.end(), '\n');
+  };
+  while (lines() < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const bool training = lines() >= 2;
+  if (training) fs::remove_all(run);
+  // It stops at its next progress row (a fraction of a second); a minute means it never noticed.
+  int status = 0;
+  const auto end_by = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (::waitpid(trainer, &status, WNOHANG) == 0) {
+    if (!training || std::chrono::steady_clock::now() > end_by) {
+      ::kill(trainer, SIGKILL);
+      ::waitpid(trainer, &status, 0);
+      FAIL() << (training ? "still training a minute after its run directory was removed" : "no progress rows");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_NE(slurp(err).find(run + ": the run directory was removed or replaced while training in it"),
+            std::string::npos)
+      << slurp(err);
+  EXPECT_FALSE(fs::exists(run));
+}
+
 // Item 5: a run whose config.yaml is gone is damaged; it is refused instead of restarting over its files.
 TEST_F(IvrlTrainSafety, ARunWithoutItsConfigIsRefusedNotRestarted) {
   const std::string run = dir_.file("run");
