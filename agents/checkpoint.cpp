@@ -85,7 +85,7 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
   bool created = false;  // only this process's staging directory is removed on failure
   try {
     // mkdir itself, so that a directory or link planted at the staging name since the removal is not used.
-    fs::create_directories(fs::path(staged).parent_path());
+    fs::create_directory(fs::path(staged).parent_path());  // checkpoints/, in a run directory that must exist
     if (!fs::create_directory(staged)) {
       throw IoError(
           fmt::format("{}: appeared while the checkpoint was being staged; another process is writing here", staged));

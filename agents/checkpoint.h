@@ -52,7 +52,9 @@ struct CheckpointTexts {
 
 /// Writes `loop`'s state with `texts` and `meta` (sizes and CRCs filled in) to `dir` atomically; in a world
 /// of data-parallel ranks `rank_states` holds the serialized states (Archive::to_bytes) of ranks 1, 2, …,
-/// written as state-rank<r>.pt. Throws IoError (exit 1 for a full disk); `dir` is then left as it was.
+/// written as state-rank<r>.pt. Throws IoError (exit 1 for a full disk); `dir` is then left as it was. `dir`'s
+/// parent (checkpoints/) is created when missing, but not its grandparent: a run directory removed meanwhile is
+/// not recreated.
 void write_checkpoint(const std::string& dir, TrainingLoop& loop, const CheckpointTexts& texts, CheckpointMeta meta,
                       const std::vector<std::string>& rank_states = {});
 

@@ -309,7 +309,10 @@ struct Trainer::State {
       return loop->run(hooks);
     } catch (const NonFiniteError& e) {
       if (!leader()) throw;  // rank 0 owns the run directory; this rank's message names the value
-      check_run_dir();
+      if (!run().intact()) {
+        throw Error(fmt::format("{} [no diagnostic checkpoint: {} was removed or replaced]", e.what(), run().path()),
+                    kExitFailure);
+      }
       const fs::path diagnostic = fs::path(run().checkpoints_path()) / fmt::format("nonfinite-step{}", e.step());
       write_checkpoint(diagnostic.string(), *loop, texts, meta());
       throw Error(fmt::format("{} [diagnostic checkpoint: {}]", e.what(), diagnostic.string()), kExitFailure);

@@ -30,6 +30,8 @@ add_library(ivrl_core STATIC
   sweep_grid.cpp
   score_statistics.cpp
   host_name.cpp
+  staged_output.cpp
+  sweep_runs.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")

@@ -6,8 +6,8 @@
 
 namespace ivrl {
 
-/// gethostname() with every character outside [A-Za-z0-9_.-] written as '_' and at most 64 characters;
-/// "localhost" when the name cannot be read or is empty.
+/// gethostname() when it is at most 64 characters of [A-Za-z0-9_.-]; otherwise its first 55 characters (others
+/// written as '_') and the CRC-32C of the whole name in 8 hex digits; "localhost" when it cannot be read.
 std::string host_name();
 
 }  // namespace ivrl

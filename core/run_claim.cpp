@@ -13,7 +13,7 @@ RunClaim::RunClaim(const std::string& path)
       run_(RunDir::claim(path)) {}
 
 RunClaim::~RunClaim() {
-  if (committed_) return;
+  if (committed_ || !run_.intact()) return;  // a directory put in its place since is not ours to remove
   std::error_code ignored;
   if (created_) {
     fs::remove_all(run_.path(), ignored);

@@ -4,36 +4,29 @@
 // the share of episodes that reached the goal; across seeds the mean, the interquartile mean and its
 // stratified-bootstrap 95% interval (core/score_statistics.h, the rliable recipe), and the probability that each IV
 // algorithm improves on its baseline (of the same variant). Figures (gnuplot): score vs agent steps with 95% bands per
-// scenario, the paper's 100 x innate return, the needs weights, and a performance profile. Unfinished runs are listed
-// and left out; a damaged run is named and left out.
-
-#include <signal.h>
-#include <unistd.h>
+// scenario, the paper's 100 x innate return, the needs weights, and a performance profile. The runs are read by
+// core/sweep_runs.h (unfinished ones listed, damaged ones named; both left out) and the files written all at once
+// through core/staged_output.h.
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "core/config.h"
 #include "core/csv_reader.h"
+#include "core/error.h"
 #include "core/files.h"
-#include "core/host_name.h"
-#include "core/json_reader.h"
-#include "core/memory.h"
-#include "core/progress.h"
 #include "core/score_statistics.h"
+#include "core/staged_output.h"
 #include "core/sweep_grid.h"
+#include "core/sweep_runs.h"
 #include "core/text.h"
-#include "core/yaml_document.h"
 #include "tools/cli.h"
 #include "tools/gnuplot.h"
 
@@ -42,24 +35,8 @@ namespace {
 using namespace ivrl;
 namespace fs = std::filesystem;
 
-/// One finished run of the sweep.
-struct Run {
-  std::string dir;  ///< ENV/ALGO/seedS
-  CsvTable progress;
-  double train_score = std::nan("");   ///< the last finite score_mean (last 100 episodes)
-  std::map<std::string, double> eval;  ///< eval.json's numbers
-};
-
-/// The runs of one (env, algo).
-using AlgoRuns = std::map<std::string, std::vector<Run>>;
-
-/// What the sweep root holds.
-struct Sweep {
-  std::map<std::string, AlgoRuns> envs;  ///< by env directory name
-  std::vector<std::string> unfinished;   ///< "ENV/ALGO/seedS (N steps)"
-  std::vector<std::string> skipped;      ///< "ENV/ALGO/seedS: reason"
-  std::size_t finished = 0;
-};
+using Run = SweepRun;
+using Sweep = SweepRuns;
 
 struct ReportOptions {
   std::string root, out;
@@ -67,27 +44,9 @@ struct ReportOptions {
   std::int64_t seed = 0;
 };
 
-/// The most progress.csv bytes one report reads in all (the tables are kept in memory, ~9x the bytes at
-/// worst), and from one run (what ivrl-sweep --export copies).
-constexpr std::uintmax_t kMaxProgressBytes = std::uintmax_t{256} << 20;
-constexpr std::uintmax_t kMaxRunProgressBytes = std::uintmax_t{64} << 20;
-
-/// The largest magnitude a value the report averages may have (scores, kills, tics, health, ammo and needs
-/// weights are far below it): a run with a larger one is damaged, not an outlier to average into infinity.
-constexpr double kMaxReportedMagnitude = 1e12;
-
 /// The most points a curve of the figures has (evenly spaced progress rows of its first run, the last kept):
 /// each is a bootstrap over the runs.
 constexpr std::size_t kMaxCurvePoints = 500;
-
-/// The eval.json members the report reads.
-constexpr const char* kEvalKeys[] = {
-    "steps", "score_mean", "kills_mean", "episode_tics_mean", "final_health_mean", "final_ammo_mean", "goal_mean"};
-
-/// Whether `column` of progress.csv is one the report averages (the others are not read).
-bool reported_column(const std::string& column) {
-  return column == "score_mean" || column == "innate_return_mean" || column.rfind("needs_", 0) == 0;
-}
 
 /// The algorithms in the order the tables list them (a group ALGO@VARIANT by its algorithm); others follow.
 int algo_rank(const std::string& group) {
@@ -107,23 +66,6 @@ std::vector<std::string> ordered_algos(const AlgoRuns& runs) {
   return algos;
 }
 
-/// The subdirectories of `dir`, sorted. Symbolic links to directories are named in `links` (as `prefix` +
-/// their name) and left out: a report reads only a sweep's own directories, as ivrl-sweep writes only into its
-/// own.
-std::vector<fs::path> subdirectories(const fs::path& dir, const std::string& prefix, std::vector<std::string>* links) {
-  std::vector<fs::path> dirs;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    std::error_code error;
-    if (entry.symlink_status().type() == fs::file_type::directory) {
-      dirs.push_back(entry.path());
-    } else if (entry.is_symlink() && fs::is_directory(entry.path(), error)) {
-      links->push_back(prefix + entry.path().filename().string());
-    }
-  }
-  std::sort(dirs.begin(), dirs.end());
-  return dirs;
-}
-
 // The utilities whose needs_<utility> columns a run's progress.csv holds (needs_loss is a metric).
 std::vector<std::string> needs_columns(const CsvTable& table) {
   std::vector<std::string> names;
@@ -132,170 +74,10 @@ std::vector<std::string> needs_columns(const CsvTable& table) {
   }
   return names;
 }
-
-// The last finite value of `column` in a run's progress.csv (NaN when none).
-double last_value(const Run& run, const std::string& column) {
-  const int col = run.progress.column(column);
-  for (auto row = run.progress.rows.rbegin(); col >= 0 && row != run.progress.rows.rend(); ++row) {
-    if (std::isfinite((*row)[static_cast<std::size_t>(col)])) return (*row)[static_cast<std::size_t>(col)];
-  }
-  return std::nan("");
-}
-
-/// What the report needs from a run's config.yaml, read leniently (keys other versions add or drop are
-/// ignored), so that committed outputs stay readable.
-struct RunIdentity {
-  std::string env;  ///< env.name ("" in a config without it)
-  std::string algo;
-  std::int64_t seed = -1;
-  std::int64_t steps = 0;
-};
-
-RunIdentity read_identity(const fs::path& path, const std::string& dir) {
-  const std::string file = (path / "config.yaml").string();
-  const YAML::Node yaml = parse_yaml_document(read_file(file, kMaxConfigFileBytes), file);
-  RunIdentity id;
-  try {
-    id.algo = yaml["algo"].as<std::string>();
-    id.seed = yaml["seed"].as<std::int64_t>();
-    id.steps = yaml["steps"].as<std::int64_t>();
-    if (yaml["env"] && yaml["env"]["name"]) id.env = yaml["env"]["name"].as<std::string>();
-  } catch (const YAML::Exception&) {
-    throw UsageError(fmt::format("{}/config.yaml: needs algo, seed and steps", dir));
-  }
-  const std::string algo_dir = path.parent_path().filename().string();
-  if (id.algo != sweep_algo_of(algo_dir) || fmt::format("seed{}", id.seed) != path.filename().string()) {
-    throw UsageError(
-        fmt::format("{}/config.yaml: is algo {} seed {}, which is not where it lies; move it to "
-                    "ENV/{}[@VARIANT]/seed{}",
-                    dir, printable(id.algo), id.seed, printable(id.algo), id.seed));
-  }
-  const std::string env_dir = path.parent_path().parent_path().filename().string();
-  if (!id.env.empty() && sweep_env_dir_name(id.env) != env_dir) {
-    throw UsageError(fmt::format("{}/config.yaml: is a run on env {}, which is not where it lies; move it to {}/{}/{}",
-                                 dir, printable(id.env), printable(sweep_env_dir_name(id.env)), algo_dir,
-                                 path.filename().string()));
-  }
-  return id;
-}
-
-/// Checks that env_steps, the first column, is finite and increasing (a damaged file is refused).
-void check_progress(const CsvTable& table, const std::string& dir) {
-  if (table.columns.empty() || table.columns[0] != "env_steps") {
-    throw UsageError(fmt::format("{}/progress.csv: not a progress.csv (its first column is not env_steps)", dir));
-  }
-  double last = -1;
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    const double steps = table.rows[i][0];
-    if (!std::isfinite(steps) || steps <= last || steps > 1e15) {
-      throw UsageError(fmt::format("{}/progress.csv:{}: env_steps is not increasing; the file is damaged", dir, i + 2));
-    }
-    last = steps;
-  }
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    if (!reported_column(table.columns[c])) continue;
-    for (std::size_t i = 0; i < table.rows.size(); ++i) {
-      const double v = table.rows[i][c];
-      if (std::isfinite(v) && std::abs(v) > kMaxReportedMagnitude) {
-        throw UsageError(fmt::format("{}/progress.csv:{}: {} is {}, beyond any score; the file is damaged", dir, i + 2,
-                                     table.columns[c], v));
-      }
-    }
-  }
-}
-
-/// eval.json's numbers; throws naming the member when one the report reads is not a number or is out of range.
-std::map<std::string, double> read_eval(const fs::path& file, const std::string& dir) {
-  std::set<std::string> others;
-  std::map<std::string, double> eval = read_json_numbers(file.string(), &others);
-  for (const char* key : kEvalKeys) {
-    if (others.count(key) != 0) {
-      throw UsageError(fmt::format("{}/eval.json: '{}' is not a number; the file is damaged", dir, key));
-    }
-    const auto it = eval.find(key);
-    if (it != eval.end() && !(std::abs(it->second) <= kMaxReportedMagnitude)) {
-      throw UsageError(
-          fmt::format("{}/eval.json: '{}' is {}, out of range; the file is damaged", dir, key, it->second));
-    }
-  }
-  return eval;
-}
-
-/// Reads one run directory; nothing when it has not finished: no eval.json, or one from fewer steps than the
-/// run's total (a run resumed to a larger total keeps its old eval.json until it ends); then `unfinished`
-/// names it.
-std::optional<Run> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
-  const RunIdentity id = read_identity(path, dir);
-  Run run{dir, read_csv_numbers((path / "progress.csv").string()), std::nan(""), {}};
-  check_progress(run.progress, dir);
-  const fs::path eval = path / "eval.json";
-  std::error_code error;
-  if (fs::is_regular_file(eval, error)) run.eval = read_eval(eval, dir);
-  const auto steps = run.eval.find("steps");
-  if (steps == run.eval.end() || !(steps->second >= static_cast<double>(id.steps))) {
-    const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
-    *unfinished = fmt::format("{} ({} of {} steps)", dir, format_count(static_cast<std::int64_t>(last_step)),
-                              format_count(id.steps));
-    return std::nullopt;
-  }
-  run.train_score = last_value(run, "score_mean");
-  return run;
-}
-
-/// Every ENV/ALGO/seedS run directory under the root.
+/// The sweep's runs; each damaged one is named on stderr as left out. Throws UsageError when none finished.
 Sweep read_sweep(const std::string& root) {
-  if (!fs::is_directory(root)) {
-    throw UsageError(fmt::format("{}: not a directory; give an ivrl-sweep root (its --root)", root));
-  }
-  Sweep sweep;
-  std::size_t seen = 0;
-  std::uintmax_t bytes = 0;  // of the progress files read: the tables are kept in memory
-  std::vector<std::string> links;
-  for (const fs::path& env : subdirectories(root, "", &links)) {
-    const std::string env_name = env.filename().string();
-    for (const fs::path& algo : subdirectories(env, env_name + "/", &links)) {
-      const std::string algo_name = env_name + "/" + algo.filename().string();
-      for (const fs::path& seed : subdirectories(algo, algo_name + "/", &links)) {
-        std::error_code error;
-        const bool has_run_file = fs::exists(seed / "config.yaml", error) || fs::exists(seed / "eval.json", error) ||
-                                  fs::exists(seed / "progress.csv", error);
-        if (!has_run_file) continue;
-        if (++seen > kMaxSweepCells) {
-          throw UsageError(fmt::format("{}: holds more than {} runs; report on a smaller sweep", root, kMaxSweepCells));
-        }
-        const std::string dir = algo_name + "/" + seed.filename().string();
-        const std::uintmax_t size = fs::file_size(seed / "progress.csv", error);
-        const bool oversized = !error && size > kMaxRunProgressBytes;  // left out below, unread
-        bytes += error || oversized ? 0 : size;
-        if (bytes > kMaxProgressBytes) {
-          throw UsageError(fmt::format("{}: its progress.csv files exceed {} in all; report on a smaller sweep", root,
-                                       format_bytes(kMaxProgressBytes)));
-        }
-        try {
-          if (oversized) {
-            throw UsageError(fmt::format("{}/progress.csv: is larger than {}, more than any run logs", dir,
-                                         format_bytes(kMaxRunProgressBytes)));
-          }
-          std::string unfinished;
-          std::optional<Run> run = read_run(seed, dir, &unfinished);
-          if (!run) {
-            sweep.unfinished.push_back(unfinished);
-            continue;
-          }
-          sweep.envs[env.filename().string()][algo.filename().string()].push_back(std::move(*run));
-          ++sweep.finished;
-        } catch (const std::exception& e) {  // ivrl's errors and the filesystem's (a permission, say)
-          sweep.skipped.push_back(fmt::format("{}: {}", dir, tools::one_line(e.what())));
-          fmt::print(stderr, "ivrl-report: left out {}: {}\n", dir, tools::one_line(e.what()));
-        }
-      }
-    }
-  }
-  for (const std::string& link : links) {
-    const std::string why = "is a symbolic link (a report reads only the sweep's own directories)";
-    sweep.skipped.push_back(fmt::format("{}: {}", link, why));
-    fmt::print(stderr, "ivrl-report: left out {}: {}\n", printable(link), why);
-  }
+  Sweep sweep = read_sweep_runs(root);
+  for (const std::string& s : sweep.skipped) fmt::print(stderr, "ivrl-report: left out {}\n", printable(s));
   if (sweep.finished == 0) {
     throw UsageError(
         fmt::format("{}: holds no finished run (ENV/ALGO/seedS with eval.json){}", root,
@@ -439,7 +221,7 @@ std::string Report::needs_table() const {
       double best = -1;
       int runs_on_top = 0;
       for (const std::string& n : needs) {
-        const std::vector<double> v = values_of(list, [&](const Run& r) { return last_value(r, n); });
+        const std::vector<double> v = values_of(list, [&](const Run& r) { return last_finite_value(r.progress, n); });
         const double m = v.empty() ? std::nan("") : mean_of(v);
         cells += fmt::format(" {}={:.2f}", n.substr(6), m);
         if (m > best) {
@@ -451,7 +233,7 @@ std::string Report::needs_table() const {
         std::string run_top;
         double run_best = -1;
         for (const std::string& n : needs) {
-          const double v = last_value(r, n);
+          const double v = last_finite_value(r.progress, n);
           if (v > run_best) {
             run_best = v;
             run_top = n.substr(6);
@@ -713,62 +495,6 @@ std::string Report::markdown() {
   return md;
 }
 
-/// Where a report's files are written until all of them are (OUT/.report.tmp-HOST-PID): removed with whatever
-/// is in it when it goes out of scope, so a failure (gnuplot, a full disk) leaves OUT as it was; publish() moves
-/// the files into OUT. Staging directories of killed reports on this host are removed when the next one starts
-/// (another host's are left alone: its pids are not this one's).
-class StagedOutput {
- public:
-  explicit StagedOutput(const std::string& out) : out_(out), own_prefix_(kPrefix + host_name() + "-") {
-    remove_leftovers();
-    path_ = (fs::path(out) / fmt::format("{}{}", own_prefix_, ::getpid())).string();
-    fs::remove_all(path_);
-    if (!fs::create_directory(path_)) {  // mkdir itself: nothing planted at the name since the removal is used
-      throw IoError(fmt::format("{}: appeared while the report was starting; another process is writing here", path_));
-    }
-  }
-  ~StagedOutput() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  StagedOutput(const StagedOutput&) = delete;
-  StagedOutput& operator=(const StagedOutput&) = delete;
-
-  const std::string& path() const { return path_; }
-
-  /// Renames `files` (names in the staging directory) into OUT, in order: put report.md last. Every
-  /// destination is checked first (absent, a regular file or a link), so a refusal moves nothing.
-  void publish(const std::vector<std::string>& files) const {
-    for (const std::string& f : files) {
-      const fs::path to = fs::path(out_) / f;
-      const fs::file_type type = fs::symlink_status(to).type();
-      if (type != fs::file_type::not_found && type != fs::file_type::regular && type != fs::file_type::symlink) {
-        throw UsageError(
-            fmt::format("{}: is not a regular file, and the report would write it; remove it or "
-                        "choose another --out",
-                        to.string()));
-      }
-    }
-    for (const std::string& f : files) fs::rename(fs::path(path_) / f, fs::path(out_) / f);
-  }
-
- private:
-  static constexpr const char* kPrefix = ".report.tmp-";
-
-  void remove_leftovers() const {
-    for (const auto& entry : fs::directory_iterator(out_)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind(own_prefix_, 0) != 0 || entry.symlink_status().type() != fs::file_type::directory) continue;
-      const std::string pid = name.substr(own_prefix_.size());
-      const bool digits = !pid.empty() && pid.size() < 10 &&
-                          std::all_of(pid.begin(), pid.end(), [](char c) { return c >= '0' && c <= '9'; });
-      if (digits && ::kill(std::stoi(pid), 0) != 0 && errno == ESRCH) fs::remove_all(entry.path());
-    }
-  }
-
-  std::string out_, own_prefix_, path_;
-};
-
 /// --seed's value: a non-negative integer below 2^63, or UsageError.
 std::int64_t parse_seed(const std::string& text) {
   std::int64_t seed = -1;
@@ -786,7 +512,7 @@ int report(const ReportOptions& options) {
   }
   const Sweep sweep = read_sweep(options.root);
   fs::create_directories(options.out);
-  const StagedOutput staged(options.out);
+  const StagedOutput staged(options.out, "report");
   Report report(sweep, options, staged.path());
   const std::string md = report.markdown();
   write_file_atomic((fs::path(staged.path()) / "report.md").string(), md);

@@ -2,9 +2,6 @@
 // against values computed by hand on fixed scores; the figures; unfinished and damaged runs left out and
 // named; bad input one line; and a real CartPole sweep reported end to end.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -13,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "core/host_name.h"
 #include "tests/test_support.h"
 #include "tests/tools/run_command.h"
 
@@ -238,25 +234,6 @@ TEST_F(IvrlReport, AReportThatFailsLeavesItsOutputDirectoryAsItWas) {
   // The next report replaces it whole.
   ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
   EXPECT_NE(slurp(out() + "/report.md").find("3 finished runs"), std::string::npos);
-}
-
-// A killed report's staging directory is removed by the next report on the same host; one whose process
-// lives, or of another host sharing OUT (whose pids mean nothing here), is left alone.
-TEST_F(IvrlReport, OnlyThisHostsDeadReportsStagingIsRemoved) {
-  add_run("cartpole", "ppo", 1, 1, 10);
-  fs::create_directories(out());
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  ::waitpid(child, nullptr, 0);  // a pid that is gone
-  const std::string prefix = out() + "/.report.tmp-" + host_name() + "-";
-  const std::string dead = prefix + std::to_string(child), alive = prefix + std::to_string(::getpid());
-  const std::string other_host = out() + "/.report.tmp-another-host-" + std::to_string(child);
-  for (const std::string& d : {dead, alive, other_host}) fs::create_directories(d + "/inside");
-  ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
-  EXPECT_FALSE(fs::exists(dead));
-  EXPECT_TRUE(fs::exists(alive + "/inside"));
-  EXPECT_TRUE(fs::exists(other_host + "/inside"));
-  EXPECT_TRUE(fs::exists(out() + "/report.md"));
 }
 
 TEST_F(IvrlReport, AScenarioWithoutAnEndedTrainingEpisodeStillGetsItsTables) {

@@ -160,8 +160,11 @@ TEST_F(IvrlTrainSafety, ARunDirectoryRemovedWhileTrainingIsNotRecreated) {
   if (trainer == 0) {
     const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fd, 2);
+    ::dup2(::open("/dev/null", O_WRONLY), 1);  // ctest waits on the test's stdout
+    // No checkpoint or evaluation writes: the removal below does not race with files being created.
     ::execl(IVRL_TRAIN_PATH, IVRL_TRAIN_PATH, "--algo", "ppo", "--env", "cartpole", "--steps", "100000000", "--set",
-            "log_interval=2048", "--run-dir", run.c_str(), static_cast<char*>(nullptr));
+            "log_interval=2048", "--set", "checkpoint_interval=1000000000", "--set", "eval_interval=0", "--run-dir",
+            run.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Wait for the first progress row: training is under way.
@@ -174,7 +177,9 @@ TEST_F(IvrlTrainSafety, ARunDirectoryRemovedWhileTrainingIsNotRecreated) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const bool training = lines() >= 2;
-  if (training) fs::remove_all(run);
+  std::error_code removed;
+  if (training) fs::remove_all(run, removed);
+  EXPECT_FALSE(removed) << removed.message();
   // It stops at its next progress row (a fraction of a second); a minute means it never noticed.
   int status = 0;
   const auto end_by = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -1,0 +1,218 @@
+#include "core/sweep_runs.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <system_error>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/json_reader.h"
+#include "core/memory.h"
+#include "core/progress.h"
+#include "core/sweep_grid.h"
+#include "core/text.h"
+#include "core/yaml_document.h"
+
+namespace ivrl {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The eval.json members the report reads.
+constexpr const char* kEvalKeys[] = {
+    "steps", "score_mean", "kills_mean", "episode_tics_mean", "final_health_mean", "final_ammo_mean", "goal_mean"};
+
+/// Whether `column` of progress.csv is one the report averages (the others are not read).
+bool reported_column(const std::string& column) {
+  return column == "score_mean" || column == "innate_return_mean" || column.rfind("needs_", 0) == 0;
+}
+
+/// The subdirectories of `dir`, sorted. Symbolic links to directories are named in `links` (as `prefix` +
+/// their name) and left out: a report reads only a sweep's own directories, as ivrl-sweep writes only into its
+/// own.
+std::vector<fs::path> subdirectories(const fs::path& dir, const std::string& prefix, std::vector<std::string>* links) {
+  std::vector<fs::path> dirs;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::error_code error;
+    if (entry.symlink_status().type() == fs::file_type::directory) {
+      dirs.push_back(entry.path());
+    } else if (entry.is_symlink() && fs::is_directory(entry.path(), error)) {
+      links->push_back(prefix + entry.path().filename().string());
+    }
+  }
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+/// ignored), so that committed outputs stay readable.
+struct RunIdentity {
+  std::string env;  ///< env.name ("" in a config without it)
+  std::string algo;
+  std::int64_t seed = -1;
+  std::int64_t steps = 0;
+};
+
+RunIdentity read_identity(const fs::path& path, const std::string& dir) {
+  const std::string file = (path / "config.yaml").string();
+  const YAML::Node yaml = parse_yaml_document(read_file(file, kMaxConfigFileBytes), file);
+  RunIdentity id;
+  try {
+    id.algo = yaml["algo"].as<std::string>();
+    id.seed = yaml["seed"].as<std::int64_t>();
+    id.steps = yaml["steps"].as<std::int64_t>();
+    if (yaml["env"] && yaml["env"]["name"]) id.env = yaml["env"]["name"].as<std::string>();
+  } catch (const YAML::Exception&) {
+    throw UsageError(fmt::format("{}/config.yaml: needs algo, seed and steps", dir));
+  }
+  const std::string algo_dir = path.parent_path().filename().string();
+  if (id.algo != sweep_algo_of(algo_dir) || fmt::format("seed{}", id.seed) != path.filename().string()) {
+    throw UsageError(
+        fmt::format("{}/config.yaml: is algo {} seed {}, which is not where it lies; move it to "
+                    "ENV/{}[@VARIANT]/seed{}",
+                    dir, printable(id.algo), id.seed, printable(id.algo), id.seed));
+  }
+  const std::string env_dir = path.parent_path().parent_path().filename().string();
+  if (!id.env.empty() && sweep_env_dir_name(id.env) != env_dir) {
+    throw UsageError(fmt::format("{}/config.yaml: is a run on env {}, which is not where it lies; move it to {}/{}/{}",
+                                 dir, printable(id.env), printable(sweep_env_dir_name(id.env)), algo_dir,
+                                 path.filename().string()));
+  }
+  return id;
+}
+
+/// Checks that env_steps, the first column, is finite and increasing (a damaged file is refused).
+void check_progress(const CsvTable& table, const std::string& dir) {
+  if (table.columns.empty() || table.columns[0] != "env_steps") {
+    throw UsageError(fmt::format("{}/progress.csv: not a progress.csv (its first column is not env_steps)", dir));
+  }
+  double last = -1;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const double steps = table.rows[i][0];
+    if (!std::isfinite(steps) || steps <= last || steps > 1e15) {
+      throw UsageError(fmt::format("{}/progress.csv:{}: env_steps is not increasing; the file is damaged", dir, i + 2));
+    }
+    last = steps;
+  }
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    if (!reported_column(table.columns[c])) continue;
+    for (std::size_t i = 0; i < table.rows.size(); ++i) {
+      const double v = table.rows[i][c];
+      if (std::isfinite(v) && std::abs(v) > kMaxReportedMagnitude) {
+        throw UsageError(fmt::format("{}/progress.csv:{}: {} is {}, beyond any score; the file is damaged", dir, i + 2,
+                                     table.columns[c], v));
+      }
+    }
+  }
+}
+
+/// eval.json's numbers; throws naming the member when one the report reads is not a number or is out of range.
+std::map<std::string, double> read_eval(const fs::path& file, const std::string& dir) {
+  std::set<std::string> others;
+  std::map<std::string, double> eval = read_json_numbers(file.string(), &others);
+  for (const char* key : kEvalKeys) {
+    if (others.count(key) != 0) {
+      throw UsageError(fmt::format("{}/eval.json: '{}' is not a number; the file is damaged", dir, key));
+    }
+    const auto it = eval.find(key);
+    if (it != eval.end() && !(std::abs(it->second) <= kMaxReportedMagnitude)) {
+      throw UsageError(
+          fmt::format("{}/eval.json: '{}' is {}, out of range; the file is damaged", dir, key, it->second));
+    }
+  }
+  return eval;
+}
+
+/// Reads one run directory; nothing when it has not finished: no eval.json, or one from fewer steps than the
+/// run's total (a run resumed to a larger total keeps its old eval.json until it ends); then `unfinished`
+/// names it.
+std::optional<SweepRun> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
+  const RunIdentity id = read_identity(path, dir);
+  SweepRun run{dir, read_csv_numbers((path / "progress.csv").string()), std::nan(""), {}};
+  check_progress(run.progress, dir);
+  const fs::path eval = path / "eval.json";
+  std::error_code error;
+  if (fs::is_regular_file(eval, error)) run.eval = read_eval(eval, dir);
+  const auto steps = run.eval.find("steps");
+  if (steps == run.eval.end() || !(steps->second >= static_cast<double>(id.steps))) {
+    const double last_step = run.progress.rows.empty() ? 0 : run.progress.rows.back()[0];
+    *unfinished = fmt::format("{} ({} of {} steps)", dir, format_count(static_cast<std::int64_t>(last_step)),
+                              format_count(id.steps));
+    return std::nullopt;
+  }
+  run.train_score = last_finite_value(run.progress, "score_mean");
+  return run;
+}
+
+}  // namespace
+
+SweepRuns read_sweep_runs(const std::string& root) {
+  if (!fs::is_directory(root)) {
+    throw UsageError(fmt::format("{}: not a directory; give an ivrl-sweep root (its --root)", root));
+  }
+  SweepRuns sweep;
+  std::size_t seen = 0;
+  std::uintmax_t bytes = 0;  // of the progress files read: the tables are kept in memory
+  std::vector<std::string> links;
+  for (const fs::path& env : subdirectories(root, "", &links)) {
+    const std::string env_name = env.filename().string();
+    for (const fs::path& algo : subdirectories(env, env_name + "/", &links)) {
+      const std::string algo_name = env_name + "/" + algo.filename().string();
+      for (const fs::path& seed : subdirectories(algo, algo_name + "/", &links)) {
+        std::error_code error;
+        const bool has_run_file = fs::exists(seed / "config.yaml", error) || fs::exists(seed / "eval.json", error) ||
+                                  fs::exists(seed / "progress.csv", error);
+        if (!has_run_file) continue;
+        if (++seen > kMaxSweepCells) {
+          throw UsageError(fmt::format("{}: holds more than {} runs; report on a smaller sweep", root, kMaxSweepCells));
+        }
+        const std::string dir = algo_name + "/" + seed.filename().string();
+        const std::uintmax_t size = fs::file_size(seed / "progress.csv", error);
+        const bool oversized = !error && size > kMaxRunProgressBytes;  // left out below, unread
+        bytes += error || oversized ? 0 : size;
+        if (bytes > kMaxSweepProgressBytes) {
+          throw UsageError(fmt::format("{}: its progress.csv files exceed {} in all; report on a smaller sweep", root,
+                                       format_bytes(kMaxSweepProgressBytes)));
+        }
+        try {
+          if (oversized) {
+            throw UsageError(fmt::format("{}/progress.csv: is larger than {}, more than any run logs", dir,
+                                         format_bytes(kMaxRunProgressBytes)));
+          }
+          std::string unfinished;
+          std::optional<SweepRun> run = read_run(seed, dir, &unfinished);
+          if (!run) {
+            sweep.unfinished.push_back(unfinished);
+            continue;
+          }
+          sweep.envs[env.filename().string()][algo.filename().string()].push_back(std::move(*run));
+          ++sweep.finished;
+        } catch (const std::exception& e) {  // ivrl's errors and the filesystem's (a permission, say)
+          const std::string what = e.what();
+          sweep.skipped.push_back(fmt::format("{}: {}", dir, printable(what.substr(0, what.find('\n')))));
+        }
+      }
+    }
+  }
+  for (const std::string& link : links) {
+    sweep.skipped.push_back(
+        fmt::format("{}: is a symbolic link (a report reads only the sweep's own directories)", printable(link)));
+  }
+  return sweep;
+}
+
+double last_finite_value(const CsvTable& table, const std::string& column) {
+  const int col = table.column(column);
+  for (auto row = table.rows.rbegin(); col >= 0 && row != table.rows.rend(); ++row) {
+    if (std::isfinite((*row)[static_cast<std::size_t>(col)])) return (*row)[static_cast<std::size_t>(col)];
+  }
+  return std::nan("");
+}
+
+}  // namespace ivrl

@@ -1,0 +1,101 @@
+#include "core/sweep_runs.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "core/error.h"
+#include "tests/test_support.h"
+
+namespace ivrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ivrl::testing::ScratchDir;
+using ivrl::testing::write_text;
+
+// ROOT/ENV/GROUP/seedS with a config.yaml for `algo` (default: GROUP's), two progress rows (the last score
+// `train`) and, when `greedy` is finite, an eval.json of 2,000 steps.
+void add_run(const std::string& root, const std::string& env, const std::string& group, int seed, double greedy,
+             const std::string& train, std::string algo = "") {
+  const std::string dir = fmt::format("{}/{}/{}/seed{}", root, env, group, seed);
+  if (algo.empty()) algo = group.substr(0, group.find('@'));
+  fs::create_directories(dir);
+  write_text(dir + "/config.yaml",
+             fmt::format("algo: {}\nenv: {{name: {}}}\nsteps: 2000\nseed: {}\n", algo, env, seed));
+  write_text(dir + "/progress.csv",
+             fmt::format("env_steps,score_mean,needs_kills\n1000,3.5,0.5\n1500,{},0.7\n", train));
+  if (std::isfinite(greedy)) {
+    write_text(dir + "/eval.json",
+               fmt::format("{{\"steps\": 2000, \"score_mean\": {}, \"algo\": \"{}\"}}", greedy, algo));
+  }
+}
+
+TEST(SweepRuns, FinishedRunsAreReadUnfinishedListedAndDamagedOnesNamed) {
+  ScratchDir dir;
+  const std::string root = dir.file("sweep");
+  add_run(root, "cartpole", "ppo", 1, 7.5, "nan");         // finished; the last finite training score is 3.5
+  add_run(root, "cartpole", "ppo@short", 2, 1, "4.25");    // a variant
+  add_run(root, "cartpole", "ppo", 3, std::nan(""), "2");  // no eval.json yet
+  add_run(root, "cartpole", "a2c", 4, 1, "2", "ppo");      // a ppo run under a2c/
+  fs::create_directories(root + "/cartpole/ppo/notes");    // no run files: not a run
+  fs::create_directory_symlink(root + "/cartpole/ppo/seed1", root + "/cartpole/ppo/seed9");
+
+  const SweepRuns sweep = read_sweep_runs(root);
+  EXPECT_EQ(sweep.finished, 2U);
+  ASSERT_EQ(sweep.envs.size(), 1U);
+  const AlgoRuns& runs = sweep.envs.at("cartpole");
+  ASSERT_EQ(runs.size(), 2U);
+  ASSERT_EQ(runs.at("ppo").size(), 1U);
+  const SweepRun& run = runs.at("ppo")[0];
+  EXPECT_EQ(run.dir, "cartpole/ppo/seed1");
+  EXPECT_EQ(run.train_score, 3.5);
+  EXPECT_EQ(run.eval.at("score_mean"), 7.5);
+  EXPECT_EQ(run.eval.at("steps"), 2000);
+  EXPECT_EQ(run.eval.count("algo"), 0U);  // not a number
+  ASSERT_EQ(run.progress.rows.size(), 2U);
+  EXPECT_EQ(runs.at("ppo@short")[0].train_score, 4.25);
+  EXPECT_EQ(sweep.unfinished, std::vector<std::string>{"cartpole/ppo/seed3 (1,500 of 2,000 steps)"});
+  ASSERT_EQ(sweep.skipped.size(), 2U);
+  EXPECT_EQ(sweep.skipped[0],
+            "cartpole/a2c/seed4: cartpole/a2c/seed4/config.yaml: is algo ppo seed 4, which is not where it lies; "
+            "move it to ENV/ppo[@VARIANT]/seed4");
+  EXPECT_EQ(sweep.skipped[1],
+            "cartpole/ppo/seed9: is a symbolic link (a report reads only the sweep's own directories)");
+}
+
+TEST(SweepRuns, OutOfRangeAndOversizedRunsAreLeftOutAndARootMustBeADirectory) {
+  ScratchDir dir;
+  const std::string root = dir.file("sweep");
+  add_run(root, "arena", "dqn", 1, 1e13, "1");
+  add_run(root, "arena", "dqn", 2, 1, "2e12");
+  add_run(root, "arena", "dqn", 3, 1, "1");
+  fs::resize_file(root + "/arena/dqn/seed3/progress.csv", kMaxRunProgressBytes + 1);
+  const SweepRuns sweep = read_sweep_runs(root);
+  EXPECT_EQ(sweep.finished, 0U);
+  ASSERT_EQ(sweep.skipped.size(), 3U);
+  EXPECT_NE(sweep.skipped[0].find("arena/dqn/seed1: arena/dqn/seed1/eval.json: 'score_mean' is "), std::string::npos)
+      << sweep.skipped[0];
+  EXPECT_NE(sweep.skipped[1].find("arena/dqn/seed2: arena/dqn/seed2/progress.csv:3: score_mean is "), std::string::npos)
+      << sweep.skipped[1];
+  EXPECT_NE(sweep.skipped[2].find("arena/dqn/seed3: arena/dqn/seed3/progress.csv: is larger than 67 MB"),
+            std::string::npos)
+      << sweep.skipped[2];
+  EXPECT_THROW(read_sweep_runs(root + "/arena/dqn/seed1/eval.json"), UsageError);
+}
+
+TEST(SweepRuns, LastFiniteValueSkipsTrailingNansAndMissingColumns) {
+  CsvTable table;
+  table.columns = {"env_steps", "score_mean"};
+  table.rows = {{1, 2.5}, {2, std::nan("")}};
+  EXPECT_EQ(last_finite_value(table, "score_mean"), 2.5);
+  EXPECT_TRUE(std::isnan(last_finite_value(table, "kills_mean")));
+  table.rows.clear();
+  EXPECT_TRUE(std::isnan(last_finite_value(table, "score_mean")));
+}
+
+}  // namespace
+}  // namespace ivrl
