@@ -314,7 +314,11 @@ struct Trainer::State {
                     kExitFailure);
       }
       const fs::path diagnostic = fs::path(run().checkpoints_path()) / fmt::format("nonfinite-step{}", e.step());
-      write_checkpoint(diagnostic.string(), *loop, texts, meta());
+      try {
+        write_checkpoint(diagnostic.string(), *loop, texts, meta());
+      } catch (const Error& failed) {  // the value and the step come first; then why there is no checkpoint
+        throw Error(fmt::format("{} [no diagnostic checkpoint: {}]", e.what(), failed.what()), failed.exit_code());
+      }
       throw Error(fmt::format("{} [diagnostic checkpoint: {}]", e.what(), diagnostic.string()), kExitFailure);
     }
   }

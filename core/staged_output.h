@@ -3,7 +3,8 @@
 // directory, OUT/.WHAT.tmp-HOST-PID, and renamed into OUT together once all exist. Destroying the object removes
 // the staging directory with whatever is in it, so a failure half way (a tool that fails, a full disk) leaves
 // OUT as it was. Staging directories of killed processes on this host are removed when the next one starts;
-// another host's are left alone (its pids are not this one's).
+// another host's are left alone (its pids are not this one's), except directories in the form versions before
+// the host was in the name used (OUT/.WHAT.tmp-PID), which are taken as this host's.
 
 #include <string>
 #include <vector>

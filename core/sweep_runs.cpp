@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 #include <system_error>
@@ -34,12 +35,34 @@ bool reported_column(const std::string& column) {
   return column == "score_mean" || column == "innate_return_mean" || column.rfind("needs_", 0) == 0;
 }
 
+/// What read_sweep_runs has found so far: damaged runs are named as they are found.
+class Findings {
+ public:
+  Findings(SweepRuns* sweep, const std::function<void(const std::string&)>& on_skipped)
+      : sweep_(sweep), on_skipped_(on_skipped) {}
+  void skip(const std::string& what, const std::string& why) {
+    sweep_->skipped.push_back(fmt::format("{}: {}", printable(what), printable(why.substr(0, why.find('\n')))));
+    if (on_skipped_) on_skipped_(sweep_->skipped.back());
+  }
+
+ private:
+  SweepRuns* sweep_;
+  const std::function<void(const std::string&)>& on_skipped_;
+};
+
 /// The subdirectories of `dir`, sorted. Symbolic links to directories are named in `links` (as `prefix` +
 /// their name) and left out: a report reads only a sweep's own directories, as ivrl-sweep writes only into its
-/// own.
-std::vector<fs::path> subdirectories(const fs::path& dir, const std::string& prefix, std::vector<std::string>* links) {
+/// own. A directory that cannot be listed is named in `findings` (as `name`) and has none.
+std::vector<fs::path> subdirectories(const fs::path& dir, const std::string& name, const std::string& prefix,
+                                     std::vector<std::string>* links, Findings* findings) {
   std::vector<fs::path> dirs;
-  for (const auto& entry : fs::directory_iterator(dir)) {
+  std::error_code listing;
+  fs::directory_iterator it(dir, listing);
+  if (listing) {
+    findings->skip(name, "cannot be listed: " + listing.message());
+    return dirs;
+  }
+  for (const auto& entry : it) {
     std::error_code error;
     if (entry.symlink_status().type() == fs::file_type::directory) {
       dirs.push_back(entry.path());
@@ -51,6 +74,7 @@ std::vector<fs::path> subdirectories(const fs::path& dir, const std::string& pre
   return dirs;
 }
 
+/// What the report needs from a run's config.yaml, read leniently (keys other versions add or drop are
 /// ignored), so that committed outputs stay readable.
 struct RunIdentity {
   std::string env;  ///< env.name ("" in a config without it)
@@ -152,27 +176,40 @@ std::optional<SweepRun> read_run(const fs::path& path, const std::string& dir, s
 
 }  // namespace
 
-SweepRuns read_sweep_runs(const std::string& root) {
+SweepRuns read_sweep_runs(const std::string& root, const std::function<void(const std::string&)>& on_skipped) {
   if (!fs::is_directory(root)) {
     throw UsageError(fmt::format("{}: not a directory; give an ivrl-sweep root (its --root)", root));
   }
   SweepRuns sweep;
+  Findings findings(&sweep, on_skipped);
   std::size_t seen = 0;
   std::uintmax_t bytes = 0;  // of the progress files read: the tables are kept in memory
   std::vector<std::string> links;
-  for (const fs::path& env : subdirectories(root, "", &links)) {
+  const auto has_run_file = [](const fs::path& seed, std::error_code& error) {
+    for (const char* file : {"config.yaml", "eval.json", "progress.csv"}) {
+      if (fs::exists(seed / file, error)) return true;
+      if (error) return false;
+    }
+    return false;
+  };
+  std::error_code unlisted;
+  if (fs::directory_iterator(root, unlisted); unlisted) {
+    throw UsageError(fmt::format("{}: cannot be listed: {}", root, unlisted.message()));
+  }
+  for (const fs::path& env : subdirectories(root, root, "", &links, &findings)) {
     const std::string env_name = env.filename().string();
-    for (const fs::path& algo : subdirectories(env, env_name + "/", &links)) {
+    for (const fs::path& algo : subdirectories(env, env_name, env_name + "/", &links, &findings)) {
       const std::string algo_name = env_name + "/" + algo.filename().string();
-      for (const fs::path& seed : subdirectories(algo, algo_name + "/", &links)) {
+      for (const fs::path& seed : subdirectories(algo, algo_name, algo_name + "/", &links, &findings)) {
+        const std::string dir = algo_name + "/" + seed.filename().string();
         std::error_code error;
-        const bool has_run_file = fs::exists(seed / "config.yaml", error) || fs::exists(seed / "eval.json", error) ||
-                                  fs::exists(seed / "progress.csv", error);
-        if (!has_run_file) continue;
+        if (!has_run_file(seed, error)) {
+          if (error) findings.skip(dir, "cannot be read: " + error.message());
+          continue;
+        }
         if (++seen > kMaxSweepCells) {
           throw UsageError(fmt::format("{}: holds more than {} runs; report on a smaller sweep", root, kMaxSweepCells));
         }
-        const std::string dir = algo_name + "/" + seed.filename().string();
         const std::uintmax_t size = fs::file_size(seed / "progress.csv", error);
         const bool oversized = !error && size > kMaxRunProgressBytes;  // left out below, unread
         bytes += error || oversized ? 0 : size;
@@ -194,15 +231,13 @@ SweepRuns read_sweep_runs(const std::string& root) {
           sweep.envs[env.filename().string()][algo.filename().string()].push_back(std::move(*run));
           ++sweep.finished;
         } catch (const std::exception& e) {  // ivrl's errors and the filesystem's (a permission, say)
-          const std::string what = e.what();
-          sweep.skipped.push_back(fmt::format("{}: {}", dir, printable(what.substr(0, what.find('\n')))));
+          findings.skip(dir, e.what());
         }
       }
     }
   }
   for (const std::string& link : links) {
-    sweep.skipped.push_back(
-        fmt::format("{}: is a symbolic link (a report reads only the sweep's own directories)", printable(link)));
+    findings.skip(link, "is a symbolic link (a report reads only the sweep's own directories)");
   }
   return sweep;
 }

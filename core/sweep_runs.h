@@ -1,11 +1,14 @@
 #pragma once
 // The runs of a sweep root (ivrl-sweep's ROOT/ENV/ALGO[@VARIANT]/seedS run directories) as a report reads them:
 // each finished run's progress table, last training score and eval.json numbers; unfinished runs listed; damaged
-// ones (unreadable or missing files, a config that is not where it lies, non-number or out-of-range values, an
-// oversized progress.csv, a symbolic link) named with the reason and left out. Sizes are bounded before reading.
+// ones (unreadable or missing files or directories, a config that is not where it lies, non-number or out-of-range
+// values, an oversized progress.csv, a symbolic link) named with the reason and left out. Sizes are bounded before
+// reading.
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,8 +21,8 @@ namespace ivrl {
 struct SweepRun {
   std::string dir;  ///< ENV/ALGO/seedS
   CsvTable progress;
-  double train_score = 0;              ///< the last finite score_mean (last 100 episodes), NaN when none
-  std::map<std::string, double> eval;  ///< eval.json's numbers
+  double train_score = std::numeric_limits<double>::quiet_NaN();  ///< the last finite score_mean (last 100 episodes)
+  std::map<std::string, double> eval;                             ///< eval.json's numbers
 };
 
 /// The finished runs of one env, by algo directory name (ALGO or ALGO@VARIANT).
@@ -43,9 +46,10 @@ inline constexpr std::uintmax_t kMaxRunProgressBytes = std::uintmax_t{64} << 20;
 inline constexpr double kMaxReportedMagnitude = 1e12;
 
 /// Every ENV/ALGO/seedS run directory under `root` (directories without config.yaml, progress.csv or eval.json
-/// are not runs). Throws UsageError when `root` is not a directory or holds more than kMaxSweepCells runs or
-/// kMaxSweepProgressBytes of progress files.
-SweepRuns read_sweep_runs(const std::string& root);
+/// are not runs); `on_skipped` (if given) is told each damaged run as it is found, so what was found before a
+/// refusal is still said. Throws UsageError when `root` is not a directory that can be listed or holds more
+/// than kMaxSweepCells runs or kMaxSweepProgressBytes of progress files.
+SweepRuns read_sweep_runs(const std::string& root, const std::function<void(const std::string&)>& on_skipped = {});
 
 /// The last finite value of `column` in `table` (NaN when there is none or no such column).
 double last_finite_value(const CsvTable& table, const std::string& column);

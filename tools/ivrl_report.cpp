@@ -76,8 +76,8 @@ std::vector<std::string> needs_columns(const CsvTable& table) {
 }
 /// The sweep's runs; each damaged one is named on stderr as left out. Throws UsageError when none finished.
 Sweep read_sweep(const std::string& root) {
-  Sweep sweep = read_sweep_runs(root);
-  for (const std::string& s : sweep.skipped) fmt::print(stderr, "ivrl-report: left out {}\n", printable(s));
+  Sweep sweep =
+      read_sweep_runs(root, [](const std::string& s) { fmt::print(stderr, "ivrl-report: left out {}\n", s); });
   if (sweep.finished == 0) {
     throw UsageError(
         fmt::format("{}: holds no finished run (ENV/ALGO/seedS with eval.json){}", root,
@@ -484,7 +484,7 @@ std::string Report::markdown() {
   md += profile_figure();
   if (!sweep_.unfinished.empty()) {
     md += "## Unfinished runs (left out)\n\n";
-    for (const std::string& u : sweep_.unfinished) md += "- " + u + "\n";
+    for (const std::string& u : sweep_.unfinished) md += "- " + printable(u) + "\n";
     md += "\n";
   }
   if (!sweep_.skipped.empty()) {

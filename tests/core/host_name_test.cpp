@@ -18,7 +18,9 @@ TEST(HostName, IsThisMachinesNameAsOneSafeFileNameComponent) {
   char host[256] = {};
   ASSERT_EQ(::gethostname(host, sizeof(host) - 1), 0);
   const std::string raw(host);
-  if (raw.size() <= 64 && raw.find_first_not_of(safe) == std::string::npos) {
+  if (raw.empty()) {
+    EXPECT_EQ(name, "localhost");
+  } else if (raw.size() <= 64 && raw.find_first_not_of(safe) == std::string::npos) {
     EXPECT_EQ(name, raw);
   } else {
     ASSERT_GE(name.size(), 10U);  // at most 55 characters, '-' and the whole name's checksum in 8 hex digits

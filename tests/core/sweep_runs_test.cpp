@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
+#include "core/sweep_grid.h"
 #include "tests/test_support.h"
 
 namespace ivrl {
@@ -85,6 +87,44 @@ TEST(SweepRuns, OutOfRangeAndOversizedRunsAreLeftOutAndARootMustBeADirectory) {
             std::string::npos)
       << sweep.skipped[2];
   EXPECT_THROW(read_sweep_runs(root + "/arena/dqn/seed1/eval.json"), UsageError);
+}
+
+// The bounds hold before anything is read, and what was found before a refusal is still said.
+TEST(SweepRuns, TooManyRunsOrProgressBytesAreRefusedAfterNamingWhatWasFound) {
+  ScratchDir dir;
+  const std::string root = dir.file("sweep");
+  add_run(root, "arena", "a2c", 1, 1, "1", "ppo");  // damaged: a ppo run under a2c/
+  for (int seed = 1; seed <= 5; ++seed) {
+    add_run(root, "arena", "dqn", seed, 1, "1");
+    fs::resize_file(fmt::format("{}/arena/dqn/seed{}/progress.csv", root, seed), 60 << 20);  // sparse
+  }
+  std::vector<std::string> told;
+  const auto tell = [&](const std::string& s) { told.push_back(s); };
+  try {
+    read_sweep_runs(root, tell);
+    ADD_FAILURE() << "five 60 MiB progress files were read";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find(": its progress.csv files exceed 268 MB in all"), std::string::npos)
+        << e.what();
+  }
+  // The misplaced run, then the four padded progress files read before the fifth broke the budget (their NUL
+  // bytes make them damaged too).
+  ASSERT_EQ(told.size(), 5U);
+  EXPECT_EQ(told[0].rfind("arena/a2c/seed1: ", 0), 0U) << told[0];
+  EXPECT_EQ(told[4].rfind("arena/dqn/seed4: " + root + "/arena/dqn/seed4/progress.csv:4: ", 0), 0U) << told[4];
+
+  const std::string many = dir.file("many");
+  for (std::size_t seed = 0; seed <= kMaxSweepCells; ++seed) {
+    fs::create_directories(fmt::format("{}/cartpole/ppo/seed{}", many, seed));
+    write_text(fmt::format("{}/cartpole/ppo/seed{}/config.yaml", many, seed), "");
+  }
+  try {
+    read_sweep_runs(many);
+    ADD_FAILURE() << "more than kMaxSweepCells runs were read";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find(fmt::format(": holds more than {} runs", kMaxSweepCells)), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SweepRuns, LastFiniteValueSkipsTrailingNansAndMissingColumns) {
