@@ -66,6 +66,7 @@ struct Cell {
   CellState state = CellState::kNew;
   bool export_finished = false;  ///< the export directory holds this cell's finished run: it is not overwritten
   std::vector<std::string> argv;
+  std::string settings;  ///< the cell's resolved config (YAML) that stored runs and exports must match
 };
 
 const char* state_name(CellState s) {
@@ -164,16 +165,20 @@ std::vector<std::string> thread_sets(const agents::TrainConfig& resolved, const 
   return sets;
 }
 
-/// Throws UsageError when the run directory `dir` holds a run made with other settings than `resolved` (the
-/// threads aside, which the sweep chooses): rerunning a changed grid on the same root must not mix settings.
-void check_same_settings(const agents::TrainConfig& resolved, const std::string& dir, const std::string& fix) {
+/// A resolved config as the YAML that check_same_settings compares.
+std::string settings_yaml(const agents::TrainConfig& resolved) {
   agents::TrainConfig copy = resolved;
   ConfigSchema schema;
   copy.describe(schema);
+  return to_yaml(schema);
+}
+
+/// Throws UsageError when the run directory `dir` holds a run made with other settings than `settings` (the
+/// threads aside, which the sweep chooses): rerunning a changed grid on the same root must not mix settings.
+void check_same_settings(const std::string& settings, const std::string& dir, const std::string& fix) {
   const std::string path = (fs::path(dir) / "config.yaml").string();
-  const std::optional<agents::ConfigDifference> d =
-      agents::config_difference(read_file(path, kMaxConfigFileBytes), path, to_yaml(schema), "the grid",
-                                {"steps", "torch_threads", "env_threads"});
+  const std::optional<agents::ConfigDifference> d = agents::config_difference(
+      read_file(path, kMaxConfigFileBytes), path, settings, "the grid", {"steps", "torch_threads", "env_threads"});
   if (d) {
     throw UsageError(
         fmt::format("{}: holds a run made with other settings than the grid's (stored '{}', grid '{}'); "
@@ -213,8 +218,9 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
                              const std::string& train, const std::string& export_dir) {
   std::vector<Cell> cells;
   for (const SweepCell& c : sweep_cells(grid)) {
-    Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, false, {}};
+    Cell cell{c, (fs::path(root) / c.dir).string(), CellState::kNew, false, {}, {}};
     const agents::TrainConfig resolved = resolve_cell(grid, c, c.sets, source);
+    cell.settings = settings_yaml(resolved);
     check_cell_paths(root, c.dir, true, "--root");
     const std::optional<double> done = finished_steps(cell.run_dir);
     std::optional<double> exported;
@@ -222,7 +228,7 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
       check_cell_paths(export_dir, c.dir, false, "--export");
       const std::string exported_dir = (fs::path(export_dir) / c.dir).string();
       if (fs::exists(fs::path(exported_dir) / "config.yaml")) {
-        check_same_settings(resolved, exported_dir, "choose another --export");
+        check_same_settings(cell.settings, exported_dir, "choose another --export");
       }
       exported = finished_steps(exported_dir);
     }
@@ -235,7 +241,7 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
       cell.state = CellState::kPartial;
     }
     if (cell.state == CellState::kDone || cell.state == CellState::kPartial) {
-      check_same_settings(resolved, cell.run_dir, "choose another --root");
+      check_same_settings(cell.settings, cell.run_dir, "choose another --root");
     }
     std::vector<std::string> sets = thread_sets(resolved, cell, share);
     sets.insert(sets.end(), c.sets.begin(), c.sets.end());
@@ -361,11 +367,18 @@ class StatusBoard {
 };
 
 /// Copies a finished run's small outputs (config.yaml, progress.csv, eval.json) to `export_root`/ENV/ALGO/seedS,
-/// each file atomically: what can be committed, and what ivrl-report reads. Returns the reason it could not
-/// ("" on success): a failed export is reported like a failed run and stops nothing.
-std::string export_cell(const Cell& cell, const std::string& export_root) {
+/// each file atomically: what can be committed, and what ivrl-report reads. What another sweep exported there
+/// since the plan is checked again: a finished export of the same settings is kept as it is, one of other
+/// settings is refused. Returns the reason it could not ("" on success, or when kept): a failed export is
+/// reported like a failed run and stops nothing.
+std::string export_cell(const Cell& cell, const std::string& export_root, std::int64_t steps) {
   try {
     const fs::path to = fs::path(export_root) / cell.cell.dir;
+    if (fs::exists(to / "config.yaml")) {
+      check_same_settings(cell.settings, to.string(), "choose another --export");
+      const std::optional<double> finished = finished_steps(to.string());
+      if (finished && *finished >= static_cast<double>(steps)) return "";
+    }
     fs::create_directories(to);
     for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
       write_file_atomic((to / name).string(), read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
@@ -489,7 +502,7 @@ int sweep(const SweepFlags& flags) {
   if (!flags.export_dir.empty()) {
     for (const Cell& cell : cells) {
       if (cell.state != CellState::kDone || cell.export_finished) continue;
-      const std::string why = export_cell(cell, flags.export_dir);
+      const std::string why = export_cell(cell, flags.export_dir, grid.steps);
       if (!why.empty()) failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));
     }
   }
@@ -524,7 +537,7 @@ int sweep(const SweepFlags& flags) {
                                (!end.exit.exited && (end.exit.signal == SIGINT || end.exit.signal == SIGTERM));
       if (end.ok() && steps && *steps >= static_cast<double>(grid.steps)) {
         ++done;
-        const std::string why = flags.export_dir.empty() ? "" : export_cell(cell, flags.export_dir);
+        const std::string why = flags.export_dir.empty() ? "" : export_cell(cell, flags.export_dir, grid.steps);
         if (!why.empty()) {
           ++failed;
           failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));

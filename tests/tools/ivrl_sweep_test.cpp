@@ -276,5 +276,51 @@ TEST_F(IvrlSweep, AnExportIsNeverOverwrittenByARunWithOtherSettingsOrReplacedOnc
   EXPECT_EQ(slurp(run_files + "/eval.json"), eval);
 }
 
+// Another sweep may export a cell while this one trains it (two grids exporting to one folder): at export
+// time a finished export of the same settings is kept as it is, and one of other settings is refused, never
+// copied over.
+TEST_F(IvrlSweep, AnExportMadeByAnotherSweepMeanwhileIsKeptOrRefusedNotOverwritten) {
+  const std::string one = dir_.file("one.yaml");
+  write_text(one, "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 30000\nset: [\"eval_episodes=2\"]\n");
+  const std::string exported = dir_.file("export");
+  const std::string run_files = exported + "/cartpole/ppo/seed1";
+  // Runs the sweep on a new root; once its run has started (its plan is made), puts an export in its way.
+  const auto sweep_with_export = [&](const std::string& name, const std::string& eval_episodes) {
+    const std::string sweep_root = dir_.file(name);
+    fs::remove_all(run_files);  // the plan sees no export
+    ChildProcess sweep = ChildProcess::start({IVRL_SWEEP_PATH, one, "--root", sweep_root, "--export", exported},
+                                             dir_.file(name + ".log"));
+    const std::string config = sweep_root + "/cartpole/ppo/seed1/config.yaml";
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(config) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_FALSE(sweep.poll().has_value()) << "the run ended before the export was put in its way";
+    fs::remove_all(run_files);
+    fs::create_directories(run_files);
+    std::string settings = slurp(config);
+    const std::size_t at = settings.find("eval_episodes: 2");
+    EXPECT_NE(at, std::string::npos) << settings;
+    if (at != std::string::npos) settings.replace(at, 16, "eval_episodes: " + eval_episodes);
+    write_text(run_files + "/config.yaml", settings);
+    write_text(run_files + "/progress.csv", "env_steps,score_mean\n30000,1\n");
+    write_text(run_files + "/eval.json", "{\"steps\": 30000, \"score_mean\": 1}");
+    return sweep.wait();
+  };
+  const ExitStatus same = sweep_with_export("same", "2");
+  EXPECT_TRUE(same.ok()) << slurp(dir_.file("same.log"));
+  EXPECT_EQ(slurp(run_files + "/eval.json"), "{\"steps\": 30000, \"score_mean\": 1}");  // kept
+
+  const ExitStatus other = sweep_with_export("other", "3");
+  EXPECT_TRUE(other.exited && other.status == 1) << slurp(dir_.file("other.log"));
+  EXPECT_NE(slurp(dir_.file("other.log"))
+                .find("cartpole/ppo/seed1: export to " + exported + " failed: " + run_files +
+                      ": holds a run made with other settings than the grid's"),
+            std::string::npos)
+      << slurp(dir_.file("other.log"));
+  EXPECT_EQ(slurp(run_files + "/eval.json"), "{\"steps\": 30000, \"score_mean\": 1}");
+  EXPECT_NE(slurp(run_files + "/config.yaml").find("eval_episodes: 3"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ivrl::testing
