@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -134,8 +135,10 @@ void check_output_path(const std::string& path, const std::string& flag) {
     throw IoError(fmt::format("{} {}: is a directory; give a file name", flag, shown));
   }
   const fs::file_type node = fs::symlink_status(path, error).type();
-  if (node != fs::file_type::not_found && node != fs::file_type::none && node != fs::file_type::regular &&
-      node != fs::file_type::symlink) {
+  if (node == fs::file_type::symlink) {  // e.g. /dev/stdout: the link would be replaced, or written through
+    throw IoError(fmt::format("{} {}: is a symbolic link; give the path of a regular file", flag, shown));
+  }
+  if (node != fs::file_type::not_found && node != fs::file_type::none && node != fs::file_type::regular) {
     throw IoError(fmt::format("{} {}: is a device, FIFO or socket, not a regular file; give a file name", flag, shown));
   }
   const fs::path folder = fs::absolute(path, error).parent_path();
@@ -147,6 +150,58 @@ void check_output_path(const std::string& path, const std::string& flag) {
   }
   if (fs::exists(path, error) && ::access(path.c_str(), W_OK) != 0) {
     throw IoError(fmt::format("{} {}: the file exists and is read-only", flag, shown));
+  }
+}
+
+StagedFile::StagedFile(const std::string& path) : path_(path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::random_device random;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const fs::path name = target.parent_path() / fmt::format(".{}.tmp-{}-{:08x}{}", target.stem().string(), ::getpid(),
+                                                             random(), target.extension().string());
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+      ::close(fd);
+      temp_ = name.string();
+      return;
+    }
+    if (errno != EEXIST) {
+      const int e = errno;
+      throw IoError(fmt::format("{}: cannot create a file beside it: {}", path, std::strerror(e)),
+                    exit_code_for_errno(e));
+    }
+  }
+  throw IoError(fmt::format("{}: cannot write: 16 temporary names beside it are taken", path));
+}
+
+StagedFile::~StagedFile() {
+  if (!committed_) ::unlink(temp_.c_str());
+}
+
+void StagedFile::commit() {
+  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const int e = errno;
+    throw IoError(fmt::format("{}: cannot put the finished file in place: {}", path_, std::strerror(e)),
+                  exit_code_for_errno(e));
+  }
+  committed_ = true;
+}
+
+void check_not_an_input(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path out = fs::weakly_canonical(fs::absolute(path, error), error);
+  for (const std::string& input : inputs) {
+    std::error_code missing;
+    const fs::path in = fs::canonical(input, missing);
+    if (missing) continue;
+    const bool inside =
+        fs::is_directory(in, missing) && std::mismatch(in.begin(), in.end(), out.begin(), out.end()).first == in.end();
+    if (out == in || inside) {
+      throw IoError(fmt::format("{} {}: would overwrite {}, which this command reads; choose another file", flag,
+                                printable(path), printable(input)));
+    }
   }
 }
 

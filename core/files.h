@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ivrl {
 
@@ -28,10 +29,35 @@ void write_file_atomic(const std::string& path, std::string_view content);
 void write_file_synced(const std::string& path, std::string_view content);
 
 /// Throws IoError (exit 2) naming `flag` unless an output file can be written at `path`: no control
-/// characters, not a directory, device, FIFO or socket, its folder exists and is writable, an existing file is
-/// writable. Tools call
-/// it before doing any work, so a bad output path is reported at once rather than after a long run.
+/// characters, not a directory, symbolic link, device, FIFO or socket, its folder exists and is writable, an existing
+/// file is writable. Tools call it before doing any work, so a bad output path is reported at once rather than after a
+/// long run.
 void check_output_path(const std::string& path, const std::string& flag);
+
+/// A new file made by a writer that takes a path (a video encoder): it writes `temp()`, a name beside `path`
+/// (.NAME.tmp-PID-RANDOM.EXT, the extension kept for writers that choose a format by it) created empty and
+/// exclusively, so never a link; commit() renames it to `path`. Destroyed before commit(), it removes the
+/// temporary: a failed or interrupted writer leaves no half-written file under the final name.
+class StagedFile {
+ public:
+  /// Throws IoError naming `path` when no temporary can be created beside it.
+  explicit StagedFile(const std::string& path);
+  ~StagedFile();
+  StagedFile(const StagedFile&) = delete;
+  StagedFile& operator=(const StagedFile&) = delete;
+
+  const std::string& temp() const { return temp_; }
+  /// Puts the finished temporary at the final path (replacing a file there). Throws IoError.
+  void commit();
+
+ private:
+  std::string path_, temp_;
+  bool committed_ = false;
+};
+
+/// Throws IoError (exit 2) naming `flag` when the output `path` is one of `inputs` (files this command reads)
+/// or lies inside one of them that is a directory (an output must never overwrite what it is made from).
+void check_not_an_input(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs);
 
 /// Puts the finished directory `staged` at `path` atomically: swapped in one step with an existing `path`
 /// (renameat2 RENAME_EXCHANGE), whose old contents are then removed, or renamed into place when `path` does

@@ -46,12 +46,21 @@ AgentVideoWriter::AgentVideoWriter(const std::string& path, const EnvSpec& spec,
   if (!std::filesystem::is_directory(parent)) {
     throw IoError(fmt::format("{}: cannot write the video: directory {} does not exist", path, parent.string()));
   }
-  writer_ = std::make_unique<cv::VideoWriter>(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                                              cv::Size(width(), height()), true);
-  if (!writer_->isOpened()) throw IoError(fmt::format("{}: cannot open for writing an MP4 video", path));
+  file_ = std::make_unique<StagedFile>(path);
+  writer_ =
+      std::make_unique<cv::VideoWriter>(file_->temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+                                        cv::Size(width(), height()), true);
+  if (!writer_->isOpened()) {
+    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
+  }
 }
 
 AgentVideoWriter::~AgentVideoWriter() = default;
+
+void AgentVideoWriter::finish() {
+  writer_->release();
+  file_->commit();
+}
 
 void AgentVideoWriter::write(const std::uint8_t* observation, const AgentPanel& panel) {
   const std::size_t plane = static_cast<std::size_t>(height_) * static_cast<std::size_t>(width_);

@@ -11,26 +11,41 @@
 
 namespace ivrl::envs {
 
-VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale) : scale_(scale) {
+namespace {
+
+// The staged file of a video at `path`, once the env is known to have pixels to record.
+std::string checked_video_path(const std::string& path, const EnvSpec& spec) {
   if (spec.obs_type != ObsType::kPixels || spec.obs_shape.size() != 3) {
     throw EnvError(fmt::format("--video: env '{}' has no pixel observation to record", spec.name));
   }
-  channels_ = spec.obs_shape[0];
-  height_ = spec.obs_shape[1];
-  width_ = spec.obs_shape[2];
   const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
   if (!std::filesystem::is_directory(parent)) {
     throw IoError(fmt::format("{}: cannot write the video: directory {} does not exist", path, parent.string()));
   }
+  return path;
+}
+
+}  // namespace
+
+VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale)
+    : file_(checked_video_path(path, spec)), scale_(scale) {
+  channels_ = spec.obs_shape[0];
+  height_ = spec.obs_shape[1];
+  width_ = spec.obs_shape[2];
   // FFmpeg explicitly: no silent fall-through to other backends (and their warnings) on failure.
-  writer_ = std::make_unique<cv::VideoWriter>(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                                              cv::Size(width_ * scale_, height_ * scale_), true);
+  writer_ = std::make_unique<cv::VideoWriter>(file_.temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                                              fps, cv::Size(width_ * scale_, height_ * scale_), true);
   if (!writer_->isOpened()) {
-    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; check the directory exists", path));
+    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
   }
 }
 
 VideoWriter::~VideoWriter() = default;
+
+void VideoWriter::finish() {
+  writer_->release();
+  file_.commit();
+}
 
 void VideoWriter::write(const std::uint8_t* observation) {
   const std::size_t plane = static_cast<std::size_t>(height_) * static_cast<std::size_t>(width_);

@@ -53,7 +53,8 @@ ivrl_add_test(envs_game_standard_scenarios_test SOURCES envs/game/standard_scena
 target_compile_definitions(envs_game_scenario_test PRIVATE IVRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 ivrl_add_test(tools_ivrl_rollout_test SOURCES tools/ivrl_rollout_test.cpp)
-target_compile_definitions(tools_ivrl_rollout_test PRIVATE IVRL_ROLLOUT_PATH="$<TARGET_FILE:ivrl-rollout>")
+target_compile_definitions(tools_ivrl_rollout_test PRIVATE IVRL_ROLLOUT_PATH="$<TARGET_FILE:ivrl-rollout>"
+                           IVRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tools_ivrl_rollout_test ivrl-rollout)
 ivrl_add_test(envs_game_items_skills_test SOURCES envs/game/items_skills_test.cpp LIBS ivrl_envs)
 ivrl_add_test(networks_layers_test TORCH SOURCES networks/layers_test.cpp LIBS ivrl_networks)

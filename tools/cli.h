@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -15,6 +17,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "tools/openmp_policy.h"
 
 namespace ivrl::tools {
 
@@ -62,32 +65,49 @@ inline void apply_flag(ConfigSchema& schema, const std::string& key, const char*
   if (!text.empty()) set_field(schema, key, text, std::string(flag) + " " + text);
 }
 
-/// The first line of `message` (a LibTorch error carries a backtrace below it), control characters escaped.
+/// `message` as one line: a LibTorch error's backtrace (from "\nException raised from") cut off, control
+/// characters (newlines of a value echoed in it included) escaped, at most 2,000 characters.
 inline std::string one_line(const std::string& message) {
-  return printable(message.substr(0, message.find('\n')));
+  std::string line = printable(message.substr(0, message.find("\nException raised from")));
+  if (line.size() > 2000) line = line.substr(0, 2000) + "...";
+  return line;
 }
 
-/// Runs `body` under the process policy: allocator tuned first, ivrl::Error → its exit code (2 for bad
-/// input) with its one-line message, anything else → 1.
+/// Writes `line` to standard error; a failure there cannot be reported, so it is ignored (never an abort).
+inline void tell_stderr(const std::string& line) {
+  [[maybe_unused]] const int ignored = std::fputs(line.c_str(), stderr);
+}
+
+/// Runs `body` under the process policy: OMP_WAIT_POLICY checked and the allocator tuned first, ivrl::Error →
+/// its exit code (2 for bad input) with its one-line message, anything else → 1; output that could not be
+/// written to standard output (a full disk, a closed pipe) → 1.
 template <class Body>
 int run_tool(const char* name, Body&& body) {
   configure_allocator();
+  int code = kExitFailure;
   try {
-    return body();
+    check_openmp_wait_policy();
+    code = body();
   } catch (const Error& e) {
-    fmt::print(stderr, "{}: error: {}\n", name, one_line(e.what()));
+    tell_stderr(fmt::format("{}: error: {}\n", name, one_line(e.what())));
     return e.exit_code();
   } catch (const std::filesystem::filesystem_error& e) {
     const std::string path = e.path1().empty() ? std::string() : e.path1().string() + ": ";
-    fmt::print(stderr, "{}: error: {}{}; check the path\n", name, one_line(path), one_line(e.code().message()));
+    tell_stderr(fmt::format("{}: error: {}{}; check the path\n", name, one_line(path), one_line(e.code().message())));
     return exit_code_for_errno(e.code().value());
   } catch (const std::bad_alloc&) {
-    fmt::print(stderr, "{}: error: out of memory; lower --num-envs, the replay buffer or the network size\n", name);
+    tell_stderr(
+        fmt::format("{}: error: out of memory; lower --num-envs, the replay buffer or the network size\n", name));
     return kExitFailure;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "{}: internal error: {}\n", name, one_line(e.what()));
+    tell_stderr(fmt::format("{}: internal error: {}\n", name, one_line(e.what())));
     return kExitFailure;
   }
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
+    tell_stderr(fmt::format("{}: error: cannot write to standard output: {}\n", name, std::strerror(errno)));
+    return code == kExitSuccess ? kExitFailure : code;
+  }
+  return code;
 }
 
 }  // namespace ivrl::tools

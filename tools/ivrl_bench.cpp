@@ -378,7 +378,6 @@ int bench_loop(const TrainBenchFlags& flags) {
 int main(int argc, char** argv) {
   ivrl::tools::choose_openmp_wait_policy(argv);
   return ivrl::tools::run_tool("ivrl-bench", [&] {
-    ivrl::tools::check_openmp_wait_policy();
     CLI::App app("ivrl-bench: repeatable throughput measurements", "ivrl-bench");
     app.require_subcommand(1);
     EnvBenchFlags flags;

@@ -61,6 +61,15 @@ int evaluate(const EvalConfig& config) {
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(1);
   const std::string dir = checkpoint_dir(config);
+  std::vector<std::string> inputs = {dir};  // what the evaluation reads, and a run's own results
+  if (!config.run.empty()) {
+    for (const char* name :
+         {"checkpoints", "config.yaml", "scenario.yaml", "progress.csv", "model.pt", "eval.json", ".ivrl-run"}) {
+      inputs.push_back((fs::path(config.run) / name).string());
+    }
+  }
+  if (!config.json.empty()) check_not_an_input(config.json, "--json", inputs);
+  if (!config.video.empty()) check_not_an_input(config.video, "--video", inputs);
   agents::LoadedPolicy loaded = agents::load_policy(dir, device);
   const envs::EnvSpec& spec = loaded.spec;
   const agents::ActionChoice choice =
@@ -122,8 +131,10 @@ int evaluate(const EvalConfig& config) {
     json.add("episodes", static_cast<double>(log.size()));
     json.write(config.json);
   }
-  if (video)
+  if (video) {
+    video->finish();
     fmt::print("video: {} ({} frames, {}x{})\n", config.video, video->frames(), video->width(), video->height());
+  }
   return kExitSuccess;
 }
 

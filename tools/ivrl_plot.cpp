@@ -56,6 +56,17 @@ Curve read_curve(const std::string& run) {
       throw UsageError(fmt::format("{}:{}: env_steps goes backwards; the file is damaged", path, i + 2));
     }
   }
+  // What is drawn has a sane magnitude (1e308 averages to infinity, which gnuplot cannot draw).
+  for (std::size_t c = 0; c < curve.table.columns.size(); ++c) {
+    const std::string& column = curve.table.columns[c];
+    if (column != "score_mean" && column != "innate_return_mean" && column.rfind("needs_", 0) != 0) continue;
+    for (std::size_t i = 0; i < curve.table.rows.size(); ++i) {
+      const double v = curve.table.rows[i][c];
+      if (std::isfinite(v) && std::abs(v) > 1e12) {
+        throw UsageError(fmt::format("{}:{}: {} is {}, beyond any score; the file is damaged", path, i + 2, column, v));
+      }
+    }
+  }
   return curve;
 }
 
@@ -163,6 +174,9 @@ std::string plot_script(const std::map<std::string, Group>& groups, const std::s
 int plot(const std::vector<std::string>& runs, const std::string& out, const std::string& metric,
          const std::string& title) {
   check_output_path(out, "--out");
+  std::vector<std::string> inputs;
+  for (const std::string& run : runs) inputs.push_back((fs::path(run) / "progress.csv").string());
+  check_not_an_input(out, "--out", inputs);
   std::map<std::string, Group> groups;
   for (const std::string& run : runs) {
     Curve curve = read_curve(run);

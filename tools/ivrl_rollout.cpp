@@ -143,7 +143,10 @@ int rollout(const RolloutConfig& config, const tools::EnvFlags& env_flags, const
     json.add("episodes", static_cast<double>(log.size()));
     json.write(json_path);
   }
-  if (video) fmt::print("video: {} ({} frames)\n", video_path, video->frames());
+  if (video) {
+    video->finish();
+    fmt::print("video: {} ({} frames)\n", video_path, video->frames());
+  }
   return kExitSuccess;
 }
 
@@ -175,8 +178,12 @@ int main(int argc, char** argv) {
     ivrl::tools::apply_flag(schema, "episodes", "--episodes", episodes);
     ivrl::tools::apply_flag(schema, "seed", "--seed", seed);
     for (const std::string& assignment : sets) ivrl::apply_override(schema, assignment);
+    // What the command reads: the config file and a scenario given as a file.
+    const std::vector<std::string> inputs = {config_file.empty() ? std::string() : config_file, config.env.name};
     if (!json.empty()) ivrl::check_output_path(json, "--json");
     if (!video.empty()) ivrl::check_output_path(video, "--video");
+    if (!json.empty()) ivrl::check_not_an_input(json, "--json", inputs);
+    if (!video.empty()) ivrl::check_not_an_input(video, "--video", inputs);
     return rollout(config, env_flags, json, video);
   });
 }

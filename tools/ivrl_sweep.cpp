@@ -40,7 +40,6 @@
 #include "core/yaml_document.h"
 #include "envs/registry.h"
 #include "tools/cli.h"
-#include "tools/openmp_policy.h"
 #include "tools/train_flags.h"
 
 namespace {
@@ -459,7 +458,6 @@ void check_no_world() {
 
 int sweep(const SweepFlags& flags) {
   check_no_world();
-  tools::check_openmp_wait_policy();  // every run would refuse it
   const std::string grid_text = read_file(flags.grid, kMaxConfigFileBytes);
   const SweepGrid grid = parse_sweep_grid(grid_text, flags.grid);
   const std::string root =

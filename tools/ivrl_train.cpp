@@ -142,7 +142,6 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
 int main(int argc, char** argv) {
   ivrl::tools::choose_openmp_wait_policy(argv);
   return ivrl::tools::run_tool("ivrl-train", [&] {
-    ivrl::tools::check_openmp_wait_policy();
     CLI::App app("ivrl-train: train an agent and write its run directory (rerun to resume)", "ivrl-train");
     tools::TrainFlags flags;
     RunFlags run;

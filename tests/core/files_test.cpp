@@ -6,6 +6,8 @@
 
 #include <cerrno>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "tests/test_support.h"
@@ -73,6 +75,69 @@ TEST(Files, OutputPathsAreCheckedBeforeWork) {
   EXPECT_THROW(check_output_path(dir.path().string(), "--json"), IoError);
   EXPECT_THROW(check_output_path(dir.file("missing/out.json"), "--json"), IoError);
   EXPECT_THROW(check_output_path(dir.file("a\nb"), "--json"), IoError);
+}
+
+// A link at an output path (e.g. /dev/stdout) is refused: renaming over it would replace it, and writing
+// through it would change its target.
+TEST(Files, AnOutputPathThatIsALinkIsRefused) {
+  ScratchDir dir;
+  write_text(dir.file("target"), "kept");
+  std::filesystem::create_symlink(dir.file("target"), dir.file("link.json"));
+  try {
+    check_output_path(dir.file("link.json"), "--json");
+    ADD_FAILURE() << "accepted a link";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--json " + dir.file("link.json") + ": is a symbolic link; give the path of a regular file");
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+  EXPECT_THROW(check_output_path("/dev/stdout", "--out"), IoError);
+}
+
+TEST(Files, AnOutputIsNeverOneOfTheInputsOrInsideThem) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir.file("run/checkpoints/latest"));
+  write_text(dir.file("run/progress.csv"), "x");
+  const std::vector<std::string> inputs = {dir.file("run/checkpoints"), dir.file("run/progress.csv"),
+                                           dir.file("missing.csv")};
+  EXPECT_NO_THROW(check_not_an_input(dir.file("run/plot.png"), "--out", inputs));
+  EXPECT_NO_THROW(check_not_an_input(dir.file("run/checkpoints2.json"), "--out", inputs));
+  EXPECT_NO_THROW(check_not_an_input(dir.file("missing.csv"), "--out", inputs));  // an input that is not there
+  try {
+    check_not_an_input(dir.file("run/../run/progress.csv"), "--out", inputs);
+    ADD_FAILURE() << "accepted the input as output";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "--out " + dir.file("run/../run/progress.csv") + ": would overwrite " +
+                                         dir.file("run/progress.csv") +
+                                         ", which this command reads; choose another file");
+  }
+  EXPECT_THROW(check_not_an_input(dir.file("run/checkpoints/latest/meta.yaml"), "--json", inputs), IoError);
+  EXPECT_THROW(check_not_an_input(dir.file("run/checkpoints/new.mp4"), "--video", inputs), IoError);
+}
+
+// A writer that takes a path writes a temporary created exclusively; commit() puts it in place.
+TEST(Files, AStagedFileAppearsUnderItsNameOnlyWhenCommitted) {
+  ScratchDir dir;
+  const std::string path = dir.file("episode.mp4");
+  std::string temp;
+  {
+    StagedFile staged(path);
+    temp = staged.temp();
+    EXPECT_EQ(std::filesystem::path(temp).parent_path(), std::filesystem::path(path).parent_path());
+    EXPECT_EQ(std::filesystem::path(temp).extension(), ".mp4");
+    EXPECT_TRUE(std::filesystem::is_regular_file(temp));
+    write_text(temp, "frames");
+    EXPECT_FALSE(std::filesystem::exists(path));
+  }
+  EXPECT_FALSE(std::filesystem::exists(temp));  // not committed: removed
+  EXPECT_FALSE(std::filesystem::exists(path));
+  {
+    StagedFile staged(path);
+    write_text(staged.temp(), "frames");
+    staged.commit();
+    EXPECT_FALSE(std::filesystem::exists(staged.temp()));
+  }
+  EXPECT_EQ(read_file(path), "frames");
 }
 
 // A rename over a FIFO (or, as root, a device such as /dev/null) would replace the node itself.

@@ -70,6 +70,12 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   expect_bad_input("--run " + run + " --episodes 1000000 --json /nonexistent/x.json",
                    "--json /nonexistent/x.json: directory /nonexistent does not exist");
   expect_bad_input("--run " + run + " --json " + dir_.path().string(), "is a directory");
+  // Nor over what it reads or the run's own results.
+  const std::string meta_before = read_file(run + "/checkpoints/latest/meta.yaml");
+  expect_bad_input("--run " + run + " --json " + run + "/checkpoints/latest/meta.yaml", "which this command reads");
+  expect_bad_input("--run " + run + " --json " + run + "/eval.json", "which this command reads");
+  expect_bad_input("--run " + run + " --video " + run + "/checkpoints/latest/v.mp4", "which this command reads");
+  EXPECT_EQ(read_file(run + "/checkpoints/latest/meta.yaml"), meta_before);
   const std::string meta_path = run + "/checkpoints/latest/meta.yaml";
   const std::string meta = read_file(meta_path);
   std::string other = meta;

@@ -79,7 +79,15 @@ TEST_F(IvrlPlot, RunsWithNoFiniteScoreAndDamagedCsvAreOneLine) {
   expect_bad_input(run + " --out " + dir_.file("x.png"), "progress.csv:2: frames = 'x' is not a number");
   write_text(run + "/progress.csv", "env_steps,env_steps\n1,1\n");
   expect_bad_input(run + " --out " + dir_.file("x.png"), "appears twice");
+  // A score gnuplot could not draw (1e308 averages to infinity) is named, not handed to gnuplot.
+  write_text(run + "/progress.csv", "env_steps,score_mean\n1000,1e308\n2000,1\n");
+  expect_bad_input(run + " --out " + dir_.file("x.png"), "progress.csv:2: score_mean is 1e+308, beyond any score");
   EXPECT_FALSE(fs::exists(dir_.file("x.png")));
+  // The output is never the input.
+  const std::string good = fake_run("good", "ppo", 1.0);
+  const std::string csv = slurp(good + "/progress.csv");
+  expect_bad_input(good + " --out " + good + "/progress.csv", "which this command reads");
+  EXPECT_EQ(slurp(good + "/progress.csv"), csv);
 }
 
 // The title and the output path cannot break out of gnuplot's quotes: a newline, a double quote or a

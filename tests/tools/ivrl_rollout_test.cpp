@@ -88,6 +88,36 @@ TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("--env defend_the_center --episodes 1 --video /nonexistent-dir/v.mp4", "/nonexistent-dir/v.mp4");
 }
 
+// Outputs are never written through a link or over what the command reads; a video appears under its name
+// only once complete; output lost on standard output is an error; an echoed value stays one escaped line.
+TEST_F(IvrlRollout, OutputsAreNeitherLinksNorInputsAndLostOutputIsAnError) {
+  namespace fs = std::filesystem;
+  write_text(dir_.file("victim.txt"), "precious");
+  fs::create_symlink(dir_.file("victim.txt"), dir_.file("link.mp4"));
+  expect_bad_input("--env defend_the_center --episodes 1 --video " + dir_.file("link.mp4"), "is a symbolic link");
+  EXPECT_EQ(slurp(dir_.file("victim.txt")), "precious");
+  fs::create_symlink("/dev/null", dir_.file("null.json"));
+  expect_bad_input("--env cartpole --episodes 1 --json " + dir_.file("null.json"), "is a symbolic link");
+  EXPECT_TRUE(fs::is_symlink(dir_.file("null.json")));
+  const std::string scenario = dir_.file("mine.yaml");
+  fs::copy_file(std::string(IVRL_SOURCE_DIR) + "/envs/scenarios/defend_the_center.yaml", scenario);
+  expect_bad_input("--env " + scenario + " --episodes 1 --json " + scenario, "which this command reads");
+  // The video's temporary is gone once it is in place.
+  ASSERT_EQ(run("--env defend_the_center --episodes 1 --video " + dir_.file("v.mp4")).exit_code, 0);
+  EXPECT_GT(fs::file_size(dir_.file("v.mp4")), 1000U);
+  for (const auto& entry : fs::directory_iterator(dir_.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  }
+  const CommandResult full = run_command("{ " + binary_ + " --env cartpole --episodes 1 >/dev/full; }", dir_);
+  EXPECT_EQ(full.exit_code, 1) << full.err;
+  EXPECT_NE(full.err.find("ivrl-rollout: error: cannot write to standard output"), std::string::npos) << full.err;
+  const CommandResult policy = run_command("OMP_WAIT_POLICY=bogus " + binary_ + " --env cartpole", dir_);
+  EXPECT_EQ(policy.exit_code, 2) << policy.err;
+  EXPECT_NE(policy.err.find("OMP_WAIT_POLICY='bogus': expected ACTIVE or PASSIVE"), std::string::npos) << policy.err;
+  expect_bad_input("--env \"$(printf 'defend\\nx')\"",
+                   "--env defend\\nx: env.name = 'defend\\nx': contains a control character");
+}
+
 TEST_F(IvrlRollout, ScenarioFilesLoadFromAPath) {
   write_text(dir_.file("tiny.yaml"),
              "name: tiny\nbuttons: [ATTACK]\nepisode_timeout: 40\nmap:\n  walls:\n"
