@@ -3,12 +3,17 @@
 #include <fmt/format.h>
 #include <torch/torch.h>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "agents/actor_critic.h"
 #include "agents/checkpoint.h"
 #include "agents/dqn.h"
+#include "agents/run_memory.h"
 #include "agents/state_archive.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "core/memory.h"
 #include "envs/registry.h"
 
 namespace ivrl::agents {
@@ -71,6 +76,16 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
   loaded.config.env.scenario_text = texts.scenario_yaml;  // the scenario the agent was trained on
   loaded.spec = envs::make_env_factory(loaded.config.env)(0)->spec();
   check_matches(dir, meta, loaded.config.algo, loaded.spec);
+  // The networks are built before their state is read: a config describing far more than state.pt holds (its
+  // parameters alone are in it) is inconsistent, and is refused before the allocation.
+  const std::uint64_t networks = estimate_run_memory(loaded.config, loaded.spec).network;
+  const auto state_bytes = static_cast<std::uint64_t>(std::max<std::int64_t>(meta.state_bytes, 0));
+  if (networks / 8 > state_bytes + (std::uint64_t{64} << 20)) {
+    throw CheckpointError(
+        fmt::format("{}/config.yaml: describes networks of about {}, but state.pt holds {}; the "
+                    "checkpoint is inconsistent (an edited config?); use an intact checkpoint",
+                    dir, format_bytes(networks), format_bytes(state_bytes)));
+  }
   try {
     const Archive& agent = archive.child("agent");
     loaded.policy = is_dqn_family(loaded.config.algo)

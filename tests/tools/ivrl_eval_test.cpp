@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/crc32c.h"
 #include "core/files.h"
 #include "tests/test_support.h"
 #include "tests/tools/run_command.h"
@@ -82,6 +83,24 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   other.replace(other.find("num_actions: 2"), 14, "num_actions: 3");
   write_file_atomic(meta_path, other);  // as if the env had changed since training
   expect_bad_input("--run " + run, "written for cartpole with observations [4], 3 actions");
+  write_file_atomic(meta_path, meta);
+  // A config edited to describe huge networks, its size and checksum made to match: refused before the
+  // networks are allocated (17 GB here), naming the inconsistency.
+  const std::string config_path = run + "/checkpoints/latest/config.yaml";
+  const std::string config = read_file(config_path);
+  std::string huge = config;
+  huge.replace(huge.find("mlp_hidden: [128, 128]"), 22, "mlp_hidden: [65536, 65536]");  // the DQN encoder's
+  std::string forged = meta;
+  const auto set_line = [&](const std::string& key, const std::string& value) {
+    const std::size_t at = forged.find(key + ": ");
+    forged.replace(at, forged.find("  #", at) - at, key + ": " + value);
+  };
+  set_line("config_bytes", std::to_string(huge.size()));
+  set_line("config_crc32c", std::to_string(crc32c(huge)));
+  write_file_atomic(config_path, huge);
+  write_file_atomic(meta_path, forged);
+  expect_bad_input("--run " + run, "config.yaml: describes networks of about");
+  write_file_atomic(config_path, config);
   write_file_atomic(meta_path, meta);
   const std::string state = run + "/checkpoints/latest/state.pt";
   std::string bytes = read_file(state);
