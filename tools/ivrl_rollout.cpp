@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -62,7 +63,14 @@ int held_action(const std::string& policy, const envs::EnvSpec& spec) {
   for (std::size_t start = 0; start <= list.size();) {
     const std::size_t plus = list.find('+', start);
     const std::string name = list.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
-    if (!name.empty()) pressed.push_back(name);
+    if (name.empty()) {
+      throw UsageError(fmt::format("--policy {}: a button name is empty; give buttons:B1+B2 with this env's buttons",
+                                   printable(policy)));
+    }
+    if (std::find(pressed.begin(), pressed.end(), name) != pressed.end()) {
+      throw UsageError(fmt::format("--policy {}: button '{}' is listed twice", printable(policy), printable(name)));
+    }
+    pressed.push_back(name);
     if (plus == std::string::npos) break;
     start = plus + 1;
   }

@@ -78,6 +78,9 @@ TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("--env cartpole --policy turret", "--policy turret: 'cartpole' is not a first-person scenario");
   expect_bad_input("--env take_cover --policy turret", "--policy turret: the turret policy needs TURN_LEFT");
   expect_bad_input("--env defend_the_center --policy buttons:JUMP", "button 'JUMP' is not in this env's button list");
+  expect_bad_input("--env defend_the_center --policy buttons:", "--policy buttons:: a button name is empty");
+  expect_bad_input("--env defend_the_center --policy buttons:ATTACK+", "a button name is empty");
+  expect_bad_input("--env defend_the_center --policy buttons:ATTACK+ATTACK", "button 'ATTACK' is listed twice");
   expect_bad_input("--env defend_the_center --buttons TURN_LEFT,JUMP", "--buttons TURN_LEFT,JUMP");
   expect_bad_input("--env defend_the_center --frame-skip 0", "--frame-skip 0: env.game.frame_skip = 0");
   expect_bad_input("--env defend_the_center --resolution 160", "--resolution 160: expected WIDTHxHEIGHT");
