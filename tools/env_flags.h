@@ -44,7 +44,16 @@ struct EnvFlags {
       set_field(schema, p + "game.width", resolution.substr(0, x), source);
       set_field(schema, p + "game.height", resolution.substr(x + 1), source);
     }
-    if (!buttons.empty()) set_field(schema, p + "game.buttons", "[" + buttons + "]", "--buttons " + buttons);
+    if (!buttons.empty()) {
+      // Every comma separates two names (YAML would drop a trailing one and refuse a leading one).
+      const std::string padded = "," + buttons + ",";
+      for (std::size_t at = 0; at + 1 < padded.size(); at = padded.find(',', at + 1)) {
+        if (padded.find_first_not_of(" \t", at + 1) == padded.find(',', at + 1)) {
+          throw UsageError(fmt::format("--buttons {}: a button name is empty; give B1,B2,...", printable(buttons)));
+        }
+      }
+      set_field(schema, p + "game.buttons", "[" + buttons + "]", "--buttons " + buttons);
+    }
   }
 
   /// Rejects game-only flags for an env without pixels.

@@ -82,6 +82,9 @@ TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("--env defend_the_center --policy buttons:ATTACK+", "a button name is empty");
   expect_bad_input("--env defend_the_center --policy buttons:ATTACK+ATTACK", "button 'ATTACK' is listed twice");
   expect_bad_input("--env defend_the_center --buttons TURN_LEFT,JUMP", "--buttons TURN_LEFT,JUMP");
+  for (const char* list : {"ATTACK,", ",ATTACK", "ATTACK,,TURN_LEFT", "ATTACK,' ',TURN_LEFT"}) {
+    expect_bad_input(std::string("--env defend_the_center --buttons ") + list, "a button name is empty");
+  }
   expect_bad_input("--env defend_the_center --frame-skip 0", "--frame-skip 0: env.game.frame_skip = 0");
   expect_bad_input("--env defend_the_center --resolution 160", "--resolution 160: expected WIDTHxHEIGHT");
   expect_bad_input("--env defend_the_center --format bgr", "env.game.format = 'bgr'");
