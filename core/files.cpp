@@ -130,6 +130,11 @@ void check_output_path(const std::string& path, const std::string& flag) {
   namespace fs = std::filesystem;
   const std::string shown = printable(path);
   if (has_control_characters(path)) throw IoError(fmt::format("{} {}: contains a control character", flag, shown));
+  // The temporary written first is named after the file, with up to 32 more bytes (NAME_MAX is 255).
+  if (fs::path(path).filename().string().size() > kMaxOutputNameBytes) {
+    throw IoError(fmt::format("{} {}: the file name is longer than {} bytes; choose a shorter one", flag, shown,
+                              kMaxOutputNameBytes));
+  }
   std::error_code error;
   if (fs::is_directory(path, error)) {
     throw IoError(fmt::format("{} {}: is a directory; give a file name", flag, shown));

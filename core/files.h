@@ -28,6 +28,9 @@ void write_file_atomic(const std::string& path, std::string_view content);
 /// to disk. Throws IoError naming the path, also when it exists already.
 void write_file_synced(const std::string& path, std::string_view content);
 
+/// The longest output file name (bytes) check_output_path accepts: its temporary adds up to 32 to NAME_MAX's 255.
+inline constexpr std::size_t kMaxOutputNameBytes = 223;
+
 /// Throws IoError (exit 2) naming `flag` unless an output file can be written at `path`: no control
 /// characters, not a directory, symbolic link, device, FIFO or socket, its folder exists and is writable, an existing
 /// file is writable. Tools call it before doing any work, so a bad output path is reported at once rather than after a

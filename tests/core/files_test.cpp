@@ -75,6 +75,10 @@ TEST(Files, OutputPathsAreCheckedBeforeWork) {
   EXPECT_THROW(check_output_path(dir.path().string(), "--json"), IoError);
   EXPECT_THROW(check_output_path(dir.file("missing/out.json"), "--json"), IoError);
   EXPECT_THROW(check_output_path(dir.file("a\nb"), "--json"), IoError);
+  // A name whose temporary would not fit NAME_MAX is refused before the work, not after it.
+  EXPECT_NO_THROW(check_output_path(dir.file(std::string(kMaxOutputNameBytes, 'x')), "--json"));
+  EXPECT_THROW(check_output_path(dir.file(std::string(kMaxOutputNameBytes + 1, 'x')), "--json"), IoError);
+  write_file_atomic(dir.file(std::string(kMaxOutputNameBytes, 'x')), "{}");  // and the longest one works
 }
 
 // A link at an output path (e.g. /dev/stdout) is refused: renaming over it would replace it, and writing
