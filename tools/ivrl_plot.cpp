@@ -177,6 +177,14 @@ int plot(const std::vector<std::string>& runs, const std::string& out, const std
   std::vector<std::string> inputs;
   for (const std::string& run : runs) inputs.push_back((fs::path(run) / "progress.csv").string());
   check_not_an_input(out, "--out", inputs);
+  for (std::size_t i = 0; i < runs.size(); ++i) {  // a run given twice would count as two seeds in the bands
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code error;
+      if (fs::equivalent(runs[i], runs[j], error)) {
+        throw UsageError(fmt::format("{}: is given twice; give each run once", printable(runs[i])));
+      }
+    }
+  }
   std::map<std::string, Group> groups;
   for (const std::string& run : runs) {
     Curve curve = read_curve(run);

@@ -87,6 +87,7 @@ TEST_F(IvrlPlot, RunsWithNoFiniteScoreAndDamagedCsvAreOneLine) {
   const std::string good = fake_run("good", "ppo", 1.0);
   const std::string csv = slurp(good + "/progress.csv");
   expect_bad_input(good + " --out " + good + "/progress.csv", "which this command reads");
+  expect_bad_input(good + " " + good + "/ --out " + dir_.file("x.png"), "is given twice");
   EXPECT_EQ(slurp(good + "/progress.csv"), csv);
 }
 
