@@ -114,9 +114,11 @@ TEST_F(IvrlRollout, OutputsAreNeitherLinksNorInputsAndLostOutputIsAnError) {
   for (const auto& entry : fs::directory_iterator(dir_.path())) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
   }
-  const CommandResult full = run_command("{ " + binary_ + " --env cartpole --episodes 1 >/dev/full; }", dir_);
-  EXPECT_EQ(full.exit_code, 1) << full.err;
-  EXPECT_NE(full.err.find("ivrl-rollout: error: cannot write to standard output"), std::string::npos) << full.err;
+  if (fs::is_character_file("/dev/full")) {  // a root without it (a bare chroot) would get a file there
+    const CommandResult full = run_command("{ " + binary_ + " --env cartpole --episodes 1 >/dev/full; }", dir_);
+    EXPECT_EQ(full.exit_code, 1) << full.err;
+    EXPECT_NE(full.err.find("ivrl-rollout: error: cannot write to standard output"), std::string::npos) << full.err;
+  }
   const CommandResult policy = run_command("OMP_WAIT_POLICY=bogus " + binary_ + " --env cartpole", dir_);
   EXPECT_EQ(policy.exit_code, 2) << policy.err;
   EXPECT_NE(policy.err.find("OMP_WAIT_POLICY='bogus': expected ACTIVE or PASSIVE"), std::string::npos) << policy.err;
