@@ -95,7 +95,9 @@ TEST(Files, AnOutputPathThatIsALinkIsRefused) {
               "--json " + dir.file("link.json") + ": is a symbolic link; give the path of a regular file");
     EXPECT_EQ(e.exit_code(), kExitBadInput);
   }
-  if (std::filesystem::is_symlink("/dev/stdout")) EXPECT_THROW(check_output_path("/dev/stdout", "--out"), IoError);
+  if (std::filesystem::is_symlink("/dev/stdout")) {
+    EXPECT_THROW(check_output_path("/dev/stdout", "--out"), IoError);
+  }
 }
 
 TEST(Files, AnOutputIsNeverOneOfTheInputsOrInsideThem) {
