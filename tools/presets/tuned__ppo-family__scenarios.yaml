@@ -3,9 +3,10 @@
 # frame skip 4, 84x84 frames stacked 4; 8 envs x 128 steps, 4 epochs of 4 minibatches, GAE 0.95, Adam 2.5e-4
 # annealed, one light CNN trunk (with a 256-unit layer) shared by linear heads (the Nature CNN trains 3.5x
 # slower on these 2 cores).
-# Reached at 1M agent steps, seed 1, greedy over 50 episodes (docs/results.md; the tuned grid's cells,
-# docs/experiments/paper-rerun/run.sh tuned): Defend the Line 35.76 (target >= 22, random 13.05), Deadly
-# Corridor 2155 with the vest in 92% of episodes (target >= 50%, random 105 and 0%), Arena 6.48
+# Reached by PPO at 1M agent steps, greedy over 50 episodes, mean over seeds (docs/results.md; the tuned grid's
+# cells, docs/experiments/paper-rerun/run.sh tuned): Defend the Center 26.97 (3 seeds; target >= 18), Defend
+# the Line 28.02 (3 seeds: 35.76, 27.44, 20.86; target >= 22, random 13.05), Deadly Corridor the vest in 79%
+# of episodes (3 seeds: 92%, 56%, 90%; target >= 50%, random 105 and 0%), Arena 6.48 (seed 1)
 # (target >= 19.2, 5x random 3.84: missed by 3x; the training score ends at 4.6 and the policy entropy, down to
 # 2.6 at 190k steps, back at 4.78 of ln 128 = 4.85; a scripted turret reading the game state scores 9.67:
 # ivrl-rollout --env arena --policy turret, docs/results.md).
