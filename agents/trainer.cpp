@@ -309,12 +309,9 @@ struct Trainer::State {
       return loop->run(hooks);
     } catch (const NonFiniteError& e) {
       if (!leader()) throw;  // rank 0 owns the run directory; this rank's message names the value
-      if (!run().intact()) {
-        throw Error(fmt::format("{} [no diagnostic checkpoint: {} was removed or replaced]", e.what(), run().path()),
-                    kExitFailure);
-      }
       const fs::path diagnostic = fs::path(run().checkpoints_path()) / fmt::format("nonfinite-step{}", e.step());
       try {
+        check_run_dir();
         write_checkpoint(diagnostic.string(), *loop, texts, meta());
       } catch (const Error& failed) {  // the value and the step come first; then why there is no checkpoint
         throw Error(fmt::format("{} [no diagnostic checkpoint: {}]", e.what(), failed.what()), failed.exit_code());
