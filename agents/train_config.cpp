@@ -108,8 +108,6 @@ std::string inert_because(const TrainConfig& config, const std::string& key) {
 
 void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema) {
   const bool dqn = is_dqn_family(config.algo);
-  const bool cartpole = config.env.name == "cartpole";
-  const bool scenario = envs::is_scenario(config.env);
   for (const AssignedField& field : assigned_fields(schema)) {
     const auto starts = [&](const char* prefix) { return field.key.rfind(prefix, 0) == 0; };
     std::string why;
@@ -127,10 +125,8 @@ void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema)
     } else if (starts("ac.") && dqn) {
       why = fmt::format("an actor-critic setting, and --algo {} is of the DQN family (its settings are under dqn.)",
                         config.algo);
-    } else if ((starts("env.game.") || starts("env.frames.")) && !scenario) {
-      why = fmt::format("a setting of the first-person scenarios, and the env is {}", config.env.name);
-    } else if (starts("env.cartpole.") && !cartpole) {
-      why = fmt::format("a CartPole setting, and the env is {}", config.env.name);
+    } else if (starts("env.")) {
+      why = envs::inert_env_setting(config.env, field.key.substr(4));
     } else {
       why = inert_because(config, field.key);
     }

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <set>
+#include <system_error>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -48,11 +48,10 @@ bool parse_number(std::string_view field, double* value) {
     return true;
   }
   if (field.empty() || field.size() > 64) return false;
-  const std::string text(field);
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(*value);
+  // Decimal only, whatever the locale: strtod would also take "0x12", " 5" and "+5".
+  const char* const end = field.data() + field.size();
+  const auto [stop, error] = std::from_chars(field.data(), end, *value, std::chars_format::general);
+  return stop == end && error == std::errc() && std::isfinite(*value);
 }
 
 }  // namespace
@@ -65,8 +64,9 @@ CsvTable parse_csv_numbers(std::string_view text, const std::string& source) {
     ++line_number;
     const std::size_t newline = text.find('\n', pos);
     const std::size_t end = newline == std::string_view::npos ? text.size() : newline;
-    const std::string_view line = text.substr(pos, end - pos);
+    std::string_view line = text.substr(pos, end - pos);
     pos = newline == std::string_view::npos ? text.size() : newline + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // Windows line endings
     const std::vector<std::string_view> fields = split_fields(line);
     if (line_number == 1) {
       std::set<std::string_view> seen;

@@ -28,6 +28,7 @@ add_library(ivrl_envs STATIC
   vector_env.cpp
   video_writer.cpp
   agent_video.cpp
+  mp4_file.cpp
   game/assets.cpp
   game/buttons.cpp
   game/combat.cpp

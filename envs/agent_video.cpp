@@ -2,12 +2,11 @@
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <algorithm>
-#include <filesystem>
 
 #include "core/error.h"
+#include "envs/mp4_file.h"
 
 namespace ivrl::envs {
 
@@ -42,24 +41,13 @@ AgentVideoWriter::AgentVideoWriter(const std::string& path, const EnvSpec& spec,
   view_width_ = width_ * scale;
   view_height_ += view_height_ % 2;  // even sizes for the encoder
   view_width_ += view_width_ % 2;
-  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent)) {
-    throw IoError(fmt::format("{}: cannot write the video: directory {} does not exist", path, parent.string()));
-  }
-  file_ = std::make_unique<StagedFile>(path);
-  writer_ =
-      std::make_unique<cv::VideoWriter>(file_->temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
-                                        cv::Size(width(), height()), true);
-  if (!writer_->isOpened()) {
-    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
-  }
+  file_ = std::make_unique<Mp4File>(path, fps, width(), height());
 }
 
 AgentVideoWriter::~AgentVideoWriter() = default;
 
 void AgentVideoWriter::finish() {
-  writer_->release();
-  file_->commit();
+  file_->finish();
 }
 
 void AgentVideoWriter::write(const std::uint8_t* observation, const AgentPanel& panel) {
@@ -108,8 +96,7 @@ void AgentVideoWriter::write(const std::uint8_t* observation, const AgentPanel& 
   text(frame, "action", x, y, kDim);
   y += 18;
   text(frame, panel.action.substr(0, 34), x, y, kText, 0.4);
-  writer_->write(frame);
-  ++frames_;
+  file_->write(frame);
 }
 
 }  // namespace ivrl::envs

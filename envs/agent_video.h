@@ -8,12 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/files.h"
 #include "envs/env_spec.h"
-
-namespace cv {
-class VideoWriter;
-}
+#include "envs/mp4_file.h"
 
 namespace ivrl::envs {
 
@@ -31,8 +27,8 @@ class AgentVideoWriter {
  public:
   /// Opens `path` for observations shaped like `spec`'s (pixels), whose frames have `frame_channels`
   /// channels (1 gray or 3 planar RGB; the newest frame is the last one of a stack). Throws IoError or
-  /// EnvError naming the path or env. Frames go to a temporary beside `path` (core/files.h StagedFile)
-  /// until finish(); without it nothing is left at `path`.
+  /// EnvError naming the path or env. Frames go to a temporary beside `path`
+  /// (envs/mp4_file.h) until finish(); without it nothing is left at `path`.
   AgentVideoWriter(const std::string& path, const EnvSpec& spec, int frame_channels, double fps);
   ~AgentVideoWriter();
   AgentVideoWriter(const AgentVideoWriter&) = delete;
@@ -40,8 +36,8 @@ class AgentVideoWriter {
 
   /// Appends one frame: `observation` ([C, H, W] uint8) with `panel`.
   void write(const std::uint8_t* observation, const AgentPanel& panel);
-  int frames() const { return frames_; }
-  /// Closes the video and puts it at its path. Throws IoError.
+  int frames() const { return file_->frames(); }
+  /// Closes the video and puts it at its path once complete. Throws IoError.
   void finish();
   /// The size of each video frame.
   int width() const { return view_width_ + kPanelWidth; }
@@ -50,12 +46,10 @@ class AgentVideoWriter {
   static constexpr int kPanelWidth = 320;
 
  private:
-  std::unique_ptr<StagedFile> file_;  // made once the env is known to have pixels
-  std::unique_ptr<cv::VideoWriter> writer_;
+  std::unique_ptr<Mp4File> file_;  // made once the env is known to have pixels
   std::vector<std::string> utility_names_;
   int channels_, height_, width_, frame_channels_;
   int view_width_, view_height_;
-  int frames_ = 0;
 };
 
 }  // namespace ivrl::envs

@@ -58,6 +58,17 @@ bool is_scenario(const EnvConfig& config) {
   return config.name != "cartpole" && config.name != "lure" && config.name != "recall";
 }
 
+std::string inert_env_setting(const EnvConfig& config, const std::string& key) {
+  const auto starts = [&](const char* prefix) { return key.rfind(prefix, 0) == 0; };
+  if ((starts("game.") || starts("frames.")) && !is_scenario(config)) {
+    return fmt::format("a setting of the first-person scenarios, and the env is {}", config.name);
+  }
+  if (starts("cartpole.") && config.name != "cartpole") {
+    return fmt::format("a CartPole setting, and the env is {}", config.name);
+  }
+  return "";
+}
+
 std::string scenario_text_of(const EnvConfig& config) {
   if (!is_scenario(config)) return "";
   if (!config.scenario_text.empty()) return config.scenario_text;

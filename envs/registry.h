@@ -37,6 +37,10 @@ std::vector<std::string> builtin_env_names();
 /// True when `config` names a first-person scenario (built-in or a file), false for cartpole and lure.
 bool is_scenario(const EnvConfig& config);
 
+/// Why the env setting `key` (relative to an EnvConfig: "game.width", "cartpole.gravity") would be ignored by
+/// the env `config` names, as "a CartPole setting, and the env is lure"; "" when it applies.
+std::string inert_env_setting(const EnvConfig& config, const std::string& key);
+
 /// The YAML text of the scenario `config` names: its captured scenario_text, the built-in's text, or the
 /// file's contents (read once, at most 1 MiB); "" for an env without a scenario. Throws EnvError.
 std::string scenario_text_of(const EnvConfig& config);

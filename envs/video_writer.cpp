@@ -2,9 +2,7 @@
 
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
-#include <filesystem>
 #include <vector>
 
 #include "core/error.h"
@@ -13,38 +11,28 @@ namespace ivrl::envs {
 
 namespace {
 
-// The staged file of a video at `path`, once the env is known to have pixels to record.
-std::string checked_video_path(const std::string& path, const EnvSpec& spec) {
+// The video frame's side along `axis` (1 rows, 2 columns) of `spec`'s pixel observation drawn `scale` times
+// larger, once the env is known to have pixels to record.
+int scaled_side(const EnvSpec& spec, std::size_t axis, int scale) {
   if (spec.obs_type != ObsType::kPixels || spec.obs_shape.size() != 3) {
     throw EnvError(fmt::format("--video: env '{}' has no pixel observation to record", spec.name));
   }
-  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent)) {
-    throw IoError(fmt::format("{}: cannot write the video: directory {} does not exist", path, parent.string()));
-  }
-  return path;
+  return spec.obs_shape[axis] * scale;
 }
 
 }  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale)
-    : file_(checked_video_path(path, spec)), scale_(scale) {
+    : file_(path, fps, scaled_side(spec, 2, scale), scaled_side(spec, 1, scale)), scale_(scale) {
   channels_ = spec.obs_shape[0];
   height_ = spec.obs_shape[1];
   width_ = spec.obs_shape[2];
-  // FFmpeg explicitly: no silent fall-through to other backends (and their warnings) on failure.
-  writer_ = std::make_unique<cv::VideoWriter>(file_.temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                                              fps, cv::Size(width_ * scale_, height_ * scale_), true);
-  if (!writer_->isOpened()) {
-    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
-  }
 }
 
 VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::finish() {
-  writer_->release();
-  file_.commit();
+  file_.finish();
 }
 
 void VideoWriter::write(const std::uint8_t* observation) {
@@ -62,8 +50,7 @@ void VideoWriter::write(const std::uint8_t* observation) {
   }
   cv::Mat big;
   cv::resize(bgr, big, cv::Size(width_ * scale_, height_ * scale_), 0, 0, cv::INTER_NEAREST);
-  writer_->write(big);
-  ++frames_;
+  file_.write(big);
 }
 
 }  // namespace ivrl::envs

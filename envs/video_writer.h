@@ -5,12 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "core/files.h"
 #include "envs/env_spec.h"
-
-namespace cv {
-class VideoWriter;
-}
+#include "envs/mp4_file.h"
 
 namespace ivrl::envs {
 
@@ -18,7 +14,7 @@ class VideoWriter {
  public:
   /// Opens `path` for frames shaped like `spec`'s pixel observation, at `fps`, each pixel drawn `scale`
   /// times larger. Throws IoError naming the path if the file cannot be opened. Frames go to a temporary
-  /// beside `path` (core/files.h StagedFile) until finish(); without it nothing is left at `path`.
+  /// beside `path` (envs/mp4_file.h) until finish(); without it nothing is left at `path`.
   VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
@@ -26,18 +22,16 @@ class VideoWriter {
 
   /// Appends one observation ([C, H, W] uint8, C = 1 or 3 planar RGB).
   void write(const std::uint8_t* observation);
-  int frames() const { return frames_; }
-  /// Closes the video and puts it at its path. Throws IoError.
+  int frames() const { return file_.frames(); }
+  /// Closes the video and puts it at its path once complete. Throws IoError.
   void finish();
 
  private:
-  StagedFile file_;
-  std::unique_ptr<cv::VideoWriter> writer_;
+  Mp4File file_;
   int channels_;
   int height_;
   int width_;
   int scale_;
-  int frames_ = 0;
 };
 
 }  // namespace ivrl::envs

@@ -95,6 +95,7 @@ ivrl_add_test(agents_actor_critic_algorithm_test TORCH SOURCES agents/actor_crit
 ivrl_add_test(agents_actor_critic_learning_test TORCH SOURCES agents/actor_critic_learning_test.cpp
               LIBS ivrl_agents ivrl_presets)
 ivrl_add_test(core_crc32c_test SOURCES core/crc32c_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_mp4_layout_test SOURCES core/mp4_layout_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_tfevents_test SOURCES core/tfevents_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_signals_test SOURCES core/signals_test.cpp LIBS ivrl_core)
 ivrl_add_test(tools_ivrl_train_resume_test TORCH SOURCES tools/ivrl_train_resume_test.cpp LIBS ivrl_agents)

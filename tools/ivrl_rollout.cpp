@@ -46,17 +46,24 @@ struct RolloutConfig {
   }
 };
 
+/// Steps an episode of an env without a timeout may last before the rollout calls the scenario broken: a
+/// scenario where nothing ends an episode would otherwise play forever (400,000 tics at frame skip 4).
+constexpr std::int64_t kMaxUntimedEpisodeSteps = 100000;
+
+/// Where the policy was set, as the user wrote it ("--policy turret", "--set policy=turret", "c.yaml:3").
+using PolicySource = std::string;
+
 /// Each step's action for the rollout's one env.
 using ActionFn = std::function<int(const envs::VectorEnv& env)>;
 
 /// The action "buttons:B1+B2" holds.
-int held_action(const std::string& policy, const envs::EnvSpec& spec) {
+int held_action(const std::string& policy, const PolicySource& source, const envs::EnvSpec& spec) {
   const std::string prefix = "buttons:";
   if (policy.rfind(prefix, 0) != 0) {
-    throw UsageError(fmt::format("--policy {}: unknown policy; use random, buttons:B1+B2 or turret", policy));
+    throw UsageError(fmt::format("{}: unknown policy; use random, buttons:B1+B2 or turret", source));
   }
   if (spec.buttons.empty()) {
-    throw UsageError(fmt::format("--policy {}: '{}' has no buttons; use --policy random", policy, spec.name));
+    throw UsageError(fmt::format("{}: '{}' has no buttons; use the random policy", source, spec.name));
   }
   std::vector<std::string> pressed;
   const std::string list = policy.substr(prefix.size());
@@ -64,11 +71,10 @@ int held_action(const std::string& policy, const envs::EnvSpec& spec) {
     const std::size_t plus = list.find('+', start);
     const std::string name = list.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
     if (name.empty()) {
-      throw UsageError(fmt::format("--policy {}: a button name is empty; give buttons:B1+B2 with this env's buttons",
-                                   printable(policy)));
+      throw UsageError(fmt::format("{}: a button name is empty; give buttons:B1+B2 with this env's buttons", source));
     }
     if (std::find(pressed.begin(), pressed.end(), name) != pressed.end()) {
-      throw UsageError(fmt::format("--policy {}: button '{}' is listed twice", printable(policy), printable(name)));
+      throw UsageError(fmt::format("{}: button '{}' is listed twice", source, name));
     }
     pressed.push_back(name);
     if (plus == std::string::npos) break;
@@ -77,7 +83,7 @@ int held_action(const std::string& policy, const envs::EnvSpec& spec) {
   try {
     return envs::game::action_for_buttons(spec.buttons, pressed);
   } catch (const EnvError& e) {
-    throw UsageError(fmt::format("--policy {}: {}", policy, e.what()));
+    throw UsageError(fmt::format("{}: {}", source, e.what()));
   }
 }
 
@@ -88,38 +94,67 @@ const envs::game::GameEnv* game_env_of(const envs::Env& env) {
 }
 
 /// The turret for env's game; a UsageError when env is not a first-person scenario or lacks its buttons.
-ActionFn turret(const envs::VectorEnv& env) {
+ActionFn turret(const envs::VectorEnv& env, const PolicySource& source) {
   const envs::game::GameEnv* game_env = game_env_of(env.env(0));
   if (game_env == nullptr) {
-    throw UsageError(fmt::format("--policy turret: '{}' is not a first-person scenario", env.spec().name));
+    throw UsageError(fmt::format("{}: '{}' is not a first-person scenario", source, env.spec().name));
   }
   try {
     return [game_env, policy = envs::game::TurretPolicy(env.spec().buttons)](const envs::VectorEnv&) {
       return policy.action(game_env->game());
     };
   } catch (const EnvError& e) {
-    throw UsageError(fmt::format("--policy turret: {}", e.what()));
+    throw UsageError(fmt::format("{}: {}", source, e.what()));
   }
 }
 
-/// The policy --policy names for `env`: random (seeded from `seed`), a held set of buttons, or the turret.
-ActionFn make_policy(const std::string& policy, const envs::VectorEnv& env, std::uint64_t seed) {
+/// The policy `policy` names for `env`: random (seeded from `seed`), a held set of buttons, or the turret.
+ActionFn make_policy(const std::string& policy, const PolicySource& source, const envs::VectorEnv& env,
+                     std::uint64_t seed) {
   if (policy == "random") {
     auto rng = std::make_shared<Rng>(derive_seed(seed, "policy"));
     const auto n = static_cast<std::uint32_t>(env.spec().num_actions);
     return [rng, n](const envs::VectorEnv&) { return static_cast<int>(rng->below(n)); };
   }
-  if (policy == "turret") return turret(env);
-  const int action = held_action(policy, env.spec());
+  if (policy == "turret") return turret(env, source);
+  const int action = held_action(policy, source, env.spec());
   return [action](const envs::VectorEnv&) { return action; };
 }
 
-int rollout(const RolloutConfig& config, const tools::EnvFlags& env_flags, const std::string& json_path,
+/// Refuses a setting of `schema` (the rollout's) that the env `config` names would ignore.
+void check_env_settings_apply(const envs::EnvConfig& config, const ConfigSchema& schema) {
+  for (const AssignedField& field : assigned_fields(schema)) {
+    if (field.key.rfind("env.", 0) != 0) continue;
+    const std::string why = envs::inert_env_setting(config, field.key.substr(4));
+    if (!why.empty()) {
+      throw ConfigError(fmt::format("{}: {} is {}; it would be ignored, so remove it", field.source, field.key, why));
+    }
+  }
+}
+
+/// Where `schema`'s policy was set; "--policy random" when it was not.
+PolicySource policy_source(const ConfigSchema& schema) {
+  PolicySource source = "--policy random";
+  for (const AssignedField& field : assigned_fields(schema)) {
+    if (field.key == "policy") source = field.source;
+  }
+  return source;
+}
+
+/// Throws EnvError once an episode of `spec`'s env, which has no timeout, has lasted `steps` steps too many.
+void check_episode_ends(const envs::EnvSpec& spec, std::int64_t steps) {
+  if (spec.max_episode_tics > 0 || steps < kMaxUntimedEpisodeSteps) return;
+  throw EnvError(
+      fmt::format("{}: an episode went on for {} steps without ending; the scenario has no "
+                  "episode_timeout and nothing ended it, so give it one",
+                  spec.name, steps));
+}
+
+int rollout(const RolloutConfig& config, const PolicySource& source, const std::string& json_path,
             const std::string& video_path) {
   envs::VectorEnv env(envs::make_env_factory(config.env), envs::VectorEnvOptions{1, 1, config.seed});
-  env_flags.check_applicable(env.spec());
   const envs::EnvSpec& spec = env.spec();
-  const ActionFn choose = make_policy(config.policy, env, config.seed);
+  const ActionFn choose = make_policy(config.policy, source, env, config.seed);
   std::unique_ptr<envs::VideoWriter> video;
   if (!video_path.empty()) {
     const double fps = 35.0 / spec.frame_skip;
@@ -130,10 +165,13 @@ int rollout(const RolloutConfig& config, const tools::EnvFlags& env_flags, const
   envs::EpisodeLog log;
   env.reset(batch);
   if (video) video->write(batch.data());
+  std::int64_t episode_steps = 0;
   while (log.size() < static_cast<std::size_t>(config.episodes)) {
     action[0] = choose(env);
     env.step(action, batch);
+    if (!env.done(0)) check_episode_ends(spec, ++episode_steps);
     if (env.done(0)) {
+      episode_steps = 0;
       log.add(env.episode(0));
       if (video) video->write(env.final_observation(0).data());
     }
@@ -186,12 +224,13 @@ int main(int argc, char** argv) {
     ivrl::tools::apply_flag(schema, "episodes", "--episodes", episodes);
     ivrl::tools::apply_flag(schema, "seed", "--seed", seed);
     for (const std::string& assignment : sets) ivrl::apply_override(schema, assignment);
+    check_env_settings_apply(config.env, schema);
     // What the command reads: the config file and a scenario given as a file.
     const std::vector<std::string> inputs = {config_file.empty() ? std::string() : config_file, config.env.name};
     if (!json.empty()) ivrl::check_output_path(json, "--json");
     if (!video.empty()) ivrl::check_output_path(video, "--video");
     if (!json.empty()) ivrl::check_not_an_input(json, "--json", inputs);
     if (!video.empty()) ivrl::check_not_an_input(video, "--video", inputs);
-    return rollout(config, env_flags, json, video);
+    return rollout(config, policy_source(schema), json, video);
   });
 }

@@ -34,6 +34,15 @@ TEST(CsvReader, ReadsNumbersNanAndInfWithRowOffsets) {
   EXPECT_EQ(parse_csv_numbers("a,b\n1,2", "p.csv").rows.size(), 1U);  // no final newline
 }
 
+TEST(CsvReader, WindowsLineEndingsReadAsTheSameTable) {
+  const CsvTable table = parse_csv_numbers("env_steps,score\r\n1000,2.5\r\n2000,-1e3\r\n", "p.csv");
+  ASSERT_EQ(table.columns, (std::vector<std::string>{"env_steps", "score"}));
+  ASSERT_EQ(table.rows.size(), 2U);
+  EXPECT_EQ(table.rows[1], (std::vector<double>{2000, -1000}));
+  EXPECT_EQ(table.header_end, 17U);
+  EXPECT_EQ(table.row_ends, (std::vector<std::size_t>{27, 38}));
+}
+
 TEST(CsvReader, TheRowAtOrBeforeAKeyIsTheLastWhoseFirstColumnIsNotAbove) {
   const CsvTable table = parse_csv_numbers("env_steps,score\n1000,1\n2000,2\n3000,3\n", "p.csv");
   EXPECT_EQ(table.row_at_or_before(999), nullptr);
@@ -52,6 +61,11 @@ TEST(CsvReader, MalformedFilesNameTheLineAndField) {
   EXPECT_EQ(parse_error("a,b\n1,x\n"), "p.csv:2: b = 'x' is not a number");
   EXPECT_EQ(parse_error("a,b\n1,1e999\n"), "p.csv:2: b = '1e999' is not a number");
   EXPECT_EQ(parse_error("a,b\n1,\x1b\n"), "p.csv:2: b = '\\x1b' is not a number");
+  // Only plain decimal numbers: no hexadecimal, no sign or space before the digits.
+  EXPECT_EQ(parse_error("a,b\n1,0x12\n"), "p.csv:2: b = '0x12' is not a number");
+  EXPECT_EQ(parse_error("a,b\n1,+5\n"), "p.csv:2: b = '+5' is not a number");
+  EXPECT_EQ(parse_error("a,b\n1, 5\n"), "p.csv:2: b = ' 5' is not a number");
+  EXPECT_EQ(parse_error("a,b\n1,5 \n"), "p.csv:2: b = '5 ' is not a number");
 }
 
 }  // namespace

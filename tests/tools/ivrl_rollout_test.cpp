@@ -90,8 +90,49 @@ TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("--env defend_the_center --format bgr", "env.game.format = 'bgr'");
   expect_bad_input("--env defend_the_centre", "did you mean 'defend_the_center'?");
   expect_bad_input("--env " + dir_.file("missing.yaml"), "cannot read the scenario file");
-  expect_bad_input("--env cartpole --frame-skip 4", "applies to pixel environments only");
+  expect_bad_input("--env cartpole --frame-skip 4",
+                   "--frame-skip 4: env.game.frame_skip is a setting of the first-person scenarios");
   expect_bad_input("--env defend_the_center --episodes 1 --video /nonexistent-dir/v.mp4", "/nonexistent-dir/v.mp4");
+  // A setting the env would ignore, and a policy set by --set or a config file, named where it was set.
+  expect_bad_input("--env cartpole --set env.game.width=320",
+                   "--set env.game.width=320: env.game.width is a setting of the first-person scenarios, and the "
+                   "env is cartpole; it would be ignored, so remove it");
+  expect_bad_input("--env defend_the_center --set env.cartpole.max_steps=9",
+                   "env.cartpole.max_steps is a CartPole setting, and the env is defend_the_center");
+  expect_bad_input("--env cartpole --set policy=turret",
+                   "--set policy=turret: 'cartpole' is not a first-person scenario");
+  write_text(dir_.file("p.yaml"), "episodes: 2\npolicy: buttons:ATTACK+ATTACK\n");
+  expect_bad_input("--env defend_the_center --config " + dir_.file("p.yaml"),
+                   "p.yaml:2: button 'ATTACK' is listed twice");
+}
+
+// The encoder does not report a failed write; a video cut short (here by a file size limit, its signal
+// ignored) is an error (exit 1) and nothing is left under its name or as a temporary.
+TEST_F(IvrlRollout, AVideoCutShortIsAnErrorAndLeavesNothing) {
+  namespace fs = std::filesystem;
+  const CommandResult result = run_command(
+      "trap '' XFSZ; ulimit -f 40; " + binary_ + " --env defend_the_center --episodes 3 --video " + dir_.file("v.mp4"),
+      dir_);
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("v.mp4: the video file was cut short while it was written"), std::string::npos)
+      << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  for (const auto& entry : fs::directory_iterator(dir_.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".mp4"), std::string::npos) << entry.path();
+  }
+}
+
+// A scenario in which nothing ends an episode (no timeout, nothing that can kill the player) is named after
+// kMaxUntimedEpisodeSteps steps instead of playing forever.
+TEST_F(IvrlRollout, AnEpisodeThatNeverEndsIsNamed) {
+  write_text(dir_.file("endless.yaml"),
+             "name: endless\nbuttons: [ATTACK]\nepisode_timeout: 0\nmap:\n  walls:\n"
+             "    - polygon: {center: [0, 0], radius: 300, sides: 8}\n"
+             "utilities: [{name: kills, quantity: kills}]\n");
+  expect_bad_input("--env " + dir_.file("endless.yaml") + " --episodes 1 --json " + dir_.file("e.json"),
+                   "endless: an episode went on for 100000 steps without ending; the scenario has no "
+                   "episode_timeout and nothing ended it, so give it one");
+  EXPECT_FALSE(std::filesystem::exists(dir_.file("e.json")));
 }
 
 // Outputs are never written through a link or over what the command reads; a video appears under its name
