@@ -103,6 +103,33 @@ TEST(AreaResize, ExtremeShrinksKeepTheMean) {
   }
 }
 
+// The band (a multiply-add per 8 pixels, for shrinks by more than 2x) gives the taps' loop's bytes exactly, on
+// random frames read as crops of a wider frame (the band never reads past a row's end), at the paper's sizes
+// and at shrinks whose band is 8, 16 and 32 pixels wide; a 2x or smaller shrink keeps the taps.
+TEST(AreaResize, TheBandGivesTheTapsLoopsBytes) {
+  std::mt19937 rng(5);
+  struct Case {
+    int w, h, out_w, out_h;
+  };
+  for (const Case c : {Case{520, 440, 84, 84}, Case{640, 480, 84, 84}, Case{301, 97, 84, 13}, Case{1000, 50, 41, 7},
+                       Case{17, 9, 3, 2}}) {
+    const int stride = c.w + 5;
+    std::vector<std::uint8_t> frame(static_cast<std::size_t>(stride * c.h));
+    for (std::uint8_t& v : frame) v = static_cast<std::uint8_t>(rng() % 256);
+    AreaResizer fast(c.w, c.h, c.out_w, c.out_h);
+    AreaResizer taps(c.w, c.h, c.out_w, c.out_h, AreaResizer::Kernel::kTaps);
+    ASSERT_TRUE(fast.banded()) << c.w;
+    ASSERT_FALSE(taps.banded());
+    std::vector<std::uint8_t> a(static_cast<std::size_t>(c.out_w * c.out_h)), b(a.size());
+    fast.resize(frame.data() + 2, static_cast<std::size_t>(stride), a.data());
+    taps.resize(frame.data() + 2, static_cast<std::size_t>(stride), b.data());
+    EXPECT_EQ(a, b) << c.w << "x" << c.h;
+  }
+  EXPECT_FALSE(AreaResizer(168, 168, 84, 84).banded());  // shares of exactly 1/2 do not fit 15 bits
+  EXPECT_FALSE(AreaResizer(160, 120, 84, 84).banded());
+  EXPECT_FALSE(AreaResizer(4093, 24, 8, 3).banded());  // 512 pixels per output: wider than the band's 32
+}
+
 TEST(AreaResize, RejectsSizesOutOfRange) {
   EXPECT_THROW(AreaResizer(0, 10, 5, 5), std::invalid_argument);
   EXPECT_THROW(AreaResizer(10, 10, 5, 16385), std::invalid_argument);
