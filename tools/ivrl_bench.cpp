@@ -376,7 +376,6 @@ int bench_loop(const TrainBenchFlags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ivrl::tools::choose_openmp_wait_policy(argv);
   return ivrl::tools::run_tool("ivrl-bench", [&] {
     CLI::App app("ivrl-bench: repeatable throughput measurements", "ivrl-bench");
     app.require_subcommand(1);
@@ -385,6 +384,7 @@ int main(int argc, char** argv) {
     add_env_command(app, flags);
     add_train_command(app, train_flags);
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
+    ivrl::tools::choose_openmp_wait_policy(argv);  // after --help and flag errors: no second LibTorch start
     if (const CLI::App* train = app.get_subcommand("train"); train->parsed()) {
       train_flags.loop.preset_named = train->count("--preset") > 0;
       return end_to_end_mode(*train) ? bench_loop(train_flags) : bench_train(train_flags);

@@ -79,7 +79,7 @@ WorldFlags world_flags(const RunFlags& run, const torch::Device& device) {
   return world;
 }
 
-int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector<std::string>& rank_argv) {
+int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector<std::string>& rank_argv, char** argv) {
   agents::TrainConfig config;
   ConfigSchema schema;
   config.describe(schema);
@@ -125,6 +125,9 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
       launch.env.emplace_back("OMP_WAIT_POLICY", "PASSIVE");
     return launch_ranks(launch);
   }
+  // Only a run that will train measures the load (0.1 s) and may re-execute itself to wait passively: bad
+  // input is refused by the first process, without a second start of LibTorch. Nothing is claimed yet.
+  tools::choose_openmp_wait_policy(argv);
   std::unique_ptr<agents::ProcessGroup> group;
   if (place.world_size > 1) {
     agents::ProcessGroupOptions options;
@@ -140,7 +143,6 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
 }  // namespace
 
 int main(int argc, char** argv) {
-  ivrl::tools::choose_openmp_wait_policy(argv);
   return ivrl::tools::run_tool("ivrl-train", [&] {
     CLI::App app("ivrl-train: train an agent and write its run directory (rerun to resume)", "ivrl-train");
     tools::TrainFlags flags;
@@ -153,6 +155,6 @@ int main(int argc, char** argv) {
     app.add_option("--dist-timeout", run.dist_timeout, "seconds a rank waits for the others (default 300)");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
     flags.preset_named = app.count("--preset") > 0;
-    return train(flags, run, rank_command_line(argc, argv));
+    return train(flags, run, rank_command_line(argc, argv), argv);
   });
 }

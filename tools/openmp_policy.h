@@ -5,8 +5,10 @@
 // beside `yes > /dev/null` 359 agent steps/s spinning vs 828 passive; two trainings at once 241 each vs
 // 851-867 each. On an idle machine spinning is faster (PPO 1,242 vs 1,047, IV-A2C 2,816 vs 2,220, medians
 // of 3 interleaved runs), so the policy follows the load: libgomp reads OMP_WAIT_POLICY once, when it is
-// loaded (before main), so when other processes keep at least half a core busy over 0.1 s at start the tool
-// re-executes itself once with OMP_WAIT_POLICY=PASSIVE. A policy the environment sets is kept, either value
+// loaded (before main), so when other processes keep at least half a core busy over 0.1 s the tool
+// re-executes itself once with OMP_WAIT_POLICY=PASSIVE. It asks once its input is checked and before any side
+// effect (bad input is refused without a second LibTorch start, ~1 s: ivrl-train's bad-input tests beside a
+// busy machine 59 -> 34 s and 64 -> 37 s). A policy the environment sets is kept, either value
 // (ivrl-sweep-style launchers that share the cores by design should set PASSIVE).
 
 #include <strings.h>
