@@ -18,7 +18,10 @@ std::vector<JobEnd> JobPool::step(double seconds) {
   while (!stopped_ && next_ < jobs_.size() && running_.size() < max_running_) {
     const std::size_t index = next_++;
     try {
-      running_.push_back(Running{index, ChildProcess::start(jobs_[index].argv, jobs_[index].log_path)});
+      ChildOptions options;
+      options.log_path = jobs_[index].log_path;
+      options.env = jobs_[index].env;
+      running_.push_back(Running{index, ChildProcess::start(jobs_[index].argv, options)});
     } catch (const Error& e) {
       JobEnd end;
       end.index = index;

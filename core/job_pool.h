@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/child_process.h"
@@ -14,8 +15,9 @@ namespace ivrl {
 
 /// One program to run.
 struct JobSpec {
-  std::vector<std::string> argv;  ///< argv[0] is a path
-  std::string log_path;           ///< standard output and error are appended here
+  std::vector<std::string> argv;                              ///< argv[0] is a path
+  std::string log_path;                                       ///< standard output and error are appended here
+  std::vector<std::pair<std::string, std::string>> env = {};  ///< variables set (or replaced) for it
 };
 
 /// A job that ended (or could not start: then `start_error` says why and `exit` is a default).

@@ -23,6 +23,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "agents/train_config.h"
@@ -443,6 +444,14 @@ void wait_for_busy_runs(const std::vector<Cell>& cells) {
 
 /// Throws UsageError when torchrun's world variables are set: every cell would inherit them and wait for a
 /// rendezvous with ranks that never come (a sweep's runs are single processes).
+// What a job's environment gets beyond ours: jobs that share the cores by design wait passively at OpenMP
+// barriers (tools/openmp_policy.h), so none measures the load and starts LibTorch a second time to choose it;
+// an OMP_WAIT_POLICY set already is kept, and one job at a time keeps libgomp's default.
+std::vector<std::pair<std::string, std::string>> job_environment(int jobs) {
+  if (jobs <= 1 || std::getenv("OMP_WAIT_POLICY") != nullptr) return {};
+  return {{"OMP_WAIT_POLICY", "PASSIVE"}};
+}
+
 void check_no_world() {
   const char* world = std::getenv("WORLD_SIZE");
   const char* name = world != nullptr && std::string(world) != "1"        ? "WORLD_SIZE"
@@ -491,7 +500,7 @@ int sweep(const SweepFlags& flags) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i].state == CellState::kDone || cells[i].state == CellState::kExported) continue;
     fs::create_directories(fs::path(cells[i].run_dir).parent_path());
-    specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log"});
+    specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log", job_environment(jobs)});
     cell_of.push_back(i);
   }
   write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);

@@ -85,6 +85,16 @@ TEST(JobPool, AJobThatCannotStartIsReportedAndTheRestRun) {
   EXPECT_TRUE(ends[1].ok());
 }
 
+TEST(JobPool, AJobGetsTheVariablesItsSpecSets) {
+  ScratchDir scratch;
+  JobSpec job = shell("echo \"$IVRL_TEST_A/$HOME\"", scratch.file("log"));
+  job.env = {{"IVRL_TEST_A", "set"}, {"HOME", "/replaced"}};
+  std::vector<JobSpec> jobs{job};
+  JobPool pool(std::move(jobs), 1);
+  ASSERT_EQ(drain(pool, 1).size(), 1u);
+  EXPECT_EQ(slurp(scratch.file("log")), "set//replaced\n");
+}
+
 TEST(JobPool, StopSignalsTheRunningAndStartsNoMore) {
   ScratchDir scratch;
   std::vector<JobSpec> jobs;
