@@ -490,8 +490,13 @@ int sweep(const SweepFlags& flags) {
   fmt::print("ivrl-sweep {}: {} runs ({} done, {} to resume, {} new), {} at a time, {} of {} cores each\n", root,
              cells.size(), count(CellState::kDone) + count(CellState::kExported), count(CellState::kPartial),
              count(CellState::kNew), jobs, share, cores);
+  const std::vector<std::pair<std::string, std::string>> job_env = job_environment(jobs);
   if (flags.dry_run) {
-    for (const Cell& cell : cells) fmt::print("{:<6} {}\n", state_name(cell.state), command_line(cell.argv));
+    std::string variables;  // as a shell line would set them
+    for (const auto& [name, value] : job_env) variables += name + "=" + value + " ";
+    for (const Cell& cell : cells) {
+      fmt::print("{:<6} {}{}\n", state_name(cell.state), variables, command_line(cell.argv));
+    }
     return kExitSuccess;
   }
 
@@ -500,7 +505,7 @@ int sweep(const SweepFlags& flags) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i].state == CellState::kDone || cells[i].state == CellState::kExported) continue;
     fs::create_directories(fs::path(cells[i].run_dir).parent_path());
-    specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log", job_environment(jobs)});
+    specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log", job_env});
     cell_of.push_back(i);
   }
   write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);

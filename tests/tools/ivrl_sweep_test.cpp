@@ -66,6 +66,12 @@ TEST_F(IvrlSweep, DryRunListsEveryRunWithItsCommandAndWritesNothing) {
   for (const char* c : kCells) EXPECT_NE(r.out.find("--run-dir " + cell(c)), std::string::npos) << c;
   EXPECT_NE(r.out.find("--algo ppo --env=cartpole --steps 3000 --seed 2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--set=eval_episodes=2"), std::string::npos) << r.out;
+  // Two at a time share the cores: each run waits passively at OpenMP barriers (unless a policy is set).
+  const std::string dry = grid(3000) + " --root " + root() + " --jobs 2 --dry-run";
+  const CommandResult unset = run_command("env -u OMP_WAIT_POLICY " + binary_ + " " + dry, dir_);
+  EXPECT_NE(unset.out.find("new    OMP_WAIT_POLICY=PASSIVE /"), std::string::npos) << unset.out;
+  const CommandResult set = run_command("OMP_WAIT_POLICY=ACTIVE " + binary_ + " " + dry, dir_);
+  EXPECT_EQ(set.out.find("OMP_WAIT_POLICY"), std::string::npos) << set.out;
   EXPECT_FALSE(fs::exists(root()));
 }
 
