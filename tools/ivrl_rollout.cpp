@@ -141,7 +141,8 @@ PolicySource policy_source(const ConfigSchema& schema) {
   return source;
 }
 
-/// Throws EnvError once an episode of `spec`'s env, which has no timeout, has lasted `steps` steps too many.
+/// Throws EnvError when an episode of `spec`'s env, one without a timeout, has gone `steps` steps without
+/// ending and `steps` has reached kMaxUntimedEpisodeSteps.
 void check_episode_ends(const envs::EnvSpec& spec, std::int64_t steps) {
   if (spec.max_episode_tics > 0 || steps < kMaxUntimedEpisodeSteps) return;
   throw EnvError(
