@@ -3,30 +3,15 @@
 #include <fmt/format.h>
 #include <opencv2/videoio.hpp>
 
-#include <filesystem>
-
 #include "core/error.h"
 #include "core/mp4_layout.h"
 
 namespace ivrl::envs {
 
-namespace {
-
-// The staged file for `path`, once its directory is known to exist.
-std::unique_ptr<StagedFile> staged_video(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
-  if (!std::filesystem::is_directory(parent)) {
-    throw IoError(fmt::format("{}: cannot write the video: directory {} does not exist", path, parent.string()));
-  }
-  return std::make_unique<StagedFile>(path);
-}
-
-}  // namespace
-
-Mp4File::Mp4File(const std::string& path, double fps, int width, int height) : path_(path), file_(staged_video(path)) {
+Mp4File::Mp4File(const std::string& path, double fps, int width, int height) : path_(path), file_(path) {
   // FFmpeg explicitly: no silent fall-through to other backends (and their warnings) on failure.
-  writer_ = std::make_unique<cv::VideoWriter>(
-      file_->temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, cv::Size(width, height), true);
+  writer_ = std::make_unique<cv::VideoWriter>(file_.temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                                              fps, cv::Size(width, height), true);
   if (!writer_->isOpened()) {
     throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
   }
@@ -41,7 +26,7 @@ void Mp4File::write(const cv::Mat& bgr) {
 
 void Mp4File::finish() {
   writer_->release();
-  const Mp4Layout layout = read_mp4_layout(file_->temp());
+  const Mp4Layout layout = read_mp4_layout(file_.temp());
   if (!layout.complete) {
     throw IoError(fmt::format("{}: the video file was cut short while it was written (is the disk full or a file "
                               "size limit set?); nothing was left at the path",
@@ -53,7 +38,7 @@ void Mp4File::finish() {
                               path_, layout.samples, frames_),
                   kExitFailure);
   }
-  file_->commit();
+  file_.commit();
 }
 
 }  // namespace ivrl::envs

@@ -18,7 +18,8 @@ namespace ivrl::envs {
 class Mp4File {
  public:
   /// Opens a temporary beside `path` for `width` x `height` colour frames at `fps`. Throws IoError naming the
-  /// path when its directory does not exist or the encoder cannot open it.
+  /// path when no temporary can be made there (its directory missing: the tools check that first, with
+  /// check_output_path) or the encoder cannot open it.
   Mp4File(const std::string& path, double fps, int width, int height);
   ~Mp4File();
   Mp4File(const Mp4File&) = delete;
@@ -33,7 +34,7 @@ class Mp4File {
 
  private:
   std::string path_;
-  std::unique_ptr<StagedFile> file_;
+  StagedFile file_;
   std::unique_ptr<cv::VideoWriter> writer_;
   int frames_ = 0;
 };
