@@ -38,6 +38,7 @@ struct ExecPlan {
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   ::signal(SIGPIPE, SIG_DFL);
+  ::signal(SIGXFSZ, SIG_DFL);  // the program starts with the default action, whatever this process ignores
   const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);  // dup2 below clears close-on-exec on fd 0
   const int log_fd = plan.log_fd;
   if (null_fd < 0 || ::dup2(null_fd, STDIN_FILENO) < 0 ||

@@ -73,7 +73,7 @@ void CsvWriter::write_text(const std::string& text) {
   if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0) {
     const int error = errno;
     throw IoError(fmt::format("{}: write failed: {}{}", path_, std::strerror(error),
-                              error == ENOSPC ? " (free some disk space; the run can resume)" : ""),
+                              write_failure_fix(error, /*resumable=*/true)),
                   exit_code_for_errno(error));
   }
 }

@@ -17,4 +17,17 @@ int exit_code_for_errno(int error) {
   }
 }
 
+std::string write_failure_fix(int error, bool resumable) {
+  const char* then = resumable ? "; the run can resume" : " and rerun";
+  switch (error) {
+    case ENOSPC:
+    case EDQUOT:
+      return std::string(" (free some disk space") + then + ")";
+    case EFBIG:
+      return std::string(" (the file size limit, ulimit -f, was reached: raise it") + then + ")";
+    default:
+      return "";
+  }
+}
+
 }  // namespace ivrl

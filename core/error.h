@@ -59,4 +59,9 @@ class IoError : public Error {
 /// (no space, quota, I/O error, out of memory), 2 when the path or the input was at fault.
 int exit_code_for_errno(int error);
 
+/// The fix for a write that failed with `error`, as " (...)" to append to its message: free disk space for
+/// a full disk or quota, raise the file size limit (ulimit -f) for EFBIG; "" for any other cause. With
+/// `resumable`, the fix says the run resumes once it is done, else that the command is to be rerun.
+std::string write_failure_fix(int error, bool resumable);
+
 }  // namespace ivrl

@@ -60,9 +60,9 @@ namespace {
 [[noreturn]] void fail_write(const std::string& path, const std::string& tmp, int fd, int error) {
   if (fd >= 0) ::close(fd);
   ::unlink(tmp.c_str());
-  throw IoError(fmt::format("{}: cannot write: {}{}", path, std::strerror(error),
-                            error == ENOSPC ? " (free some disk space and rerun)" : ""),
-                exit_code_for_errno(error));
+  throw IoError(
+      fmt::format("{}: cannot write: {}{}", path, std::strerror(error), write_failure_fix(error, /*resumable=*/false)),
+      exit_code_for_errno(error));
 }
 }  // namespace
 

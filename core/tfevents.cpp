@@ -231,7 +231,7 @@ void TfEventWriter::write_event(const TfEvent& event) {
   if (std::fwrite(record.data(), 1, record.size(), file_) != record.size() || std::fflush(file_) != 0) {
     const int error = errno;
     throw IoError(fmt::format("{}: cannot write: {}{}", path_, std::strerror(error),
-                              error == ENOSPC ? " (free some disk space and rerun)" : ""),
+                              write_failure_fix(error, /*resumable=*/false)),
                   exit_code_for_errno(error));
   }
 }

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -78,11 +79,14 @@ inline void tell_stderr(const std::string& line) {
   [[maybe_unused]] const int ignored = std::fputs(line.c_str(), stderr);
 }
 
-/// Runs `body` under the process policy: OMP_WAIT_POLICY checked and the allocator tuned first, ivrl::Error →
+/// Runs `body` under the process policy: SIGXFSZ ignored (a write past the file size limit, ulimit -f, then
+/// fails with EFBIG, which every writer reports and cleans up after, instead of killing the process with its
+/// temporaries left behind), OMP_WAIT_POLICY checked and the allocator tuned first, ivrl::Error →
 /// its exit code (2 for bad input) with its one-line message, anything else → 1; output that could not be
 /// written to standard output (a full disk, a closed pipe) → 1.
 template <class Body>
 int run_tool(const char* name, Body&& body) {
+  std::signal(SIGXFSZ, SIG_IGN);
   configure_allocator();
   int code = kExitFailure;
   try {

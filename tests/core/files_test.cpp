@@ -52,6 +52,17 @@ TEST(Files, AFullDiskIsAnEnvironmentFailureNotBadInput) {
   EXPECT_EQ(exit_code_for_errno(EIO), kExitFailure);
   EXPECT_EQ(exit_code_for_errno(ENOENT), kExitBadInput);
   EXPECT_EQ(exit_code_for_errno(EACCES), kExitBadInput);
+  EXPECT_EQ(exit_code_for_errno(EFBIG), kExitFailure);
+}
+
+TEST(Files, AFailedWriteSaysWhatToFreeOrRaise) {
+  EXPECT_EQ(write_failure_fix(ENOSPC, false), " (free some disk space and rerun)");
+  EXPECT_EQ(write_failure_fix(EDQUOT, true), " (free some disk space; the run can resume)");
+  EXPECT_EQ(write_failure_fix(EFBIG, false), " (the file size limit, ulimit -f, was reached: raise it and rerun)");
+  EXPECT_EQ(write_failure_fix(EFBIG, true),
+            " (the file size limit, ulimit -f, was reached: raise it; the run can resume)");
+  EXPECT_EQ(write_failure_fix(EACCES, false), "");
+  EXPECT_EQ(write_failure_fix(EIO, true), "");
 }
 
 TEST(Files, ReadsRefuseWhatIsNotARegularFileOrTooBig) {

@@ -106,13 +106,13 @@ TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
                    "p.yaml:2: button 'ATTACK' is listed twice");
 }
 
-// The encoder does not report a failed write; a video cut short (here by a file size limit, its signal
-// ignored) is an error (exit 1) and nothing is left under its name or as a temporary.
+// The encoder does not report a failed write; a video cut short (here by a file size limit, with SIGXFSZ's
+// default action, which the tool ignores) is an error (exit 1) and nothing is left under its name or as a
+// temporary.
 TEST_F(IvrlRollout, AVideoCutShortIsAnErrorAndLeavesNothing) {
   namespace fs = std::filesystem;
   const CommandResult result = run_command(
-      "trap '' XFSZ; ulimit -f 40; " + binary_ + " --env defend_the_center --episodes 3 --video " + dir_.file("v.mp4"),
-      dir_);
+      "ulimit -f 40; " + binary_ + " --env defend_the_center --episodes 3 --video " + dir_.file("v.mp4"), dir_);
   EXPECT_EQ(result.exit_code, 1) << result.err;
   EXPECT_NE(result.err.find("v.mp4: the video file was cut short while it was written"), std::string::npos)
       << result.err;

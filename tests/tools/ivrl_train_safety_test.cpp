@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -389,6 +390,39 @@ TEST_F(IvrlTrainSafety, AFullDiskExitsOneAndKeepsLatest) {
             slurp(dir_.file("before/checkpoints/latest/meta.yaml")));
   EXPECT_EQ(slurp(dir_.file("after/checkpoints/latest/state.pt")),
             slurp(dir_.file("before/checkpoints/latest/state.pt")));
+}
+
+// The file size limit (ulimit -f) reached while a checkpoint is written, with SIGXFSZ's default action (which
+// would kill the process mid-write): exit 1, one line naming the limit, latest intact, no temporary left
+// anywhere in the run, and a rerun without the limit resumes from latest to the end.
+TEST_F(IvrlTrainSafety, TheFileSizeLimitExitsOneAndTheRunResumes) {
+  const std::string run = dir_.file("run");
+  const std::string train = std::string(IVRL_TRAIN_PATH) +
+                            " --algo dqn --env cartpole --set eval_episodes=0 --set eval_interval=0 "
+                            "--set checkpoint_interval=500 --set dqn.learning_starts=100000 --run-dir " +
+                            run + " --steps ";
+  ASSERT_EQ(run_command(train + "500", dir_).exit_code, 0);
+  const std::string latest = slurp(run + "/checkpoints/latest/state.pt");
+  // Past the first checkpoint's state (the replay it holds grows with the steps) and below the next one's.
+  const std::size_t limit_kib = latest.size() / 1024 + 8;
+  const CommandResult limited =
+      run_command("ulimit -f " + std::to_string(limit_kib) + "; exec " + train + "20000", dir_);
+  EXPECT_EQ(limited.exit_code, 1) << limited.err;
+  EXPECT_NE(limited.err.find("File too large (the file size limit, ulimit -f, was reached: raise it"),
+            std::string::npos)
+      << limited.err;
+  const std::string error = limited.err.substr(limited.err.find("ivrl-train: error:"));  // after the banner
+  EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 1) << limited.err;
+  EXPECT_EQ(slurp(run + "/checkpoints/latest/state.pt"), latest);
+  for (const auto& entry : fs::recursive_directory_iterator(run)) {
+    EXPECT_EQ(entry.path().filename().string().find("tmp"), std::string::npos) << entry.path();
+  }
+  // A progress row cut short by the limit (this run's fell elsewhere) is dropped on resume, not misread.
+  std::ofstream(run + "/progress.csv", std::ios::app) << "999999,0.5";
+  const CommandResult resumed = run_command(train + "20000", dir_);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(slurp(run + "/checkpoints/latest/meta.yaml").find("\nsteps: 20000 "), std::string::npos);
+  EXPECT_EQ(slurp(run + "/progress.csv").find("999999"), std::string::npos);
 }
 
 // Item 12: a DQN checkpoint holds the replay slots written so far, not the whole preallocated buffer.
