@@ -49,11 +49,17 @@ void check_same_config(const RunDir& run, const std::string& now) {
 }
 
 // Keeps progress.csv's header and the rows up to `steps` (those after the checkpoint come again). A last
-// line without its newline is a row cut short (a full disk, the file size limit) and is dropped with them.
+// line without its newline is a row cut short (a full disk, the file size limit) and is dropped with them;
+// a file without a complete header is emptied, and the log writes the header again.
 void truncate_progress(const std::string& path, std::int64_t steps) {
   if (!fs::exists(path)) return;
   std::string text = read_file(path);
-  text.resize(text.rfind('\n') + 1);  // no newline at all (npos + 1 == 0): nothing was complete
+  const std::size_t last_newline = text.rfind('\n');
+  if (last_newline == std::string::npos) {
+    write_file_atomic(path, "");
+    return;
+  }
+  text.resize(last_newline + 1);
   const CsvTable table = parse_csv_numbers(text, path);
   std::size_t keep = table.header_end;
   for (std::size_t i = 0; i < table.rows.size() && table.rows[i][0] <= static_cast<double>(steps); ++i) {

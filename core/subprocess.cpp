@@ -96,6 +96,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::string_view
   sigset_t defaults;
   sigemptyset(&defaults);
   sigaddset(&defaults, SIGPIPE);
+  sigaddset(&defaults, SIGXFSZ);  // the tools ignore it (run_tool); the program gets the default action
   posix_spawnattr_setsigdefault(&attributes, &defaults);
   posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
   std::vector<char*> args;

@@ -3,10 +3,23 @@
 #include <fmt/format.h>
 #include <opencv2/videoio.hpp>
 
+#include <cctype>
+#include <filesystem>
+
 #include "core/error.h"
 #include "core/mp4_layout.h"
+#include "core/text.h"
 
 namespace ivrl::envs {
+
+void check_mp4_name(const std::string& path, const std::string& flag) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".mp4") {
+    throw UsageError(
+        fmt::format("{} {}: the video is written as MP4; give a name ending in .mp4", flag, printable(path)));
+  }
+}
 
 Mp4File::Mp4File(const std::string& path, double fps, int width, int height) : path_(path), file_(path) {
   // FFmpeg explicitly: no silent fall-through to other backends (and their warnings) on failure.

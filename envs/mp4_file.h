@@ -15,6 +15,11 @@ class VideoWriter;
 
 namespace ivrl::envs {
 
+/// Throws UsageError unless `path` ends in .mp4 (any case), naming `flag` and the path: the writers encode
+/// MP4, and the encoder picks its container from the name (out.avi would be written whole as AVI and then
+/// fail the MP4 read-back, as if the disk were full).
+void check_mp4_name(const std::string& path, const std::string& flag);
+
 class Mp4File {
  public:
   /// Opens a temporary beside `path` for `width` x `height` colour frames at `fps`. Throws IoError naming the

@@ -108,7 +108,9 @@ int run_tool(const char* name, Body&& body) {
     return kExitFailure;
   }
   if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
-    tell_stderr(fmt::format("{}: error: cannot write to standard output: {}\n", name, std::strerror(errno)));
+    const int error = errno;
+    tell_stderr(fmt::format("{}: error: cannot write to standard output: {}{}\n", name, std::strerror(error),
+                            write_failure_fix(error, /*resumable=*/false)));
     return code == kExitSuccess ? kExitFailure : code;
   }
   return code;

@@ -17,6 +17,7 @@
 #include "core/json_writer.h"
 #include "core/rng.h"
 #include "envs/agent_video.h"
+#include "envs/mp4_file.h"
 #include "networks/device.h"
 #include "tools/cli.h"
 
@@ -58,6 +59,7 @@ std::string checkpoint_dir(const EvalConfig& config) {
 int evaluate(const EvalConfig& config) {
   if (!config.json.empty()) check_output_path(config.json, "--json");
   if (!config.video.empty()) check_output_path(config.video, "--video");
+  if (!config.video.empty()) envs::check_mp4_name(config.video, "--video");
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(1);
   const std::string dir = checkpoint_dir(config);

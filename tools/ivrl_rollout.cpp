@@ -20,6 +20,7 @@
 #include "envs/game/buttons.h"
 #include "envs/game/game_env.h"
 #include "envs/game/turret_policy.h"
+#include "envs/mp4_file.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "envs/video_writer.h"
@@ -230,6 +231,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> inputs = {config_file.empty() ? std::string() : config_file, config.env.name};
     if (!json.empty()) ivrl::check_output_path(json, "--json");
     if (!video.empty()) ivrl::check_output_path(video, "--video");
+    if (!video.empty()) ivrl::envs::check_mp4_name(video, "--video");
     if (!json.empty()) ivrl::check_not_an_input(json, "--json", inputs);
     if (!video.empty()) ivrl::check_not_an_input(video, "--video", inputs);
     return rollout(config, policy_source(schema), json, video);

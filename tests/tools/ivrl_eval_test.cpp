@@ -71,6 +71,10 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   expect_bad_input("--run " + run + " --episodes 1000000 --json /nonexistent/x.json",
                    "--json /nonexistent/x.json: directory /nonexistent does not exist");
   expect_bad_input("--run " + run + " --json " + dir_.path().string(), "is a directory");
+  // A video named for another container (the encoder would write it whole as that) is refused up front.
+  expect_bad_input("--run " + run + " --episodes 1000000 --video " + dir_.file("v.avi"),
+                   "--video " + dir_.file("v.avi") + ": the video is written as MP4; give a name ending in .mp4");
+  EXPECT_FALSE(fs::exists(dir_.file("v.avi")));
   // Nor over what it reads or the run's own results.
   const std::string meta_before = read_file(run + "/checkpoints/latest/meta.yaml");
   expect_bad_input("--run " + run + " --json " + run + "/checkpoints/latest/meta.yaml", "which this command reads");

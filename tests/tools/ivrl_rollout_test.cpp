@@ -93,6 +93,9 @@ TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("--env cartpole --frame-skip 4",
                    "--frame-skip 4: env.game.frame_skip is a setting of the first-person scenarios");
   expect_bad_input("--env defend_the_center --episodes 1 --video /nonexistent-dir/v.mp4", "/nonexistent-dir/v.mp4");
+  expect_bad_input("--env defend_the_center --episodes 1 --video " + dir_.file("v.mkv"),
+                   "v.mkv: the video is written as MP4; give a name ending in .mp4");
+  expect_bad_input("--env defend_the_center --episodes 1 --video " + dir_.file("v"), "give a name ending in .mp4");
   // A setting the env would ignore, and a policy set by --set or a config file, named where it was set.
   expect_bad_input("--env cartpole --set env.game.width=320",
                    "--set env.game.width=320: env.game.width is a setting of the first-person scenarios, and the "
@@ -158,8 +161,19 @@ TEST_F(IvrlRollout, OutputsAreNeitherLinksNorInputsAndLostOutputIsAnError) {
   if (fs::is_character_file("/dev/full")) {  // a root without it (a bare chroot) would get a file there
     const CommandResult full = run_command("{ " + binary_ + " --env cartpole --episodes 1 >/dev/full; }", dir_);
     EXPECT_EQ(full.exit_code, 1) << full.err;
-    EXPECT_NE(full.err.find("ivrl-rollout: error: cannot write to standard output"), std::string::npos) << full.err;
+    EXPECT_NE(full.err.find("ivrl-rollout: error: cannot write to standard output: No space left on device (free "
+                            "some disk space and rerun)"),
+              std::string::npos)
+        << full.err;
   }
+  // Standard output past the file size limit (1 KiB; the help is longer, the error line that follows on the
+  // standard error file is not): one line naming the limit, exit 1, not a kill by SIGXFSZ.
+  const CommandResult limited = run_command("ulimit -f 1; " + binary_ + " --help >" + dir_.file("out.txt"), dir_);
+  EXPECT_EQ(limited.exit_code, 1) << limited.err;
+  EXPECT_NE(limited.err.find("cannot write to standard output: File too large (the file size limit, ulimit -f, "
+                             "was reached: raise it and rerun)"),
+            std::string::npos)
+      << limited.err;
   const CommandResult policy = run_command("OMP_WAIT_POLICY=bogus " + binary_ + " --env cartpole", dir_);
   EXPECT_EQ(policy.exit_code, 2) << policy.err;
   EXPECT_NE(policy.err.find("OMP_WAIT_POLICY='bogus': expected ACTIVE or PASSIVE"), std::string::npos) << policy.err;

@@ -425,6 +425,28 @@ TEST_F(IvrlTrainSafety, TheFileSizeLimitExitsOneAndTheRunResumes) {
   EXPECT_EQ(slurp(run + "/progress.csv").find("999999"), std::string::npos);
 }
 
+// A progress.csv whose header was cut short (a full disk or the file size limit before its first newline), or
+// that is empty, is started again on resume, not refused as malformed.
+TEST_F(IvrlTrainSafety, AProgressHeaderCutShortIsWrittenAgainOnResume) {
+  const std::string run = dir_.file("run");
+  const std::string train =
+      "--algo dqn --env cartpole --set eval_episodes=0 --set eval_interval=0 "
+      "--set checkpoint_interval=500 --set log_interval=100 --run-dir " +
+      run + " --steps ";
+  ASSERT_EQ(this->run(train + "500").exit_code, 0);
+  const std::string progress = slurp(run + "/progress.csv");
+  const std::string header = progress.substr(0, progress.find('\n') + 1);
+  int steps = 500;
+  for (const std::string& cut : {header.substr(0, 6), std::string()}) {
+    write_text(run + "/progress.csv", cut);
+    steps += 500;
+    const CommandResult resumed = this->run(train + std::to_string(steps));
+    EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+    const std::string after = slurp(run + "/progress.csv");
+    EXPECT_EQ(after.substr(0, header.size()), header) << after;
+  }
+}
+
 // Item 12: a DQN checkpoint holds the replay slots written so far, not the whole preallocated buffer.
 TEST_F(IvrlTrainSafety, DqnCheckpointsHoldOnlyTheFilledReplay) {
   const std::string run = dir_.file("run");
