@@ -6,9 +6,9 @@
 # Reached by PPO at 1M agent steps, greedy over 50 episodes, mean over seeds (docs/results.md; the tuned grid's
 # cells, docs/experiments/paper-rerun/run.sh tuned): Defend the Center 26.97 (3 seeds; target >= 18), Defend
 # the Line 28.02 (3 seeds: 35.76, 27.44, 20.86; target >= 22, random 13.05), Deadly Corridor the vest in 79%
-# of episodes (3 seeds: 92%, 56%, 90%; target >= 50%, random 105 and 0%), Arena 6.48 (seed 1)
-# (target >= 19.2, 5x random 3.84: missed by 3x; the training score ends at 4.6 and the policy entropy, down to
-# 2.6 at 190k steps, back at 4.78 of ln 128 = 4.85; a scripted turret reading the game state scores 9.67:
+# of episodes (3 seeds: 92%, 56%, 90%; target >= 50%, random 105 and 0%), Arena 4.76 (3 seeds: 6.48, 4.50,
+# 3.30; target >= 19.2, 5x random 3.84: missed by 4.0x; seed 1's training score ends at 4.6 and its entropy,
+# down to 2.6 at 190k steps, back at 4.78 of ln 128 = 4.85; a scripted turret reading the game state scores 9.67:
 # ivrl-rollout --env arena --policy turret, docs/results.md).
 # update_chunks 2: each update's gradient as two chunks on the two torch threads, summed in order (the same
 # math; on 2 cores PPO 1,081-1,256 -> 1,507-1,538 agent steps/s, A2C 2,616-3,244 -> 3,072-3,594;
