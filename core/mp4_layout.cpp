@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <optional>
@@ -17,61 +18,10 @@ namespace ivrl {
 
 namespace {
 
-constexpr std::int64_t kMaxMovieBoxBytes = std::int64_t{64} << 20U;
-
 std::uint64_t big_endian(const unsigned char* bytes, int count) {
   std::uint64_t value = 0;
   for (int i = 0; i < count; ++i) value = (value << 8U) | bytes[i];
   return value;
-}
-
-// A box's type and where its contents lie, relative to the start of what was searched.
-struct Box {
-  std::string_view type;
-  std::uint64_t content_offset = 0;
-  std::uint64_t size = 0;  // the whole box, header included
-};
-
-// The box starting at `offset` of a region of `region_size` bytes whose header bytes are `header` (at least 16
-// where available); nullopt when its header or its size does not fit the region.
-std::optional<Box> parse_box(const unsigned char* header, std::uint64_t available, std::uint64_t offset,
-                             std::uint64_t region_size) {
-  if (available < 8) return std::nullopt;
-  Box box;
-  box.type = std::string_view(reinterpret_cast<const char*>(header + 4), 4);
-  box.size = big_endian(header, 4);
-  std::uint64_t header_bytes = 8;
-  if (box.size == 1) {  // a 64-bit size follows the type
-    if (available < 16) return std::nullopt;
-    box.size = big_endian(header + 8, 8);
-    header_bytes = 16;
-  } else if (box.size == 0) {  // the box runs to the end of the region
-    box.size = region_size - offset;
-  }
-  if (box.size < header_bytes || box.size > region_size - offset) return std::nullopt;
-  box.content_offset = offset + header_bytes;
-  return box;
-}
-
-// The contents of the first child box of type `type` within `contents`; empty when there is none.
-std::string_view child(std::string_view contents, std::string_view type) {
-  std::uint64_t offset = 0;
-  while (offset < contents.size()) {
-    const auto* header = reinterpret_cast<const unsigned char*>(contents.data() + offset);
-    const std::optional<Box> box = parse_box(header, contents.size() - offset, offset, contents.size());
-    if (!box) return {};
-    if (box->type == type) return contents.substr(box->content_offset, box->size - (box->content_offset - offset));
-    offset += box->size;
-  }
-  return {};
-}
-
-// The sample count of the first track described by the movie box's contents; -1 when it has none.
-std::int64_t first_track_samples(std::string_view movie) {
-  std::string_view box = movie;
-  for (const std::string_view type : {"trak", "mdia", "minf", "stbl", "stsz"}) box = child(box, type);
-  if (box.size() < 12) return -1;  // version and flags, sample_size, sample_count
-  return static_cast<std::int64_t>(big_endian(reinterpret_cast<const unsigned char*>(box.data()) + 8, 4));
 }
 
 class ReadOnlyFile {
@@ -111,6 +61,65 @@ class ReadOnlyFile {
   int fd_;
 };
 
+// A box of the file: its type and where it and its contents lie (offsets from the start of the file).
+struct Box {
+  char type[4] = {};
+  std::uint64_t content = 0;  // where its contents begin, after the header
+  std::uint64_t end = 0;      // one past its last byte
+
+  bool is(std::string_view name) const { return std::string_view(type, 4) == name; }
+};
+
+// The box whose header starts at `offset` within a parent that ends at `parent_end`; nullopt when its header
+// or its size does not fit the parent (a file cut short).
+std::optional<Box> box_at(const ReadOnlyFile& file, std::uint64_t offset, std::uint64_t parent_end) {
+  unsigned char header[16];
+  const std::uint64_t available =
+      std::min<std::uint64_t>(file.read(offset, header, sizeof header), parent_end - offset);
+  if (available < 8) return std::nullopt;
+  Box box;
+  std::memcpy(box.type, header + 4, 4);
+  std::uint64_t size = big_endian(header, 4);
+  std::uint64_t header_bytes = 8;
+  if (size == 1) {  // a 64-bit size follows the type
+    if (available < 16) return std::nullopt;
+    size = big_endian(header + 8, 8);
+    header_bytes = 16;
+  } else if (size == 0) {  // the box runs to the end of its parent
+    size = parent_end - offset;
+  }
+  if (size < header_bytes || size > parent_end - offset) return std::nullopt;
+  box.content = offset + header_bytes;
+  box.end = offset + size;
+  return box;
+}
+
+// The first child of `parent` of type `type`; nullopt when there is none.
+std::optional<Box> child(const ReadOnlyFile& file, const Box& parent, std::string_view type) {
+  for (std::uint64_t offset = parent.content; offset < parent.end;) {
+    const std::optional<Box> box = box_at(file, offset, parent.end);
+    if (!box) return std::nullopt;
+    if (box->is(type)) return box;
+    offset = box->end;
+  }
+  return std::nullopt;
+}
+
+// The sample count of the first track that the movie box describes; nullopt when it has no sample size box.
+std::optional<std::int64_t> first_track_samples(const ReadOnlyFile& file, const Box& movie) {
+  std::optional<Box> box = movie;
+  for (const std::string_view type : {"trak", "mdia", "minf", "stbl", "stsz"}) {
+    box = child(file, *box, type);
+    if (!box) return std::nullopt;
+  }
+  unsigned char contents[12];  // version and flags, sample_size, sample_count
+  if (box->end - box->content < sizeof contents ||
+      file.read(box->content, contents, sizeof contents) != sizeof contents) {
+    return std::nullopt;
+  }
+  return static_cast<std::int64_t>(big_endian(contents + 8, 4));
+}
+
 }  // namespace
 
 Mp4Layout read_mp4_layout(const std::string& path) {
@@ -120,19 +129,13 @@ Mp4Layout read_mp4_layout(const std::string& path) {
   bool has_movie = false;
   std::uint64_t offset = 0;
   while (offset < file_size) {
-    unsigned char header[16];
-    const std::uint64_t got = file.read(offset, header, sizeof header);
-    const std::optional<Box> box = parse_box(header, got, offset, file_size);
+    const std::optional<Box> box = box_at(file, offset, file_size);
     if (!box) return layout;  // cut short: incomplete
-    if (box->type == "moov" && !has_movie) {
-      const std::uint64_t content_size = box->size - (box->content_offset - offset);
-      if (content_size > static_cast<std::uint64_t>(kMaxMovieBoxBytes)) return layout;
-      std::string movie(content_size, '\0');
-      if (file.read(box->content_offset, movie.data(), content_size) != content_size) return layout;
-      layout.samples = first_track_samples(movie);
+    if (box->is("moov") && !has_movie) {
+      layout.samples = first_track_samples(file, *box);
       has_movie = true;
     }
-    offset += box->size;
+    offset = box->end;
   }
   layout.complete = has_movie && offset == file_size;
   return layout;

@@ -46,9 +46,15 @@ void Mp4File::finish() {
                               path_),
                   kExitFailure);
   }
-  if (layout.samples != frames_) {
+  if (!layout.samples) {
+    throw IoError(fmt::format("{}: the video file has no sample table for the {} frames written (the encoder wrote "
+                              "a movie without a track); nothing was left at the path",
+                              path_, frames_),
+                  kExitFailure);
+  }
+  if (*layout.samples != frames_) {
     throw IoError(fmt::format("{}: the video file holds {} of the {} frames written; nothing was left at the path",
-                              path_, layout.samples, frames_),
+                              path_, *layout.samples, frames_),
                   kExitFailure);
   }
   file_.commit();

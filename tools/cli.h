@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <new>
 #include <string>
+#include <system_error>
 
 #include "core/allocator.h"
 #include "core/config.h"
@@ -79,11 +80,17 @@ inline void tell_stderr(const std::string& line) {
   [[maybe_unused]] const int ignored = std::fputs(line.c_str(), stderr);
 }
 
+/// The line that reports that standard output could not be written; `error` is the failed write's errno.
+inline std::string stdout_failure(const char* name, int error) {
+  return fmt::format("{}: error: cannot write to standard output: {}{}\n", name, std::strerror(error),
+                     write_failure_fix(error, /*resumable=*/false));
+}
+
 /// Runs `body` under the process policy: SIGXFSZ ignored (a write past the file size limit, ulimit -f, then
 /// fails with EFBIG, which every writer reports and cleans up after, instead of killing the process with its
 /// temporaries left behind), OMP_WAIT_POLICY checked and the allocator tuned first, ivrl::Error →
 /// its exit code (2 for bad input) with its one-line message, anything else → 1; output that could not be
-/// written to standard output (a full disk, a closed pipe) → 1.
+/// written to standard output (a full disk, a closed pipe), at the end or mid-way → 1.
 template <class Body>
 int run_tool(const char* name, Body&& body) {
   std::signal(SIGXFSZ, SIG_IGN);
@@ -103,14 +110,17 @@ int run_tool(const char* name, Body&& body) {
     tell_stderr(
         fmt::format("{}: error: out of memory; lower --num-envs, the replay buffer or the network size\n", name));
     return kExitFailure;
+  } catch (const std::system_error& e) {
+    // fmt::print throws this when a write to standard output fails mid-way (a full disk, a closed pipe).
+    tell_stderr(std::ferror(stdout) != 0 ? stdout_failure(name, e.code().value())
+                                         : fmt::format("{}: internal error: {}\n", name, one_line(e.what())));
+    return kExitFailure;
   } catch (const std::exception& e) {
     tell_stderr(fmt::format("{}: internal error: {}\n", name, one_line(e.what())));
     return kExitFailure;
   }
   if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0) {
-    const int error = errno;
-    tell_stderr(fmt::format("{}: error: cannot write to standard output: {}{}\n", name, std::strerror(error),
-                            write_failure_fix(error, /*resumable=*/false)));
+    tell_stderr(stdout_failure(name, errno));
     return code == kExitSuccess ? kExitFailure : code;
   }
   return code;

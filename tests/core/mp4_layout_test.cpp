@@ -45,6 +45,13 @@ TEST_F(ReadMp4Layout, AFileWhoseBoxesTileItWithAMovieIsCompleteWithItsSampleCoun
   // A 64-bit box size (size 1, then the size after the type) and a last box that runs to the end (size 0).
   const std::string large = be32(1) + "mdat" + be32(0) + be32(16 + 1000) + std::string(1000, 'x');
   EXPECT_EQ(layout_of(ftyp + movie(7) + large).samples, 7);
+  // A movie box larger than 64 MiB (the old limit on what was read of it) is read box by box.
+  const std::string padding = box("free", std::string(std::size_t{65} << 20U, '\0'));
+  const std::string track =
+      box("trak", box("mdia", box("minf", box("stbl", box("stsz", be32(0) + be32(0) + be32(9))))));
+  const Mp4Layout big = layout_of(ftyp + mdat + box("moov", padding + track));
+  EXPECT_TRUE(big.complete);
+  EXPECT_EQ(big.samples, 9);
   EXPECT_TRUE(layout_of(ftyp + movie(7) + be32(0) + "mdat" + std::string(50, 'x')).complete);
 }
 
@@ -62,11 +69,10 @@ TEST_F(ReadMp4Layout, AFileCutShortOrWithoutAMovieIsIncomplete) {
   EXPECT_FALSE(layout_of("").complete);
   const Mp4Layout no_track = layout_of(ftyp + box("moov", box("mvhd", std::string(100, '\0'))));
   EXPECT_TRUE(no_track.complete);
-  EXPECT_EQ(no_track.samples, -1);
+  EXPECT_FALSE(no_track.samples.has_value());
   // A sample size box cut short inside a movie box that is whole.
-  EXPECT_EQ(
-      layout_of(ftyp + box("moov", box("trak", box("mdia", box("minf", box("stbl", box("stsz", be32(0)))))))).samples,
-      -1);
+  EXPECT_FALSE(layout_of(ftyp + box("moov", box("trak", box("mdia", box("minf", box("stbl", box("stsz", be32(0))))))))
+                   .samples.has_value());
 }
 
 TEST_F(ReadMp4Layout, AMissingFileIsAnIoError) {

@@ -75,6 +75,23 @@ TEST_F(IvrlSweep, DryRunListsEveryRunWithItsCommandAndWritesNothing) {
   EXPECT_FALSE(fs::exists(root()));
 }
 
+TEST_F(IvrlSweep, ADryRunThatCannotBeWrittenIsOneLineAndExitOne) {
+  if (!fs::is_character_file("/dev/full")) GTEST_SKIP() << "no /dev/full here";  // a bare chroot has none
+  // 40 seeds list ~9 kB, more than standard output's buffer: the write fails mid-way, not at the final flush.
+  const std::string path = dir_.file("big.yaml");
+  std::string seeds;
+  for (int seed = 1; seed <= 40; ++seed) seeds += (seed == 1 ? "" : ", ") + std::to_string(seed);
+  write_text(path, "algos: [a2c]\nenvs: [cartpole]\nseeds: [" + seeds + "]\nsteps: 1000\n");
+  ASSERT_GT(run(path + " --root " + root() + " --dry-run").out.size(), 8192U);
+  const CommandResult full =
+      run_command("{ " + binary_ + " " + path + " --root " + root() + " --dry-run >/dev/full; }", dir_);
+  EXPECT_EQ(full.exit_code, 1) << full.err;
+  EXPECT_EQ(full.err,
+            "ivrl-sweep: error: cannot write to standard output: No space left on device (free some disk space and "
+            "rerun)\n");
+  EXPECT_FALSE(fs::exists(root()));
+}
+
 TEST_F(IvrlSweep, VariantsGetTheirOwnRunDirectoriesAndTheirOverridesLast) {
   const std::string path = dir_.file("variants.yaml");
   write_text(path,
