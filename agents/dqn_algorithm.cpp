@@ -21,6 +21,7 @@ ReplayBufferOptions replay_options(const DqnConfig& config, const envs::EnvSpec&
   ReplayBufferOptions options;
   options.capacity = std::max<std::int64_t>(config.buffer_size, 4 * n);
   options.num_envs = n;
+  options.num_actions = spec.num_actions;
   options.pixels = spec.obs_type == envs::ObsType::kPixels;
   options.frame_shape.assign(spec.obs_shape.begin(), spec.obs_shape.end());
   options.frame_shape[0] /= spec.frame_stack;

@@ -18,6 +18,7 @@ ReplayBuffer::ReplayBuffer(ReplayBufferOptions options) : options_(std::move(opt
     throw std::invalid_argument("ReplayBuffer: capacity must be at least 4 slots per env");
   }
   if (options_.stack < 1 || options_.frame_shape.empty()) throw std::invalid_argument("ReplayBuffer: bad frame shape");
+  if (options_.num_actions < 1) throw std::invalid_argument("ReplayBuffer: num_actions must be positive");
   ring_ = options_.capacity / options_.num_envs;
   frame_elements_ = 1;
   for (const std::int64_t d : options_.frame_shape) frame_elements_ *= d;
@@ -201,6 +202,13 @@ void ReplayBuffer::save(Archive& archive) const {
   }
 }
 
+namespace {
+
+// Positions beyond this are refused on load: t + 1 and the write count must never overflow.
+constexpr std::int64_t kMaxWritten = std::int64_t{1} << 62U;
+
+}  // namespace
+
 void ReplayBuffer::load(const Archive& archive) {
   torch::Tensor head = host_tensor(head_);
   get_tensor(archive, "head", head);
@@ -211,29 +219,60 @@ void ReplayBuffer::load(const Archive& archive) {
   for (std::size_t i = 0; i < head_.size(); ++i) {
     heads[i] = head[static_cast<std::int64_t>(i)].item<std::int64_t>();
     writes[i] = written[static_cast<std::int64_t>(i)].item<std::int64_t>();
-    if (writes[i] < 0 || heads[i] != writes[i] - 1) {
+    if (writes[i] < 0 || writes[i] > kMaxWritten || heads[i] != writes[i] - 1) {
       throw CheckpointError(
           fmt::format("the replay buffer's env {} has {} frames written and its last at {}; the "
                       "checkpoint is inconsistent",
                       i, writes[i], heads[i]));
     }
   }
-  written_ = writes;  // filled() reads it
+  // The transition fields first (9 bytes a slot), checked before anything is kept; then the frames, read in
+  // place (no second copy of the largest part of a checkpoint).
+  struct Fields {
+    torch::Tensor actions, rewards, flags;
+  };
+  std::vector<Fields> rings;
   for (int env = 0; env < options_.num_envs; ++env) {
-    const std::int64_t begin = env * ring_;
-    const std::int64_t n = filled(env);
+    const std::int64_t n = std::min(writes[static_cast<std::size_t>(env)], ring_);
     const std::string prefix = fmt::format("env{}/", env);
-    torch::Tensor frames = frames_.narrow(0, begin, n);
-    torch::Tensor actions = actions_.narrow(0, begin, n);
-    torch::Tensor rewards = rewards_.narrow(0, begin, n);
-    torch::Tensor flags = torch::empty({n}, torch::kUInt8);
-    get_tensor(archive, prefix + "frames", frames);
-    get_tensor(archive, prefix + "actions", actions);
-    get_tensor(archive, prefix + "rewards", rewards);
-    get_tensor(archive, prefix + "flags", flags);
-    std::memcpy(flags_.data() + begin, flags.data_ptr<std::uint8_t>(), static_cast<std::size_t>(n));
+    Fields fields{torch::empty({n}, torch::kInt32), torch::empty({n}, torch::kFloat32),
+                  torch::empty({n}, torch::kUInt8)};
+    get_tensor(archive, prefix + "actions", fields.actions);
+    get_tensor(archive, prefix + "rewards", fields.rewards);
+    get_tensor(archive, prefix + "flags", fields.flags);
+    check_fields(env, fields.actions, fields.rewards, fields.flags);
+    rings.push_back(std::move(fields));
   }
+  for (int env = 0; env < options_.num_envs; ++env) {
+    const Fields& fields = rings[static_cast<std::size_t>(env)];
+    const std::int64_t begin = env * ring_;
+    const std::int64_t n = fields.flags.size(0);
+    torch::Tensor frames = frames_.narrow(0, begin, n);
+    get_tensor(archive, fmt::format("env{}/frames", env), frames);
+    actions_.narrow(0, begin, n).copy_(fields.actions);
+    rewards_.narrow(0, begin, n).copy_(fields.rewards);
+    std::memcpy(flags_.data() + begin, fields.flags.data_ptr<std::uint8_t>(), static_cast<std::size_t>(n));
+  }
+  written_ = writes;
   head_ = heads;
+}
+
+void ReplayBuffer::check_fields(int env, const torch::Tensor& actions, const torch::Tensor& rewards,
+                                const torch::Tensor& flags) const {
+  if (actions.numel() == 0) return;
+  const std::int64_t lowest = actions.min().item<std::int64_t>();
+  const std::int64_t highest = actions.max().item<std::int64_t>();
+  if (lowest < 0 || highest >= options_.num_actions) {
+    throw CheckpointError(fmt::format("the replay buffer's env {} holds action {} where this run has actions 0 to {}",
+                                      env, lowest < 0 ? lowest : highest, options_.num_actions - 1));
+  }
+  if (!torch::isfinite(rewards).all().item<bool>()) {
+    throw CheckpointError(fmt::format("the replay buffer's env {} holds a reward that is not finite", env));
+  }
+  constexpr int kKnownFlags = kTransition | kTerminated | kTruncated | kEpisodeStart;
+  if (flags.bitwise_and(~kKnownFlags & 0xFF).any().item<bool>()) {
+    throw CheckpointError(fmt::format("the replay buffer's env {} holds flags that no run writes", env));
+  }
 }
 
 }  // namespace ivrl::agents

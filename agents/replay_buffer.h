@@ -20,6 +20,7 @@ class Archive;
 struct ReplayBufferOptions {
   std::int64_t capacity = 100000;         ///< slots over all envs
   int num_envs = 1;                       ///< parallel writers, one ring each
+  int num_actions = 1;                    ///< actions are in [0, num_actions) (a checkpoint's are checked)
   std::vector<std::int64_t> frame_shape;  ///< one frame: [C, H, W] for pixels, [D] for vectors
   int stack = 1;                          ///< frames per observation, oldest first along dim 0
   bool pixels = false;                    ///< uint8 frames (true) or float vectors (false)
@@ -62,7 +63,9 @@ class ReplayBuffer {
   /// Writes the slots written so far (not the whole preallocated rings) and the rings' positions (a
   /// checkpoint's optional part).
   void save(Archive& archive) const;
-  /// Restores what save() wrote into a buffer of the same options. Throws CheckpointError on a mismatch.
+  /// Restores what save() wrote into a buffer of the same options. Throws CheckpointError on a mismatch or on
+  /// values no run writes (positions past 2^62, actions outside [0, num_actions), unknown flags, rewards that
+  /// are not finite).
   void load(const Archive& archive);
 
  private:
@@ -75,6 +78,9 @@ class ReplayBuffer {
   bool sampleable(int env, std::int64_t t, int n_step) const;
   /// Flat slot indices [stack] of the observation at (env, t), clamped at its episode's first frame.
   void stack_indices(int env, std::int64_t t, std::int64_t* out) const;
+  /// Throws CheckpointError when env `env`'s stored actions, rewards or flags hold values no run writes.
+  void check_fields(int env, const torch::Tensor& actions, const torch::Tensor& rewards,
+                    const torch::Tensor& flags) const;
 
   ReplayBufferOptions options_;
   std::int64_t ring_;  ///< slots per env

@@ -85,9 +85,10 @@ std::uint64_t parameters(const envs::EnvSpec& spec, const std::vector<std::int64
 }  // namespace
 
 std::string MemoryEstimate::describe(const std::string& buffer_name) const {
-  return fmt::format("libraries {} + envs {} + {} {} + updates {} + network {} = {}", format_bytes(process),
+  const std::string copies = checkpoint > 0 ? " + checkpoint copies " + format_bytes(checkpoint) : "";
+  return fmt::format("libraries {} + envs {} + {} {} + updates {} + network {}{} = {}", format_bytes(process),
                      format_bytes(envs), buffer_name, format_bytes(buffer), format_bytes(update), format_bytes(network),
-                     format_bytes(total()));
+                     copies, format_bytes(total()));
 }
 
 MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpec& spec) {
@@ -107,6 +108,7 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
     estimate.update = static_cast<std::uint64_t>(config.dqn.batch_size) * 2 * float_sample;
     // Parameters, gradients, Adam's two moments and the target network: 5 copies of 4 bytes.
     estimate.network = 20 * parameters(spec, config.dqn.mlp_hidden, config.dqn.hidden, config.dqn.trunk_fc, 2);
+    if (config.checkpoint_replay) estimate.checkpoint = saturating_product(2, estimate.buffer);
   } else {
     const std::uint64_t samples = static_cast<std::uint64_t>(config.ac.n_steps) * n;
     estimate.buffer = samples * (elements * (pixels ? 1 : 4) + 4 * (4 * k + 8));
@@ -133,8 +135,14 @@ void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std:
   const std::string section = dqn ? "dqn" : "ac";
   // The advice names what to lower for the largest part.
   std::string advice;
-  const std::uint64_t largest = std::max({estimate.envs, estimate.buffer, estimate.update, estimate.network});
-  if (largest == estimate.network) {
+  const std::uint64_t largest =
+      std::max({estimate.envs, estimate.buffer, estimate.update, estimate.network, estimate.checkpoint});
+  if (largest == estimate.checkpoint) {
+    advice = fmt::format(
+        "dqn.buffer_size (now {}) or --num-envs (now {}), or checkpoint without the replay "
+        "buffer (--set checkpoint_replay=false: a resume then fills it again before learning)",
+        config.dqn.buffer_size, config.num_envs);
+  } else if (largest == estimate.network) {
     advice = fmt::format("the network ({}.mlp_hidden, {}.hidden, {}.trunk_fc{})", section, section, section,
                          dqn ? "" : ", ac.gru");
   } else if (largest == estimate.buffer) {

@@ -12,24 +12,30 @@
 namespace ivrl::agents {
 
 /// The main allocations of a run, in bytes: an estimate of its peak resident memory (measured on Defend the
-/// Center, 3000 steps: DQN paper preset 1.01 GB estimated / 1.01 GB peak RSS, PPO tuned 358 / 351 MB, A2C
-/// tuned 275 / 240 MB, PPO paper 317 / 386 MB).
+/// Center, 3000 steps: DQN paper preset 1.01 GB estimated, before its checkpoint copies, / 1.01 GB peak RSS,
+/// PPO tuned 358 / 351 MB, A2C tuned 275 / 240 MB, PPO paper 317 / 386 MB).
 struct MemoryEstimate {
   std::uint64_t process = 200000000;  ///< LibTorch, OpenCV and the process itself (measured: about 200 MB)
   std::uint64_t envs = 0;             ///< the training and evaluation envs: render buffers, frame stacks, batch slices
   std::uint64_t buffer = 0;           ///< the replay buffer (DQN family) or the rollout buffer (actor-critics)
   std::uint64_t update = 0;           ///< one update's batch as floats with its activations and gradients
   std::uint64_t network = 0;          ///< parameters with their gradients, optimizer moments and target copy
+  /// DQN family with checkpoint_replay: while a checkpoint is written (or read on resume) the replay buffer
+  /// exists twice more, as the archive's tensors and as state.pt's bytes (measured: tuned DQN on Defend the
+  /// Center, a full 20,000-slot buffer of 141 MB, checkpointed: peak RSS 632 MB, 358 MB with
+  /// checkpoint_replay false; estimated 698 and 415 MB)
+  std::uint64_t checkpoint = 0;
 
   /// The sum, saturating at the largest value (a hostile size must not wrap round to a small one).
   std::uint64_t total() const {
     std::uint64_t sum = 0;
-    for (const std::uint64_t part : {process, envs, buffer, update, network}) {
+    for (const std::uint64_t part : {process, envs, buffer, update, network, checkpoint}) {
       if (__builtin_add_overflow(sum, part, &sum)) return std::numeric_limits<std::uint64_t>::max();
     }
     return sum;
   }
-  /// "libraries 200 MB + envs 1.2 GB + replay buffer 7.1 GB + updates 30 MB + network 20 MB = 8.5 GB".
+  /// "libraries 200 MB + envs 1.2 GB + replay buffer 7.1 GB + updates 30 MB + network 20 MB = 8.5 GB", with
+  /// "+ checkpoint copies 14.1 GB" after the network where there are any.
   std::string describe(const std::string& buffer_name) const;
 };
 

@@ -278,6 +278,9 @@ void get_rng(const Archive& archive, const std::string& key, Rng& rng) {
     throw CheckpointError(fmt::format("checkpoint's '{}' is not an RNG state", key));
   }
   std::memcpy(state.data(), t.data_ptr<std::int64_t>(), sizeof(std::uint64_t) * state.size());
+  if (state == Rng::State{}) {  // xoshiro256** never leaves the all-zero state: it would draw 0 forever
+    throw CheckpointError(fmt::format("checkpoint's '{}' is an all-zero RNG state, which no run writes", key));
+  }
   rng.set_state(state);
 }
 

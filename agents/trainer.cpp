@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "agents/archive.h"
@@ -70,14 +71,42 @@ void truncate_progress(const std::string& path, std::int64_t steps) {
   write_file_atomic(path, kept);
 }
 
-// Removes checkpoint staging directories (`NAME.tmp-PID`) a killed session left behind.
+// True when `text` is one or more decimal digits.
+bool all_digits(std::string_view text) {
+  return !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+// True for the name of a checkpoint's staging directory, `NAME.tmp-PID`, where NAME is one of the checkpoints
+// a run writes (latest, best, nonfinite-stepN): what write_checkpoint stages in and a killed session may leave.
+bool is_staging_name(std::string_view name) {
+  const std::size_t mark = name.find(".tmp-");
+  if (mark == std::string_view::npos || !all_digits(name.substr(mark + 5))) return false;
+  const std::string_view stem = name.substr(0, mark);
+  constexpr std::string_view kNonfinite = "nonfinite-step";
+  return stem == "latest" || stem == "best" ||
+         (stem.substr(0, kNonfinite.size()) == kNonfinite && all_digits(stem.substr(kNonfinite.size())));
+}
+
+// Removes checkpoint staging directories a killed session left behind (nothing else: other names stay).
 void remove_staging_leftovers(const std::string& checkpoints) {
-  if (!fs::is_directory(checkpoints)) return;
+  if (!fs::is_directory(fs::symlink_status(checkpoints))) return;
   for (const auto& entry : fs::directory_iterator(checkpoints)) {
-    if (entry.path().filename().string().find(".tmp-") != std::string::npos) {
+    if (is_staging_name(entry.path().filename().string())) {
       std::error_code ignored;
       fs::remove_all(entry.path(), ignored);
     }
+  }
+}
+
+// Refuses a run whose checkpoints/ is a symbolic link or not a directory: a run writes and removes its
+// checkpoints only in a directory of its own, never through a link into another.
+void check_checkpoints_directory(const RunDir& run) {
+  const fs::file_status status = fs::symlink_status(run.checkpoints_path());
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    throw UsageError(
+        fmt::format("{}: is {}; a run keeps its checkpoints in a directory of its own: put a "
+                    "directory there (move what it holds into it) or choose a new --run-dir",
+                    run.checkpoints_path(), fs::is_symlink(status) ? "a symbolic link" : "not a directory"));
   }
 }
 
@@ -178,6 +207,7 @@ struct Trainer::State {
 
   // Decides between a new run and a resume; a resume goes on with the run's own scenario copy.
   void inspect_directory() {
+    check_checkpoints_directory(run());
     resume = run().has("config.yaml");
     if (!resume && !run().contents().empty()) {
       throw UsageError(

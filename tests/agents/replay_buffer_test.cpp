@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <limits>
 #include <set>
 #include <string>
 
 #include "agents/archive.h"
+#include "agents/state_archive.h"
+#include "core/error.h"
 
 namespace ivrl::agents {
 namespace {
@@ -21,6 +24,7 @@ ReplayBufferOptions vector_options(std::int64_t capacity, int envs = 1) {
   ReplayBufferOptions options;
   options.capacity = capacity;
   options.num_envs = envs;
+  options.num_actions = 100;
   options.frame_shape = {2};
   return options;
 }
@@ -145,6 +149,7 @@ TEST(ReplayBuffer, PixelStacksAreRebuiltFromSingleFramesAndClampedAtEpisodeStart
   options.frame_shape = {1, 2, 2};
   options.stack = 3;
   options.pixels = true;
+  options.num_actions = 4;
   ReplayBuffer buffer(options);
   // Observation at step t of the episode holds frames (t−2, t−1, t), each filled with 10·episode + t.
   auto stacked = [](int episode, int t) {
@@ -213,6 +218,54 @@ TEST(ReplayBuffer, SavesOnlyWrittenSlotsAndLoadsThemBack) {
   EXPECT_TRUE(torch::equal(x.next_obs, y.next_obs));
   EXPECT_TRUE(torch::equal(x.returns, y.returns));
   EXPECT_TRUE(torch::equal(x.discount, y.discount));
+}
+
+// A checkpoint's buffer with one field replaced: what a damaged or crafted state.pt holds.
+Archive with_field(const Archive& saved, const std::string& key, const torch::Tensor& value) {
+  Archive out;
+  for (const char* name : {"head", "written", "env0/frames", "env0/actions", "env0/rewards", "env0/flags"}) {
+    put_tensor(out, name, name == key ? value : saved.tensor(name));
+  }
+  return out;
+}
+
+std::string load_error(const Archive& archive) {
+  ReplayBuffer buffer(vector_options(1000));
+  try {
+    buffer.load(archive);
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Values no run writes are refused at load, before they can index a network's output (an action past the
+// last: an out-of-bounds gather), overflow a position, or poison the targets.
+TEST(ReplayBuffer, ACheckpointWithValuesNoRunWritesIsRefused) {
+  ReplayBuffer buffer(vector_options(1000));
+  play(buffer, 0, 1, 5, false);
+  Archive saved;
+  buffer.save(saved);
+  ASSERT_EQ(load_error(saved), "no error");
+  const auto ints = [](std::vector<int> v) { return torch::tensor(v, torch::kInt32); };
+  EXPECT_EQ(load_error(with_field(saved, "env0/actions", ints({0, 1, 100, 3, 4, 0}))),
+            "the replay buffer's env 0 holds action 100 where this run has actions 0 to 99");
+  EXPECT_EQ(load_error(with_field(saved, "env0/actions", ints({0, -1, 2, 3, 4, 0}))),
+            "the replay buffer's env 0 holds action -1 where this run has actions 0 to 99");
+  torch::Tensor rewards = saved.tensor("env0/rewards").clone();
+  rewards[2] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(load_error(with_field(saved, "env0/rewards", rewards)),
+            "the replay buffer's env 0 holds a reward that is not finite");
+  torch::Tensor flags = saved.tensor("env0/flags").clone();
+  flags[1] = 16;
+  EXPECT_EQ(load_error(with_field(saved, "env0/flags", flags)),
+            "the replay buffer's env 0 holds flags that no run writes");
+  const std::int64_t huge = std::numeric_limits<std::int64_t>::max();
+  Archive overflow;
+  put_tensor(overflow, "head", torch::tensor({huge - 1}, torch::kInt64));
+  put_tensor(overflow, "written", torch::tensor({huge}, torch::kInt64));
+  EXPECT_NE(load_error(overflow).find("has 9223372036854775807 frames written"), std::string::npos)
+      << load_error(overflow);
 }
 
 }  // namespace

@@ -33,6 +33,36 @@ TEST(RunMemory, TheReplayBufferIsCountedPerSlot) {
   EXPECT_NE(estimate.describe("replay buffer").find("replay buffer 7.1 GB"), std::string::npos);
 }
 
+// Writing a checkpoint holds the buffer three times (itself, the archive's copy, state.pt's bytes), and so
+// does a resume: a run that fits only until its first checkpoint is refused at the start.
+TEST(RunMemory, ACheckpointOfTheReplayBufferIsCountedTwiceMore) {
+  TrainConfig config;
+  config.algo = "dqn";
+  config.env.name = "defend_the_center";
+  config.dqn.buffer_size = 1000000;
+  envs::EnvSpec spec = pixels(4);
+  spec.frame_stack = 4;
+  spec.utilities.resize(4);
+  const MemoryEstimate with = estimate_run_memory(config, spec);
+  EXPECT_EQ(with.checkpoint, 2 * with.buffer);
+  EXPECT_NE(with.describe("replay buffer").find(" + checkpoint copies 14.1 GB = "), std::string::npos)
+      << with.describe("replay buffer");
+  try {
+    check_run_memory(config, spec, 16000000000ULL);  // the buffer fits, its checkpoint does not
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("lower dqn.buffer_size (now 1000000) or --num-envs (now 1), or checkpoint "
+                                         "without the replay buffer (--set checkpoint_replay=false"),
+              std::string::npos)
+        << e.what();
+  }
+  config.checkpoint_replay = false;
+  const MemoryEstimate without = estimate_run_memory(config, spec);
+  EXPECT_EQ(without.checkpoint, 0U);
+  EXPECT_EQ(without.describe("replay buffer").find("checkpoint"), std::string::npos);
+  EXPECT_NO_THROW(check_run_memory(config, spec, 16000000000ULL));
+}
+
 TEST(RunMemory, ARunThatCannotFitIsRefusedWithWhatToLower) {
   TrainConfig config;
   config.algo = "ppo";

@@ -169,5 +169,18 @@ TEST(StateArchive, ScalarsVectorsAndRngsRoundTrip) {
   EXPECT_NE(error_of([&] { get_int(back, "d"); }).find("has the wrong type"), std::string::npos);
 }
 
+TEST(StateArchive, AnAllZeroRngStateIsRefusedAndChangesNothing) {
+  // xoshiro256** draws 0 forever from it: Rng::below's rejection loop would never end (a resume that hangs).
+  Archive archive;
+  put_tensor(archive, "rng", torch::zeros({4}, torch::kInt64));
+  Rng rng(9);
+  const Rng before = rng;
+  EXPECT_NE(error_of([&] {
+              get_rng(archive, "rng", rng);
+            }).find("checkpoint's 'rng' is an all-zero RNG state, which no run writes"),
+            std::string::npos);
+  EXPECT_EQ(rng.state(), before.state());
+}
+
 }  // namespace
 }  // namespace ivrl::agents

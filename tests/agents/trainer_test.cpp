@@ -19,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ivrl::testing::ScratchDir;
+using ivrl::testing::write_text;
 
 // A 200-step A2C session on CartPole logging every 40 steps, into `path`.
 TrainSession session(const std::string& path, double lr = 0.001) {
@@ -53,6 +54,13 @@ std::vector<double> logged_steps(const std::string& run) {
   return steps;
 }
 
+// Trains a session into `run` that stops at step 100 (a checkpoint there, no model.pt).
+void stop_at_step_100(const std::string& run) {
+  TrainSession first = session(run);
+  first.stop_at = 100;
+  EXPECT_EQ(Trainer(std::move(first)).run(), TrainOutcome::kStopped);
+}
+
 TEST(Trainer, ASessionWritesTheWholeRunDirectory) {
   ScratchDir scratch;
   const std::string run = scratch.file("run");
@@ -68,9 +76,7 @@ TEST(Trainer, ASessionWritesTheWholeRunDirectory) {
 TEST(Trainer, AStoppedSessionResumesWhereItStoppedWithoutRepeatingRows) {
   ScratchDir scratch;
   const std::string run = scratch.file("run");
-  TrainSession first = session(run);
-  first.stop_at = 100;
-  EXPECT_EQ(Trainer(std::move(first)).run(), TrainOutcome::kStopped);
+  stop_at_step_100(run);
   EXPECT_FALSE(fs::exists(run + "/model.pt"));
   EXPECT_EQ(Trainer(session(run)).run(), TrainOutcome::kFinished);
   // The stopped session logged its last step too; the resumed one goes on from there.
@@ -89,6 +95,38 @@ TEST(Trainer, AnotherConfigIsRefusedNamingTheSettingAndTheRunIsKept) {
     EXPECT_NE(std::string(e.what()).find("lr: 0.002'"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::exists(run + "/model.pt"));
+}
+
+// A checkpoints/ that links elsewhere is refused before anything is read, written or removed through it;
+// a resume removes only its own staging leftovers (NAME.tmp-PID), never other names with ".tmp-" in them.
+TEST(Trainer, CheckpointsAreKeptOnlyInADirectoryOfTheRunsOwn) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  stop_at_step_100(run);
+  const std::string shared = scratch.file("shared");
+  fs::rename(run + "/checkpoints", shared);
+  fs::create_directories(shared + "/cache.tmp-42");
+  write_text(shared + "/report.tmp-2024.txt", "keep");
+  fs::create_directory_symlink(shared, run + "/checkpoints");
+  try {
+    Trainer again(session(run));
+    ADD_FAILURE() << "resumed through a link";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), run +
+                                         "/checkpoints: is a symbolic link; a run keeps its checkpoints in a "
+                                         "directory of its own: put a directory there (move what it holds "
+                                         "into it) or choose a new --run-dir");
+  }
+  EXPECT_TRUE(fs::exists(shared + "/cache.tmp-42"));
+  EXPECT_TRUE(fs::exists(shared + "/report.tmp-2024.txt"));
+  // Moved back, with a leftover of a killed writer and two names that are not one: only the leftover goes.
+  fs::remove(run + "/checkpoints");
+  fs::rename(shared, run + "/checkpoints");
+  fs::create_directories(run + "/checkpoints/latest.tmp-12345");
+  EXPECT_EQ(Trainer(session(run)).run(), TrainOutcome::kFinished);
+  EXPECT_FALSE(fs::exists(run + "/checkpoints/latest.tmp-12345"));
+  EXPECT_TRUE(fs::exists(run + "/checkpoints/cache.tmp-42"));
+  EXPECT_TRUE(fs::exists(run + "/checkpoints/report.tmp-2024.txt"));
 }
 
 TEST(Trainer, AFailedFirstSessionLeavesNoDirectory) {

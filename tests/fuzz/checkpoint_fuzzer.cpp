@@ -2,7 +2,7 @@
 // replay buffer's load, VectorEnv::restore) the way an attacker would: the input is a state.pt, and the
 // harness writes a checkpoint directory around it whose meta.yaml carries its correct size and CRC-32C, so
 // the bytes reach ivrl's archive parser (agents/archive.cpp) and our loaders. Any input either loads or is an
-// ivrl::Error. The first byte picks the loop: even, DQN on CartPole; odd, A2C on CartPole (both with small networks).
+// ivrl::Error, and a loop that loads trains on for a few steps. The first byte picks the loop: even, DQN on CartPole; odd, A2C on CartPole (both with small networks).
 
 #include <stdlib.h>
 #include <unistd.h>
@@ -60,6 +60,16 @@ struct Harness {
   }
 };
 
+// A checkpoint that loads must also train on: a few more agent steps from its state (acting, the buffer,
+// the updates), where values the loaders let through would index out of bounds, hang or throw.
+void train_on(agents::TrainingLoop& loop) {
+  const std::int64_t start = loop.steps();
+  int boundaries = 0;
+  agents::LoopHooks hooks;
+  hooks.at_boundary = [&](std::int64_t steps) { return ++boundaries < 2 || steps < start + 64; };
+  loop.run(hooks);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -86,6 +96,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   write_file_atomic(harness.dir + "/meta.yaml", to_yaml(schema));
   try {
     agents::load_checkpoint(harness.dir, loop, config.algo, harness.spec);
+    train_on(loop);
   } catch (const Error&) {
     return 0;
   }
