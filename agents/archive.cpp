@@ -23,6 +23,9 @@ constexpr std::uint8_t kArchiveEntry = 2;
 constexpr std::size_t kMaxKey = 255;
 constexpr int kMaxDepth = 16;
 constexpr int kMaxRank = 8;
+// Entries in a whole state file: each costs a few hundred bytes of memory when parsed whatever its size in the
+// file (a checkpoint of 4,096 envs has about 25,000), so their number is bounded, not only the file's bytes.
+constexpr std::uint64_t kMaxEntries = std::uint64_t{1} << 18U;
 
 // The dtypes a state file may hold, by their code in the format.
 struct DtypeCode {
@@ -122,6 +125,7 @@ class ArchiveReader {
     if (depth > kMaxDepth) fail(fmt::format("archives nested deeper than {}", kMaxDepth));
     const auto count = get<std::uint32_t>("entry count");
     for (std::uint32_t i = 0; i < count; ++i) {
+      if (++entries_ > kMaxEntries) fail(fmt::format("more than {} entries", kMaxEntries));
       const auto kind = get<std::uint8_t>("entry kind");
       const std::string key = this->key();
       if (a.tensors_.count(key) != 0 || a.children_.count(key) != 0) fail(fmt::format("key '{}' twice", key));
@@ -218,6 +222,7 @@ class ArchiveReader {
 
   std::string_view bytes_;
   std::size_t pos_ = 0;
+  std::uint64_t entries_ = 0;  // entries read so far, children's included
 };
 
 void Archive::write(const std::string& key, const torch::Tensor& tensor) {

@@ -154,5 +154,21 @@ TEST(Archive, MalformedInputsNameWhatIsWrong) {
   expect_malformed(deep + le<std::uint32_t>(0), "nested deeper than 16");
 }
 
+// Each entry costs hundreds of bytes once parsed, whatever its few bytes in the file: their number is bounded
+// (2^18, ten times a checkpoint of the most envs), so a small file cannot ask for gigabytes.
+TEST(Archive, AFileOfTooManyEntriesIsRefused) {
+  const auto children = [](std::uint32_t n) {
+    std::string bytes = header() + le<std::uint32_t>(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::string key = std::to_string(i);
+      bytes += le<std::uint8_t>(2) + le<std::uint16_t>(static_cast<std::uint16_t>(key.size())) + key;
+      bytes += le<std::uint32_t>(0);
+    }
+    return bytes;
+  };
+  EXPECT_EQ(Archive::from_bytes(children(1U << 18U)).keys().size(), 1U << 18U);
+  expect_malformed(children((1U << 18U) + 1), "more than 262144 entries");
+}
+
 }  // namespace
 }  // namespace ivrl::agents
