@@ -4,6 +4,7 @@
 
 #include "agents/obs_view.h"
 #include "core/rng.h"
+#include "core/signals.h"
 
 namespace ivrl::agents {
 
@@ -17,7 +18,8 @@ envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& 
   env.reset(batch);
   std::vector<std::uint8_t> starts = {1};
   const std::int64_t max_steps = static_cast<std::int64_t>(episodes) * kMaxEvalStepsPerEpisode;
-  for (std::int64_t step = 0; static_cast<int>(log.size()) < episodes && step < max_steps; ++step) {
+  for (std::int64_t step = 0; static_cast<int>(log.size()) < episodes && step < max_steps && !StopSignals::requested();
+       ++step) {
     env.step(policy(obs, starts), batch);
     if (observer) observer(env, batch);
     starts[0] = env.done(0) ? 1 : 0;

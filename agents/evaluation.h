@@ -23,7 +23,8 @@ using PolicyFn = std::function<std::vector<int>(const torch::Tensor& obs, const 
 using StepObserver = std::function<void(const envs::VectorEnv& env, const std::vector<std::uint8_t>& batch)>;
 
 /// Plays `episodes` episodes of `env_config` with `policy`, stopping early (with fewer episodes) after
-/// episodes × kMaxEvalStepsPerEpisode steps: a scenario without a timeout could otherwise run forever.
+/// episodes × kMaxEvalStepsPerEpisode steps (a scenario without a timeout could otherwise run forever) or once
+/// a stop signal arrived (StopSignals::requested(): the caller then keeps nothing of a cut-short evaluation).
 envs::EpisodeLog evaluate_policy(const PolicyFn& policy, const envs::EnvConfig& env_config, int episodes,
                                  std::uint64_t seed, const StepObserver& observer = nullptr);
 

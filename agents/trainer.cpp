@@ -174,8 +174,10 @@ struct Trainer::State {
   void share_run_texts() {
     std::string scenario = config().env.scenario_text;
     std::string config_yaml = session.config_yaml;
+    std::string stop_at = std::to_string(session.stop_at);  // not in the config, yet every rank must stop together
     group()->broadcast_bytes(scenario);
     group()->broadcast_bytes(config_yaml);
+    group()->broadcast_bytes(stop_at);
     on_every_rank(
         [&] {
           if (leader()) return;
@@ -190,6 +192,13 @@ struct Trainer::State {
                 fmt::format("rank {}: its resolved config differs from rank 0's ('{}' there, '{}' here); "
                             "launch every rank with the same command",
                             rank(), d->stored, d->now));
+          }
+          if (stop_at != std::to_string(session.stop_at)) {
+            const auto shown = [](const std::string& steps) { return steps == "0" ? std::string("none") : steps; };
+            throw UsageError(
+                fmt::format("rank {}: --stop-at {} where rank 0 has {}; launch every rank with the same "
+                            "command",
+                            rank(), shown(std::to_string(session.stop_at)), shown(stop_at)));
           }
         },
         "resolve the run's config");
@@ -330,6 +339,7 @@ struct Trainer::State {
   void evaluate_for_best() {
     const TrainConfig& c = config();
     const envs::EpisodeLog log = loop->evaluate(c.eval_periodic_episodes, derive_seed(c.seed, "periodic"));
+    if (StopSignals::requested()) return;  // cut short by the stop: not a score
     const double score = log.size() > 0 ? log.summarize()[0].mean : -1e300;
     if (score > best_score) {
       best_score = score;
@@ -358,8 +368,9 @@ struct Trainer::State {
     }
   }
 
-  // model.pt, the final greedy evaluation and eval.json.
-  void finish(const TrainResult& result) {
+  // model.pt, the final greedy evaluation and eval.json; false when a stop signal cut the evaluation short
+  // (no eval.json: the run is unfinished, and a rerun evaluates again).
+  bool finish(const TrainResult& result) {
     const TrainConfig& c = config();
     check_run_dir();
     const std::string model_tmp = run().file("model.pt.tmp");
@@ -379,6 +390,12 @@ struct Trainer::State {
     }
     if (c.eval_episodes > 0) {
       const envs::EpisodeLog eval = loop->evaluate(c.eval_episodes, c.seed);
+      if (StopSignals::requested()) {
+        fmt::print(stderr,
+                   "ivrl-train: interrupted during the final evaluation (no eval.json); rerun the same command to "
+                   "evaluate again\n");
+        return false;
+      }
       for (const envs::MetricSummary& m : eval.summarize()) {
         json.add(m.name + "_mean", m.mean).add(m.name + "_std", m.std);
       }
@@ -394,6 +411,7 @@ struct Trainer::State {
     json.write(run().file("eval.json"));
     fmt::print("results: {}/ (config.yaml, progress.csv, events.out.tfevents.*, checkpoints/, model.pt, eval.json)\n",
                run().path());
+    return true;
   }
 };
 
@@ -508,8 +526,7 @@ TrainOutcome Trainer::run() {
                loop.steps() * world, world > 1 ? fmt::format(", {} per rank", loop.steps()) : "");
     return TrainOutcome::kStopped;
   }
-  s.finish(result);
-  return TrainOutcome::kFinished;
+  return s.finish(result) ? TrainOutcome::kFinished : TrainOutcome::kInterrupted;
 }
 
 }  // namespace ivrl::agents

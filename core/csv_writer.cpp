@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/files.h"
 
 namespace ivrl {
 
@@ -35,14 +36,13 @@ std::string first_line_of(const std::string& path) {
 CsvWriter::CsvWriter(std::string path, std::vector<std::string> columns)
     : path_(std::move(path)), columns_(std::move(columns)) {
   const std::string header = header_line(columns_);
+  file_ = open_for_appending(path_, /*binary=*/false);  // first: never a link, so the header read is this file's
   const std::string existing = first_line_of(path_);
   if (!existing.empty() && existing != header) {
+    std::fclose(file_);
+    file_ = nullptr;
     throw IoError(
         fmt::format("{}: has columns '{}' but this run writes '{}'; use a new run directory", path_, existing, header));
-  }
-  file_ = std::fopen(path_.c_str(), "a");
-  if (file_ == nullptr) {
-    throw IoError(fmt::format("{}: cannot open for appending: {}", path_, std::strerror(errno)));
   }
   if (existing.empty()) write_text(header + "\n");
 }

@@ -126,6 +126,36 @@ void write_file_synced(const std::string& path, std::string_view content) {
   }
 }
 
+std::FILE* open_for_appending(const std::string& path, bool binary) {
+  // Without blocking (a FIFO would wait for a reader) and without following a link; then checked with fstat.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);
+  if (fd < 0) {
+    const int error = errno;
+    if (error == ELOOP) {
+      throw IoError(
+          fmt::format("{}: is a symbolic link; a run writes only files of its own, never through a link: "
+                      "put the file itself there or choose a new --run-dir",
+                      path));
+    }
+    throw IoError(fmt::format("{}: cannot open for appending: {}", path, std::strerror(error)),
+                  exit_code_for_errno(error));
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    throw IoError(fmt::format("{}: is not a regular file; remove it or choose a new --run-dir", path));
+  }
+  ::fcntl(fd, F_SETFL, O_WRONLY | O_APPEND);  // blocking writes from here on
+  std::FILE* file = ::fdopen(fd, binary ? "ab" : "a");
+  if (file == nullptr) {
+    const int error = errno;
+    ::close(fd);
+    throw IoError(fmt::format("{}: cannot open for appending: {}", path, std::strerror(error)),
+                  exit_code_for_errno(error));
+  }
+  return file;
+}
+
 void check_output_path(const std::string& path, const std::string& flag) {
   namespace fs = std::filesystem;
   const std::string shown = printable(path);

@@ -2,6 +2,7 @@
 // Whole-file reads and crash-safe writes. Errors are IoError naming the path and the OS's reason.
 
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,11 @@ void write_file_atomic(const std::string& path, std::string_view content);
 /// Writes `content` to `path`, a new file (created exclusively, never through a symbolic link), and flushes it
 /// to disk. Throws IoError naming the path, also when it exists already.
 void write_file_synced(const std::string& path, std::string_view content);
+
+/// Opens the regular file `path` for appending, creating it (mode 0644) when missing, never through a symbolic
+/// link; `binary` selects the "ab" stream mode. Throws IoError naming the path (exit 2) when it is a symbolic
+/// link, a directory, device, FIFO or socket, or cannot be opened.
+std::FILE* open_for_appending(const std::string& path, bool binary);
 
 /// The longest output file name (bytes) check_output_path accepts: its temporary adds up to 32 to NAME_MAX's 255.
 inline constexpr std::size_t kMaxOutputNameBytes = 223;

@@ -10,7 +10,11 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 
 extern "C" void on_stop_signal(int sig) {
-  if (g_signal == sig) std::signal(sig, SIG_DFL);  // the second one of the same kind: default action
+  if (g_signal == sig) {  // the second one of the same kind: its default action, now (a stuck process dies)
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);  // blocked while this handler runs; delivered, and fatal, as it returns
+    return;
+  }
   g_signal = sig;
 }
 

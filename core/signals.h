@@ -1,7 +1,7 @@
 #pragma once
 // Graceful stops: SIGINT and SIGTERM set a flag that long-running loops poll at safe points (after an
 // update), so they can write their state and exit 130 instead of dying mid-write. A second signal of the
-// same kind restores the default action, so a repeated Ctrl-C still kills a stuck process.
+// same kind takes its default action at once, so a repeated Ctrl-C still kills a stuck process.
 
 namespace ivrl {
 

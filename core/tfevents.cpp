@@ -206,8 +206,7 @@ std::vector<TfEvent> read_tf_events(const std::string& path) {
 
 TfEventWriter::TfEventWriter(const std::string& dir) {
   path_ = fmt::format("{}/events.out.tfevents.{}.{}", dir, static_cast<long long>(std::time(nullptr)), host_name());
-  file_ = std::fopen(path_.c_str(), "ab");
-  if (file_ == nullptr) throw IoError(fmt::format("{}: cannot create: {}", path_, std::strerror(errno)));
+  file_ = open_for_appending(path_, /*binary=*/true);
   TfEvent first;
   first.wall_time = unix_seconds();
   first.file_version = "brain.Event:2";

@@ -213,5 +213,20 @@ TEST(TrainerWorld, ARankWithAnotherConfigIsRefusedAndRank0LeavesNoRun) {
   EXPECT_FALSE(fs::exists(run + "/config.yaml"));
 }
 
+// --stop-at is not part of the config, yet a rank that stopped alone would leave the others in a collective
+// it never joins (Gloo then aborted the process): it is compared like the config.
+TEST(TrainerWorld, RanksWithAnotherStopAtAreRefused) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  const int port = free_local_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    TrainSession s = session("a2c", run);
+    if (rank == 1) s.stop_at = 96;
+    return train_rank(std::move(s), rank, port);
+  });
+  EXPECT_EQ(codes, (std::vector<int>{kExitFailure, kExitBadInput}));
+  EXPECT_FALSE(fs::exists(run + "/config.yaml"));
+}
+
 }  // namespace
 }  // namespace ivrl::agents

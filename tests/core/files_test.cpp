@@ -188,6 +188,40 @@ TEST(Files, AFifoOrDeviceIsRefusedNotReplaced) {
   EXPECT_EQ(read_file(dir.file("target")), "mine");
 }
 
+// The logs a run appends to (progress.csv, the event file) are opened without following a link: a link
+// planted in the run directory, dangling or not, is refused and its target neither created nor written.
+TEST(Files, AppendingNeverGoesThroughALinkOrIntoAFifo) {
+  ScratchDir dir;
+  std::FILE* file = open_for_appending(dir.file("log.csv"), false);
+  ASSERT_NE(file, nullptr);
+  EXPECT_EQ(std::fputs("a\n", file), 1);
+  std::fclose(file);
+  file = open_for_appending(dir.file("log.csv"), false);
+  std::fputs("b\n", file);
+  std::fclose(file);
+  EXPECT_EQ(read_file(dir.file("log.csv")), "a\nb\n");
+  write_text(dir.file("victim"), "precious");
+  std::filesystem::create_symlink(dir.file("victim"), dir.file("planted"));
+  std::filesystem::create_symlink(dir.file("absent"), dir.file("dangling"));
+  for (const char* name : {"planted", "dangling"}) {
+    try {
+      open_for_appending(dir.file(name), true);
+      ADD_FAILURE() << "opened through " << name;
+    } catch (const IoError& e) {
+      EXPECT_EQ(std::string(e.what()), dir.file(name) +
+                                           ": is a symbolic link; a run writes only files of its own, never "
+                                           "through a link: put the file itself there or choose a new --run-dir");
+      EXPECT_EQ(e.exit_code(), kExitBadInput);
+    }
+  }
+  EXPECT_EQ(read_file(dir.file("victim")), "precious");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("absent")));
+  ASSERT_EQ(::mkfifo(dir.file("fifo").c_str(), 0644), 0);  // no reader: opening it must not block
+  EXPECT_THROW(open_for_appending(dir.file("fifo"), false), IoError);
+  std::filesystem::create_directory(dir.file("folder"));
+  EXPECT_THROW(open_for_appending(dir.file("folder"), false), IoError);
+}
+
 TEST(Files, BinaryContentSurvives) {
   ScratchDir dir;
   const std::string bytes("a\0b\xff", 4);
