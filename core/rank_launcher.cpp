@@ -83,7 +83,7 @@ int launch_ranks(const RankLaunch& launch) {
   while (running > 0) {
     if (StopSignals::requested()) {
       const int sig = StopSignals::signal();
-      StopSignals::clear();  // every signal is forwarded; a rank's second one kills it
+      StopSignals::clear();  // every signal is forwarded; a rank's second, 2 s or more after its first, kills it
       interrupted = true;
       for (Rank& r : ranks) r.process.signal(sig);
     }

@@ -1,21 +1,36 @@
 #include "core/signals.h"
 
+#include <time.h>
+
 #include <csignal>
+#include <cstdint>
 
 namespace ivrl {
 
 namespace {
 
-// The one piece of process-wide state a signal handler can touch.
+// The process-wide state a signal handler can touch: the stop signal that arrived, and when (monotonic ms).
 volatile std::sig_atomic_t g_signal = 0;
+std::int64_t g_first_ms = 0;  // written only by the handler (both signals are blocked while it runs) and clear()
+
+std::int64_t monotonic_ms() {  // clock_gettime is async-signal-safe
+  timespec now{};
+  ::clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * 1000 + now.tv_nsec / 1000000;
+}
 
 extern "C" void on_stop_signal(int sig) {
-  if (g_signal == sig) {  // the second one of the same kind: its default action, now (a stuck process dies)
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);  // blocked while this handler runs; delivered, and fatal, as it returns
+  if (g_signal != sig) {
+    g_signal = sig;
+    g_first_ms = monotonic_ms();
     return;
   }
-  g_signal = sig;
+  // The same kind again. Within the window it is the same request delivered twice (a signal to a process
+  // group that a parent, ivrl-sweep, also forwards to its runs): ignored. Later, it is the user insisting: the
+  // default action, now (a stuck process dies).
+  if (monotonic_ms() - g_first_ms < StopSignals::kDuplicateWindowMs) return;
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);  // blocked while this handler runs; delivered, and fatal, as it returns
 }
 
 }  // namespace
@@ -24,6 +39,8 @@ void StopSignals::install() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);  // the handlers never interrupt each other
+  sigaddset(&action.sa_mask, SIGTERM);
   action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
@@ -39,6 +56,7 @@ int StopSignals::signal() {
 
 void StopSignals::clear() {
   g_signal = 0;
+  g_first_ms = 0;
 }
 
 }  // namespace ivrl

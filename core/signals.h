@@ -1,12 +1,17 @@
 #pragma once
 // Graceful stops: SIGINT and SIGTERM set a flag that long-running loops poll at safe points (after an
 // update), so they can write their state and exit 130 instead of dying mid-write. A second signal of the
-// same kind takes its default action at once, so a repeated Ctrl-C still kills a stuck process.
+// same kind at least kDuplicateWindowMs after the first takes its default action at once, so a repeated
+// Ctrl-C still kills a stuck process; one sooner is the same request arriving twice (a process group's signal
+// that ivrl-sweep also forwards to its runs) and is ignored.
 
 namespace ivrl {
 
 class StopSignals {
  public:
+  /// A second signal of the same kind sooner than this after the first is taken as the same request.
+  static constexpr int kDuplicateWindowMs = 2000;
+
   /// Installs the handlers for SIGINT and SIGTERM (idempotent).
   static void install();
   /// True once SIGINT or SIGTERM arrived.

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
+#include <thread>
 
 namespace ivrl {
 namespace {
@@ -26,17 +28,20 @@ TEST(StopSignals, SigintAndSigtermSetTheFlagInsteadOfKilling) {
   EXPECT_EQ(kExitInterrupted, 130);
 }
 
-// The first SIGTERM asks for a stop; the second kills, as SIGTERM's default action does (it used to take a
-// third: the second only restored the default).
-TEST(StopSignals, TheSecondSignalOfAKindKillsAtOnce) {
+// The first SIGTERM asks for a stop; the same kind again within the window is the same request (a process
+// group's signal that ivrl-sweep also forwards) and changes nothing; one later kills, as SIGTERM's default
+// action does (it used to take a third: the second only restored the default).
+TEST(StopSignals, ASecondSignalOfAKindLaterThanTheWindowKillsAtOnce) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     StopSignals::install();
     std::raise(SIGTERM);
+    std::raise(SIGTERM);  // at once: a duplicate
     if (!StopSignals::requested()) ::_exit(3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(StopSignals::kDuplicateWindowMs + 200));
     std::raise(SIGTERM);
-    ::_exit(4);  // not reached when the second one kills
+    ::_exit(4);  // not reached when that one kills
   }
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
