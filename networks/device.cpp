@@ -25,6 +25,13 @@ torch::Device resolve_device(const std::string& name) {
   throw Error(fmt::format("--device {}: unknown device; choose one of: cpu, cuda, auto", name));
 }
 
+torch::Device device_for_rank(torch::Device device, int local_rank) {
+  if (!device.is_cuda()) return device;
+  const auto gpus = static_cast<int>(torch::cuda::device_count());
+  if (gpus < 1) return device;
+  return {torch::kCUDA, static_cast<c10::DeviceIndex>(local_rank % gpus)};
+}
+
 void configure_torch(int num_threads) {
   if (num_threads < 1) throw Error(fmt::format("torch threads = {}: must be at least 1", num_threads));
   torch::set_num_threads(num_threads);

@@ -11,6 +11,10 @@ namespace ivrl::networks {
 /// when cuda is asked for but this LibTorch build or machine has none, or the name is unknown.
 torch::Device resolve_device(const std::string& name);
 
+/// The device a rank trains on: for CUDA, GPU `local_rank` modulo the GPUs present (so the ranks of one
+/// machine spread over its GPUs instead of all sharing the first); any other device as it is.
+torch::Device device_for_rank(torch::Device device, int local_rank);
+
 /// Sets torch's intra-op thread count, and OpenBLAS's when it is the BLAS, to `num_threads` (≥ 1), and
 /// flushes denormals to zero.
 void configure_torch(int num_threads);

@@ -92,9 +92,9 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
   }
 
   // Everything the flags name is validated before the run directory is claimed (and before ranks start).
-  const torch::Device device = networks::resolve_device(config.device);
-  const WorldFlags world = world_flags(run, device);
   const agents::WorldPlace place = agents::world_place_from([](const char* name) { return std::getenv(name); });
+  const torch::Device device = networks::device_for_rank(networks::resolve_device(config.device), place.local_rank);
+  const WorldFlags world = world_flags(run, device);
   networks::configure_torch(config.torch_threads);
   config.env.scenario_text = envs::scenario_text_of(config.env);  // the scenario file is read once, here
   envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();

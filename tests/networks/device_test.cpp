@@ -42,6 +42,22 @@ TEST(Device, ConfigureTorchSetsThreads) {
   EXPECT_THROW(configure_torch(0), Error);
 }
 
+TEST(Device, ARankKeepsTheCpu) {
+  EXPECT_EQ(device_for_rank(torch::kCPU, 0), torch::Device(torch::kCPU));
+  EXPECT_EQ(device_for_rank(torch::kCPU, 3), torch::Device(torch::kCPU));
+}
+
+// The ranks of one machine spread over its GPUs: LOCAL_RANK modulo the GPUs present.
+TEST(Device, RanksSpreadOverTheGpus_CUDA) {
+  if (!torch::cuda::is_available()) GTEST_SKIP() << "needs a GPU";
+  const auto gpus = static_cast<int>(torch::cuda::device_count());
+  for (int rank = 0; rank < 2 * gpus; ++rank) {
+    const torch::Device device = device_for_rank(torch::kCUDA, rank);
+    EXPECT_TRUE(device.is_cuda());
+    EXPECT_EQ(device.index(), rank % gpus) << rank;
+  }
+}
+
 TEST(Device, ResolvesAndComputes_CUDA) {
   const torch::Device device = resolve_device("cuda");
   EXPECT_TRUE(device.is_cuda());
