@@ -452,16 +452,17 @@ std::vector<std::pair<std::string, std::string>> job_environment(int jobs) {
   return {{"OMP_WAIT_POLICY", "PASSIVE"}};
 }
 
+// Refuses a torchrun world in the environment: WORLD_SIZE other than 1, or RANK or LOCAL_RANK other than 0
+// (a world of one is harmless; anything else would make every run fail its own check or wait for ranks).
 void check_no_world() {
-  const char* world = std::getenv("WORLD_SIZE");
-  const char* name = world != nullptr && std::string(world) != "1"        ? "WORLD_SIZE"
-                     : world == nullptr && std::getenv("RANK") != nullptr ? "RANK"
-                                                                          : nullptr;
-  if (name != nullptr) {
+  for (const auto& [name, alone] :
+       {std::pair<const char*, const char*>{"WORLD_SIZE", "1"}, {"RANK", "0"}, {"LOCAL_RANK", "0"}}) {
+    const char* value = std::getenv(name);
+    if (value == nullptr || std::string(value) == alone) continue;
     throw UsageError(
-        fmt::format("environment variable {} is set (a torchrun world): a sweep's runs are single "
+        fmt::format("environment variable {}={} is set (a torchrun world): a sweep's runs are single "
                     "processes that would inherit it; unset WORLD_SIZE, RANK and LOCAL_RANK",
-                    name));
+                    name, printable(value)));
   }
 }
 

@@ -228,7 +228,14 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   expect_bad_input(grid(100) + " --root " + root() + " --export " + dir_.file("a-file"), "--export");
   // torchrun's variables would make every run wait for ranks that never come.
   testing::expect_bad_input(run_command("WORLD_SIZE=2 RANK=0 " + binary_ + " " + grid(100) + " --root " + root(), dir_),
-                            "WORLD_SIZE", "environment variable WORLD_SIZE is set (a torchrun world)");
+                            "WORLD_SIZE", "environment variable WORLD_SIZE=2 is set (a torchrun world)");
+  // A world of one is harmless, but not with another rank in it: every run would fail its own check.
+  testing::expect_bad_input(run_command("WORLD_SIZE=1 RANK=1 " + binary_ + " " + grid(100) + " --root " + root(), dir_),
+                            "RANK", "environment variable RANK=1 is set (a torchrun world)");
+  testing::expect_bad_input(
+      run_command("env -u WORLD_SIZE LOCAL_RANK=3 " + binary_ + " " + grid(100) + " --root " + root(), dir_),
+      "LOCAL_RANK", "environment variable LOCAL_RANK=3 is set");
+  EXPECT_FALSE(fs::exists(root()));
   // (libgomp warns about it on its own before main: the exit code and ivrl-sweep's line are the sweep's.)
   const CommandResult omp =
       run_command("OMP_WAIT_POLICY=bogus " + binary_ + " " + grid(100) + " --root " + root(), dir_);
