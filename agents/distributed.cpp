@@ -189,6 +189,21 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
     store_options.timeout = options.timeout;
     const auto deadline = std::chrono::steady_clock::now() + options.timeout;
     impl_->store = c10::make_intrusive<c10d::TCPStore>(place.master_addr, store_options);
+    // Every rank must agree on the world's size before it counts itself in (Gloo's own setup fails on a
+    // mismatch with a message about addresses).
+    const std::string size = std::to_string(place.world_size);
+    if (place.rank == 0) {
+      impl_->store->set("ivrl/world_size", std::vector<std::uint8_t>(size.begin(), size.end()));
+    } else {
+      const std::vector<std::uint8_t> stored = impl_->store->get("ivrl/world_size");
+      const std::string rank0_size(stored.begin(), stored.end());
+      if (rank0_size != size) {
+        throw ConfigError(
+            fmt::format("rank {}: environment variable WORLD_SIZE={} where rank 0 has {}; launch "
+                        "every rank with the same WORLD_SIZE",
+                        place.rank, size, printable(rank0_size)));
+      }
+    }
     // Every rank counts itself in; rank 0 waits until all have, or the timeout (c10d's own wait returns at
     // the timeout either way, and Gloo's setup would then wait as long again for ranks that never came).
     impl_->store->add("ivrl/joined", 1);

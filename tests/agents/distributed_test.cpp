@@ -296,6 +296,26 @@ TEST(ProcessGroup, ARendezvousThatNeverCompletesFailsWithinTheTimeout) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(3000));
 }
 
+// Ranks launched with different WORLD_SIZE values: the one that differs from rank 0 says so (exit 2) before
+// it counts itself in; rank 0 then waits for a rank that never comes and ends at its timeout (exit 1).
+TEST(ProcessGroup, ARankWithAnotherWorldSizeIsRefusedNamingBoth) {
+  const int port = free_local_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    ProcessGroupOptions options;
+    options.timeout = std::chrono::seconds(3);
+    try {
+      ProcessGroup group(place_of(rank, rank == 0 ? 2 : 3, port), options);
+    } catch (const ConfigError& e) {
+      const bool named = std::string(e.what()) ==
+                         "rank 1: environment variable WORLD_SIZE=3 where rank 0 has 2; "
+                         "launch every rank with the same WORLD_SIZE";
+      return named ? kExitBadInput : 10;
+    }
+    return 0;
+  });
+  EXPECT_EQ(codes, (std::vector<int>{kExitFailure, kExitBadInput}));
+}
+
 TEST(ProcessGroup, AnInterfaceThatDoesNotExistIsNamedAsTheVariableThatChoseIt) {
   ::setenv("GLOO_SOCKET_IFNAME", "nosuchif0", 1);
   try {
