@@ -127,7 +127,10 @@ ReplayBatch ReplayBuffer::sample(std::int64_t batch, int n_step, double gamma, R
   std::int64_t filled = 0;
   for (std::int64_t attempt = 0; filled < batch; ++attempt) {
     if (attempt > 1000 * batch + 10000) {
-      throw std::runtime_error("ReplayBuffer::sample: too few sampleable transitions (" + std::to_string(size()) + ")");
+      throw Error(fmt::format("the replay buffer holds {} transitions that can be sampled with {}-step returns, too "
+                              "few to fill a batch of {} (a damaged checkpoint, or dqn.learning_starts too early)",
+                              size(), n_step, batch),
+                  kExitFailure);
     }
     const int env = static_cast<int>(rng.below(static_cast<std::uint32_t>(options_.num_envs)));
     const std::int64_t head = head_[static_cast<std::size_t>(env)];
@@ -219,7 +222,8 @@ void ReplayBuffer::load(const Archive& archive) {
   for (std::size_t i = 0; i < head_.size(); ++i) {
     heads[i] = head[static_cast<std::int64_t>(i)].item<std::int64_t>();
     writes[i] = written[static_cast<std::int64_t>(i)].item<std::int64_t>();
-    if (writes[i] < 0 || writes[i] > kMaxWritten || heads[i] != writes[i] - 1) {
+    // Every env has started an episode (its first frame written) before any checkpoint: at least 1.
+    if (writes[i] < 1 || writes[i] > kMaxWritten || heads[i] != writes[i] - 1) {
       throw CheckpointError(
           fmt::format("the replay buffer's env {} has {} frames written and its last at {}; the "
                       "checkpoint is inconsistent",

@@ -51,7 +51,8 @@ class ReplayBuffer {
   void add(int env, std::int64_t action, float reward, bool terminated, bool truncated,
            const torch::Tensor& next_or_final_obs);
 
-  /// Uniformly samples `batch` transitions with `n_step`-step returns discounted by `gamma`.
+  /// Uniformly samples `batch` transitions with `n_step`-step returns discounted by `gamma`. Throws Error
+  /// (exit 1) when too few transitions can be sampled.
   ReplayBatch sample(std::int64_t batch, int n_step, double gamma, Rng& rng) const;
 
   /// Transitions that can be sampled with 1-step returns.
@@ -64,8 +65,8 @@ class ReplayBuffer {
   /// checkpoint's optional part).
   void save(Archive& archive) const;
   /// Restores what save() wrote into a buffer of the same options. Throws CheckpointError on a mismatch or on
-  /// values no run writes (positions past 2^62, actions outside [0, num_actions), unknown flags, rewards that
-  /// are not finite).
+  /// values no run writes (an env that never started an episode, positions past 2^62, actions outside [0, num_actions),
+  /// unknown flags, rewards that are not finite).
   void load(const Archive& archive);
 
  private:

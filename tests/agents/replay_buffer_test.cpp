@@ -192,7 +192,7 @@ TEST(ReplayBuffer, SamplingTooEarlyIsAnError) {
   ReplayBuffer buffer(vector_options(16));
   buffer.start_episode(0, vec_obs(1, 0));
   Rng rng(6);
-  EXPECT_THROW(buffer.sample(4, 1, 0.9, rng), std::runtime_error);
+  EXPECT_THROW(buffer.sample(4, 1, 0.9, rng), Error);
 }
 
 // A checkpoint holds the slots written so far: a buffer of 1000 slots with 12 written saves 12 frames, and
@@ -260,6 +260,10 @@ TEST(ReplayBuffer, ACheckpointWithValuesNoRunWritesIsRefused) {
   flags[1] = 16;
   EXPECT_EQ(load_error(with_field(saved, "env0/flags", flags)),
             "the replay buffer's env 0 holds flags that no run writes");
+  Archive unstarted;  // an env that never wrote its episode's first frame: the next add would have no slot
+  put_tensor(unstarted, "head", torch::tensor({std::int64_t{-1}}, torch::kInt64));
+  put_tensor(unstarted, "written", torch::tensor({std::int64_t{0}}, torch::kInt64));
+  EXPECT_NE(load_error(unstarted).find("has 0 frames written"), std::string::npos) << load_error(unstarted);
   const std::int64_t huge = std::numeric_limits<std::int64_t>::max();
   Archive overflow;
   put_tensor(overflow, "head", torch::tensor({huge - 1}, torch::kInt64));
