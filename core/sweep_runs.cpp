@@ -95,6 +95,9 @@ RunIdentity read_identity(const fs::path& path, const std::string& dir) {
   } catch (const YAML::Exception&) {
     throw UsageError(fmt::format("{}/config.yaml: needs algo, seed and steps", dir));
   }
+  if (id.steps < 1) {  // ivrl-train refuses such a config; a run with one would count as finished at any step
+    throw UsageError(fmt::format("{}/config.yaml: steps is {}; a run trains at least 1 step", dir, id.steps));
+  }
   const std::string algo_dir = path.parent_path().filename().string();
   if (id.algo != sweep_algo_of(algo_dir) || fmt::format("seed{}", id.seed) != path.filename().string()) {
     throw UsageError(
@@ -111,7 +114,8 @@ RunIdentity read_identity(const fs::path& path, const std::string& dir) {
   return id;
 }
 
-/// Checks that env_steps, the first column, is finite and increasing (a damaged file is refused).
+}  // namespace
+
 void check_progress(const CsvTable& table, const std::string& dir) {
   if (table.columns.empty() || table.columns[0] != "env_steps") {
     throw UsageError(fmt::format("{}/progress.csv: not a progress.csv (its first column is not env_steps)", dir));
@@ -135,6 +139,8 @@ void check_progress(const CsvTable& table, const std::string& dir) {
     }
   }
 }
+
+namespace {
 
 /// eval.json's numbers; throws naming the member when one the report reads is not a number or is out of range.
 std::map<std::string, double> read_eval(const fs::path& file, const std::string& dir) {

@@ -51,6 +51,11 @@ inline constexpr double kMaxReportedMagnitude = 1e12;
 /// than kMaxSweepCells runs or kMaxSweepProgressBytes of progress files.
 SweepRuns read_sweep_runs(const std::string& root, const std::function<void(const std::string&)>& on_skipped = {});
 
+/// Throws UsageError naming `dir`/progress.csv and the line unless `table` is a run's progress: env_steps
+/// first, finite, strictly increasing and at most 1e15; scores, innate returns and needs weights within
+/// kMaxReportedMagnitude.
+void check_progress(const CsvTable& table, const std::string& dir);
+
 /// The last finite value of `column` in `table` (NaN when there is none or no such column).
 double last_finite_value(const CsvTable& table, const std::string& column);
 

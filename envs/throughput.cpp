@@ -41,6 +41,7 @@ ThroughputResult measure_throughput(VectorEnv& env, const ThroughputOptions& opt
   run_steps(env, std::max<std::int64_t>(1, batches / 10), actions, batch);
 
   ThroughputResult result;
+  result.steps_per_repeat = batches * env.num_envs();
   for (int r = 0; r < options.repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
     result.episodes += run_steps(env, batches, actions, batch);

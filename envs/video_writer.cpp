@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "core/error.h"
@@ -11,20 +12,32 @@ namespace ivrl::envs {
 
 namespace {
 
-// The video frame's side along `axis` (1 rows, 2 columns) of `spec`'s pixel observation drawn `scale` times
-// larger, once the env is known to have pixels to record.
-int scaled_side(const EnvSpec& spec, std::size_t axis, int scale) {
-  if (spec.obs_type != ObsType::kPixels || spec.obs_shape.size() != 3) {
+// Throws EnvError unless `spec` has a pixel observation of one or three channels a frame to record.
+const EnvSpec& checked(const EnvSpec& spec) {
+  if (spec.obs_type != ObsType::kPixels || spec.obs_shape.size() != 3 ||
+      (spec.frame_channels() != 1 && spec.frame_channels() != 3)) {
     throw EnvError(fmt::format("--video: env '{}' has no pixel observation to record", spec.name));
   }
-  return spec.obs_shape[axis] * scale;
+  return spec;
+}
+
+// How many times larger each pixel is drawn: the largest whole multiple of the width within `target_width`.
+int scale_for(const EnvSpec& spec, int target_width) {
+  return std::max(1, target_width / checked(spec).obs_shape[2]);
+}
+
+// The video frame's side along `axis` (1 rows, 2 columns), each pixel drawn scale_for times larger.
+int scaled_side(const EnvSpec& spec, std::size_t axis, int target_width) {
+  return checked(spec).obs_shape[axis] * scale_for(spec, target_width);
 }
 
 }  // namespace
 
-VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale)
-    : file_(path, fps, scaled_side(spec, 2, scale), scaled_side(spec, 1, scale)), scale_(scale) {
-  channels_ = spec.obs_shape[0];
+VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int target_width)
+    : file_(path, fps, scaled_side(spec, 2, target_width), scaled_side(spec, 1, target_width)),
+      scale_(scale_for(spec, target_width)) {
+  channels_ = spec.frame_channels();
+  newest_ = spec.obs_shape[0] - channels_;
   height_ = spec.obs_shape[1];
   width_ = spec.obs_shape[2];
 }
@@ -37,6 +50,7 @@ void VideoWriter::finish() {
 
 void VideoWriter::write(const std::uint8_t* observation) {
   const std::size_t plane = static_cast<std::size_t>(height_) * static_cast<std::size_t>(width_);
+  observation += static_cast<std::size_t>(newest_) * plane;
   cv::Mat bgr;
   if (channels_ == 1) {
     const cv::Mat gray(height_, width_, CV_8UC1, const_cast<std::uint8_t*>(observation));

@@ -12,15 +12,16 @@ namespace ivrl::envs {
 
 class VideoWriter {
  public:
-  /// Opens `path` for frames shaped like `spec`'s pixel observation, at `fps`, each pixel drawn `scale`
-  /// times larger. Throws IoError naming the path if the file cannot be opened. Frames go to a temporary
-  /// beside `path` (envs/mp4_file.h) until finish(); without it nothing is left at `path`.
-  VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int scale);
+  /// Opens `path` for the newest frame of `spec`'s pixel observation (a stack's last frame_channels() planes),
+  /// at `fps`, each pixel drawn as large as fits `target_width` (a whole multiple, at least 1). Throws EnvError
+  /// when the env has no pixel observation, IoError naming the path if the file cannot be opened. Frames go
+  /// to a temporary beside `path` (envs/mp4_file.h) until finish(); without it nothing is left at `path`.
+  VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int target_width);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  /// Appends one observation ([C, H, W] uint8, C = 1 or 3 planar RGB).
+  /// Appends one observation ([stack x C, H, W] uint8, C = 1 or 3 planar RGB; its newest frame is drawn).
   void write(const std::uint8_t* observation);
   int frames() const { return file_.frames(); }
   /// Closes the video and puts it at its path once complete. Throws IoError.
@@ -28,7 +29,8 @@ class VideoWriter {
 
  private:
   Mp4File file_;
-  int channels_;
+  int channels_;  // of one frame
+  int newest_;    // the plane where the newest frame begins
   int height_;
   int width_;
   int scale_;

@@ -36,7 +36,8 @@ ivrl_add_test(agents_innate_reward_test SOURCES agents/innate_reward_test.cpp
               LIBS ivrl_agents)
 
 ivrl_add_test(tools_ivrl_bench_test SOURCES tools/ivrl_bench_test.cpp)
-target_compile_definitions(tools_ivrl_bench_test PRIVATE IVRL_BENCH_PATH="$<TARGET_FILE:ivrl-bench>")
+target_compile_definitions(tools_ivrl_bench_test PRIVATE IVRL_BENCH_PATH="$<TARGET_FILE:ivrl-bench>"
+                           IVRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tools_ivrl_bench_test ivrl-bench)
 
 ivrl_add_test(envs_game_buttons_test SOURCES envs/game/buttons_test.cpp LIBS ivrl_envs)

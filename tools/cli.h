@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -67,10 +68,11 @@ inline void apply_flag(ConfigSchema& schema, const std::string& key, const char*
   if (!text.empty()) set_field(schema, key, text, std::string(flag) + " " + text);
 }
 
-/// `message` as one line: a LibTorch error's backtrace (from "\nException raised from") cut off, control
-/// characters (newlines of a value echoed in it included) escaped, at most 2,000 characters.
+/// `message` as one line: a LibTorch error's backtrace (from "\nException raised from" or "\nframe #0") cut
+/// off, control characters (newlines of a value echoed in it included) escaped, at most 2,000 characters.
 inline std::string one_line(const std::string& message) {
-  std::string line = printable(message.substr(0, message.find("\nException raised from")));
+  const std::size_t end = std::min(message.find("\nException raised from"), message.find("\nframe #0"));
+  std::string line = printable(message.substr(0, end));
   if (line.size() > 2000) line = line.substr(0, 2000) + "...";
   return line;
 }

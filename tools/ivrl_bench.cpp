@@ -94,6 +94,8 @@ int bench_env(const EnvBenchFlags& flags) {
     throw UsageError(fmt::format("--threads {}: more threads than envs ({}); use at most --threads {}", config.threads,
                                  config.num_envs, config.num_envs));
   }
+  // The JSON never overwrites what the command reads: the config file or a scenario given as a file.
+  if (!flags.json.empty()) check_not_an_input(flags.json, "--json", {flags.config, config.env.name});
   envs::VectorEnv env(envs::make_env_factory(config.env),
                       envs::VectorEnvOptions{config.num_envs, config.threads, config.seed});
   flags.env.check_applicable(env.spec());
@@ -118,7 +120,7 @@ int bench_env(const EnvBenchFlags& flags) {
         .add("num_envs", config.num_envs)
         .add("threads", config.threads)
         .add("frame_skip", env.spec().frame_skip)
-        .add("steps_per_repeat", static_cast<double>(config.steps))
+        .add("steps_per_repeat", static_cast<double>(result.steps_per_repeat))
         .add("repeats", config.repeats)
         .add("agent_steps_per_s", result.agent_steps_per_s)
         .add("frames_per_s", result.frames_per_s)
@@ -186,8 +188,37 @@ std::vector<double> time_runs(int repeats, Fn&& fn) {
   return seconds;
 }
 
+// Throws UsageError naming --size and --batch when the micro benchmark's network, its Adam state and its
+// batches would not fit the memory available (estimated as a DQN run's network and update).
+void check_micro_memory(const TrainBenchFlags& flags) {
+  agents::TrainConfig config;
+  config.algo = "dqn";
+  config.dqn.cnn = flags.cnn;
+  config.dqn.hidden = 512;
+  config.dqn.trunk_fc = 0;
+  config.dqn.batch_size = std::max(flags.batch, flags.act_batch);
+  config.checkpoint_replay = false;
+  envs::EnvSpec spec;
+  spec.obs_type = envs::ObsType::kPixels;
+  spec.obs_shape = {4, flags.size, flags.size};
+  spec.frame_stack = 4;
+  spec.num_actions = 8;
+  spec.utilities.resize(1);
+  agents::MemoryEstimate estimate = agents::estimate_run_memory(config, spec);
+  estimate.envs = 0;
+  estimate.buffer = 0;
+  const std::uint64_t available = available_memory_bytes();
+  if (estimate.total() > available) {
+    throw UsageError(
+        fmt::format("--size {} --batch {}: the {}-CNN Q-network and its batches would take about {}, more "
+                    "than the {} of memory available; lower --size or --batch",
+                    flags.size, flags.batch, flags.cnn, format_bytes(estimate.total()), format_bytes(available)));
+  }
+}
+
 int bench_train(const TrainBenchFlags& flags) {
   if (!flags.json.empty()) check_output_path(flags.json, "--json");
+  check_micro_memory(flags);
   if (flags.glibc_defaults) {
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);
     mallopt(M_TRIM_THRESHOLD, 128 * 1024);
@@ -314,6 +345,7 @@ int bench_loop(const TrainBenchFlags& flags) {
   ConfigSchema schema;
   config.describe(schema);
   flags.loop.resolve(config, schema);
+  if (!flags.json.empty()) check_not_an_input(flags.json, "--json", {flags.loop.config, config.env.name});
   for (const AssignedField& field : assigned_fields(schema)) {
     if (field.key == "steps") {
       throw UsageError(

@@ -23,6 +23,7 @@
 #include "core/config.h"
 #include "core/csv_reader.h"
 #include "core/files.h"
+#include "core/sweep_runs.h"
 #include "core/text.h"
 #include "tools/cli.h"
 #include "tools/gnuplot.h"
@@ -47,26 +48,8 @@ Curve read_curve(const std::string& run) {
   const std::string path = (fs::path(run) / "progress.csv").string();
   if (!fs::exists(path)) throw UsageError(fmt::format("{}: no progress.csv; is {} a run directory?", path, run));
   Curve curve{read_csv_numbers(path)};
-  if (curve.table.columns[0] != "env_steps") {
-    throw UsageError(fmt::format("{}: not a progress.csv (its first column is not env_steps)", path));
-  }
+  check_progress(curve.table, run);  // env_steps increasing and within 1e15, scores of a sane magnitude
   if (curve.table.rows.empty()) throw UsageError(fmt::format("{}: holds no rows yet", path));
-  for (std::size_t i = 1; i < curve.table.rows.size(); ++i) {
-    if (!(curve.table.rows[i][0] >= curve.table.rows[i - 1][0])) {
-      throw UsageError(fmt::format("{}:{}: env_steps goes backwards; the file is damaged", path, i + 2));
-    }
-  }
-  // What is drawn has a sane magnitude (1e308 averages to infinity, which gnuplot cannot draw).
-  for (std::size_t c = 0; c < curve.table.columns.size(); ++c) {
-    const std::string& column = curve.table.columns[c];
-    if (column != "score_mean" && column != "innate_return_mean" && column.rfind("needs_", 0) != 0) continue;
-    for (std::size_t i = 0; i < curve.table.rows.size(); ++i) {
-      const double v = curve.table.rows[i][c];
-      if (std::isfinite(v) && std::abs(v) > 1e12) {
-        throw UsageError(fmt::format("{}:{}: {} is {}, beyond any score; the file is damaged", path, i + 2, column, v));
-      }
-    }
-  }
   return curve;
 }
 
@@ -175,7 +158,9 @@ int plot(const std::vector<std::string>& runs, const std::string& out, const std
          const std::string& title) {
   check_output_path(out, "--out");
   std::vector<std::string> inputs;
-  for (const std::string& run : runs) inputs.push_back((fs::path(run) / "progress.csv").string());
+  for (const std::string& run : runs) {
+    for (const char* file : {"progress.csv", "config.yaml"}) inputs.push_back((fs::path(run) / file).string());
+  }
   check_not_an_input(out, "--out", inputs);
   for (std::size_t i = 0; i < runs.size(); ++i) {  // a run given twice would count as two seeds in the bands
     for (std::size_t j = 0; j < i; ++j) {

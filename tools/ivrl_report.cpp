@@ -222,7 +222,11 @@ std::string Report::needs_table() const {
       int runs_on_top = 0;
       for (const std::string& n : needs) {
         const std::vector<double> v = values_of(list, [&](const Run& r) { return last_finite_value(r.progress, n); });
-        const double m = v.empty() ? std::nan("") : mean_of(v);
+        if (v.empty()) {  // no run logged a finite weight for it
+          cells += fmt::format(" {}=–", n.substr(6));
+          continue;
+        }
+        const double m = mean_of(v);
         cells += fmt::format(" {}={:.2f}", n.substr(6), m);
         if (m > best) {
           best = m;
@@ -239,7 +243,11 @@ std::string Report::needs_table() const {
             run_top = n.substr(6);
           }
         }
-        if (run_top == top) ++runs_on_top;
+        if (!top.empty() && run_top == top) ++runs_on_top;
+      }
+      if (top.empty()) {  // no finite weight anywhere: nothing to name, nothing to agree on
+        md += fmt::format("| {} | {} | {} |{} | – | – |\n", env, algo, list.size(), cells);
+        continue;
       }
       md += fmt::format("| {} | {} | {} |{} | {} | {} of {} |\n", env, algo, list.size(), cells, top, runs_on_top,
                         list.size());

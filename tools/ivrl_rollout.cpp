@@ -160,7 +160,7 @@ int rollout(const RolloutConfig& config, const PolicySource& source, const std::
   std::unique_ptr<envs::VideoWriter> video;
   if (!video_path.empty()) {
     const double fps = 35.0 / spec.frame_skip;
-    video = std::make_unique<envs::VideoWriter>(video_path, spec, fps, std::max(1, 480 / spec.obs_shape[2]));
+    video = std::make_unique<envs::VideoWriter>(video_path, spec, fps, /*target_width=*/480);
   }
   std::vector<std::uint8_t> batch(env.batch_bytes());
   std::vector<int> action(1, 0);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -23,6 +24,7 @@ TEST(Progress, FormatsCountsAndDurations) {
   EXPECT_EQ(format_count(1000), "1,000");
   EXPECT_EQ(format_count(1234567), "1,234,567");
   EXPECT_EQ(format_count(-1234), "-1,234");
+  EXPECT_EQ(format_count(INT64_MIN), "-9,223,372,036,854,775,808");  // its magnitude does not fit an int64
   EXPECT_EQ(format_duration(42), "42s");
   EXPECT_EQ(format_duration(308), "5m08s");
   EXPECT_EQ(format_duration(3720), "1h02m");

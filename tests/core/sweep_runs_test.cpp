@@ -69,6 +69,22 @@ TEST(SweepRuns, FinishedRunsAreReadUnfinishedListedAndDamagedOnesNamed) {
             "cartpole/ppo/seed9: is a symbolic link (a report reads only the sweep's own directories)");
 }
 
+// A config whose steps no run trains (0, negative) would count as finished at any step: it is damaged.
+TEST(SweepRuns, AConfigWithoutAStepToTrainIsLeftOut) {
+  ScratchDir dir;
+  const std::string root = dir.file("sweep");
+  add_run(root, "cartpole", "ppo", 1, 7.5, "1");
+  add_run(root, "cartpole", "ppo", 2, 7.5, "1");
+  write_text(root + "/cartpole/ppo/seed2/config.yaml",
+             "algo: ppo\nenv: {name: cartpole}\nsteps: -9223372036854775808\nseed: 2\n");
+  const SweepRuns sweep = read_sweep_runs(root);
+  EXPECT_EQ(sweep.finished, 1U);
+  ASSERT_EQ(sweep.skipped.size(), 1U);
+  EXPECT_EQ(sweep.skipped[0],
+            "cartpole/ppo/seed2: cartpole/ppo/seed2/config.yaml: steps is -9223372036854775808; a "
+            "run trains at least 1 step");
+}
+
 TEST(SweepRuns, OutOfRangeAndOversizedRunsAreLeftOutAndARootMustBeADirectory) {
   ScratchDir dir;
   const std::string root = dir.file("sweep");

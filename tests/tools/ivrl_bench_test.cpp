@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include "tests/test_support.h"
@@ -28,6 +29,11 @@ TEST_F(IvrlBench, EnvWritesTheContractJson) {
   EXPECT_NE(json.find("\"frames_per_s\": "), std::string::npos) << json;
   EXPECT_NE(json.find("\"num_envs\": 8,"), std::string::npos) << json;
   EXPECT_NE(json.find("\"repeats\": 3,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"steps_per_repeat\": 20000"), std::string::npos) << json;
+  // Steps that are not whole vector steps: the JSON says what was timed (9 with 8 envs: one step of 8).
+  ASSERT_EQ(run("env --env cartpole --num-envs 8 --steps 9 --repeats 1 --json " + dir_.file("b9.json")).exit_code, 0);
+  EXPECT_NE(slurp(dir_.file("b9.json")).find("\"steps_per_repeat\": 8"), std::string::npos)
+      << slurp(dir_.file("b9.json"));
 }
 
 TEST_F(IvrlBench, GameEnvTakesTheRenderFlags) {
@@ -67,6 +73,28 @@ TEST_F(IvrlBench, WrongTypeInConfigIsBadInput) {
   write_text(dir_.file("type.yaml"), "env:\n  cartpole:\n    max_steps: lots\n");
   expect_bad_input("env --env cartpole --config " + dir_.file("type.yaml"),
                    "type.yaml:3: env.cartpole.max_steps = 'lots': expected an integer ≥ 1");
+}
+
+// --json never overwrites what the command reads (the config file, a scenario given as a file).
+TEST_F(IvrlBench, TheJsonIsNeverAnInput) {
+  write_text(dir_.file("b.yaml"), "repeats: 1\nsteps: 100\n");
+  expect_bad_input("env --env cartpole --config " + dir_.file("b.yaml") + " --json " + dir_.file("b.yaml"),
+                   "b.yaml, which this command reads");
+  EXPECT_EQ(slurp(dir_.file("b.yaml")), "repeats: 1\nsteps: 100\n");
+  const std::string scenario = dir_.file("s.yaml");
+  std::filesystem::copy_file(std::string(IVRL_SOURCE_DIR) + "/envs/scenarios/basic.yaml", scenario);
+  const std::string text = slurp(scenario);
+  expect_bad_input("env --env " + scenario + " --steps 50 --repeats 1 --json " + scenario, "which this command reads");
+  expect_bad_input("train --algo ppo --env " + scenario + " --loop-steps 4096 --json " + scenario,
+                   "which this command reads");
+  EXPECT_EQ(slurp(scenario), text);
+}
+
+// The micro benchmark's network and batches are estimated before anything is allocated (they were built,
+// and LibTorch's allocation failure escaped as an internal error with its frame dump).
+TEST_F(IvrlBench, AMicroBenchmarkThatCannotFitIsRefused) {
+  expect_bad_input("train --size 1024 --batch 65536 --repeats 1",
+                   "--size 1024 --batch 65536: the nature-CNN Q-network and its batches would take about");
 }
 
 TEST_F(IvrlBench, MissingConfigFileIsBadInput) {

@@ -82,11 +82,19 @@ TEST_F(IvrlPlot, RunsWithNoFiniteScoreAndDamagedCsvAreOneLine) {
   // A score gnuplot could not draw (1e308 averages to infinity) is named, not handed to gnuplot.
   write_text(run + "/progress.csv", "env_steps,score_mean\n1000,1e308\n2000,1\n");
   expect_bad_input(run + " --out " + dir_.file("x.png"), "progress.csv:2: score_mean is 1e+308, beyond any score");
+  // Steps past any run's (they were cast to int64 and wrapped) or going back.
+  write_text(run + "/progress.csv", "env_steps,score_mean\n5,1\n1e300,2\n");
+  expect_bad_input(run + " --out " + dir_.file("x.png"), "progress.csv:3: env_steps is not increasing");
+  write_text(run + "/progress.csv", "env_steps,score_mean\n2000,1\n1000,2\n");
+  expect_bad_input(run + " --out " + dir_.file("x.png"), "progress.csv:3: env_steps is not increasing");
   EXPECT_FALSE(fs::exists(dir_.file("x.png")));
   // The output is never the input.
   const std::string good = fake_run("good", "ppo", 1.0);
   const std::string csv = slurp(good + "/progress.csv");
   expect_bad_input(good + " --out " + good + "/progress.csv", "which this command reads");
+  const std::string config = slurp(good + "/config.yaml");
+  expect_bad_input(good + " --out " + good + "/config.yaml", "which this command reads");
+  EXPECT_EQ(slurp(good + "/config.yaml"), config);
   expect_bad_input(good + " " + good + "/ --out " + dir_.file("x.png"), "is given twice");
   EXPECT_EQ(slurp(good + "/progress.csv"), csv);
 }

@@ -107,6 +107,22 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   EXPECT_EQ(slurp(out() + "/report.md"), first);
 }
 
+// Needs weights that are NaN in every row (no finite weight logged): dashes, not "nan", and no run counted as
+// agreeing on an empty answer.
+TEST_F(IvrlReport, NeedsThatNoRunLoggedAreDashesNotAnAgreement) {
+  for (int seed = 1; seed <= 2; ++seed) {
+    add_run("cartpole", "iv-ppo", seed, 2, 20);
+    write_text(fmt::format("{}/cartpole/iv-ppo/seed{}/progress.csv", root(), seed),
+               "env_steps,episodes,score_mean,innate_return_mean,needs_health,needs_kills\n"
+               "1000,5,1,0.1,nan,nan\n2000,9,2,0.2,nan,nan\n");
+  }
+  const CommandResult r = run(root() + " --out " + out());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| cartpole | iv-ppo | 2 | health=– kills=– | – | – |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("nan"), std::string::npos) << md;
+}
+
 TEST_F(IvrlReport, VariantsAreTheirOwnGroupsAndEachIvVariantMeetsItsOwnBaseline) {
   add_run("cartpole", "ppo@a", 1, 1, 0);
   add_run("cartpole", "ppo@a", 2, 2, 0);

@@ -71,6 +71,19 @@ TEST_F(IvrlRollout, WritesAVideo) {
       run("--env defend_the_center --episodes 1 --format rgb --video " + dir_.file("episode.mp4"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_GT(std::filesystem::file_size(dir_.file("episode.mp4")), 10000U);
+  // Stacked frames (2 gray planes read as one frame of 2 channels: the RGB branch read a plane past the
+  // observation, found by ASan) and a stack of 4 RGB frames: the newest frame is drawn.
+  for (const char* frames : {"--set env.frames.stack=2", "--format rgb --set env.frames.gray=false"}) {
+    const CommandResult stacked =
+        run(std::string("--env defend_the_center --episodes 1 --set env.frames.enabled=true ") + frames + " --video " +
+            dir_.file("stacked.mp4"));
+    ASSERT_EQ(stacked.exit_code, 0) << frames << ": " << stacked.err;
+    EXPECT_GT(std::filesystem::file_size(dir_.file("stacked.mp4")), 1000U) << frames;
+  }
+  // CartPole has no pixels: one line before any work (it was a division by zero, SIGFPE).
+  expect_bad_input("--env cartpole --episodes 1 --video " + dir_.file("c.mp4"),
+                   "--video: env 'cartpole' has no pixel observation to record");
+  EXPECT_FALSE(std::filesystem::exists(dir_.file("c.mp4")));
 }
 
 TEST_F(IvrlRollout, BadInputIsOneLineAndExitTwo) {
