@@ -135,11 +135,11 @@ TEST_F(IvrlTrainResume, SigintFinishesTheUpdateWritesLatestAndExits130) {
 }
 
 // A stop during the final evaluation (which can take minutes) ends it at once: exit 130, no eval.json, so the
-// run is unfinished; the rerun evaluates again and finishes. (40,000 greedy CartPole episodes take ~6 s.)
+// run is unfinished; the rerun evaluates again and finishes. (20,000 greedy CartPole episodes take ~3 s.)
 TEST_F(IvrlTrainResume, SigtermDuringTheFinalEvaluationStopsItAndTheRerunEvaluates) {
   const std::string run_dir = dir_.file("run");
   const std::vector<std::string> args = words(
-      "--algo a2c --env cartpole --steps 500 --set eval_interval=0 --set eval_episodes=40000 --run-dir " + run_dir);
+      "--algo a2c --env cartpole --steps 500 --set eval_interval=0 --set eval_episodes=20000 --run-dir " + run_dir);
   const pid_t pid = spawn(args, dir_.file("err.txt"));
   for (int i = 0; i < 1200 && !fs::exists(run_dir + "/model.pt"); ++i) {  // written just before the evaluation
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -158,7 +158,7 @@ TEST_F(IvrlTrainResume, SigtermDuringTheFinalEvaluationStopsItAndTheRerunEvaluat
   EXPECT_EQ(wait_exit(again), 0);
   const std::string err2 = slurp(dir_.file("err2.txt"));
   EXPECT_NE(err2.find("(resuming at step 5"), std::string::npos) << err2;  // the rollout past 500
-  EXPECT_NE(slurp(run_dir + "/eval.json").find("\"episodes\": 40000"), std::string::npos);
+  EXPECT_NE(slurp(run_dir + "/eval.json").find("\"episodes\": 20000"), std::string::npos);
 }
 
 TEST_F(IvrlTrainResume, LatestAlwaysLoadsAfterSigkillAtRandomMoments) {
