@@ -87,6 +87,19 @@ bool is_staging_name(std::string_view name) {
          (stem.substr(0, kNonfinite.size()) == kNonfinite && all_digits(stem.substr(kNonfinite.size())));
 }
 
+// The largest env_steps that the complete rows of progress.csv at `path` log (0 when none or no file).
+double last_logged_step(const std::string& path) {
+  if (!fs::exists(path)) return 0;
+  std::string text = read_file(path);
+  const std::size_t last_newline = text.rfind('\n');
+  if (last_newline == std::string::npos) return 0;
+  text.resize(last_newline + 1);
+  const CsvTable table = parse_csv_numbers(text, path);
+  double last = 0;
+  for (const auto& row : table.rows) last = std::max(last, row[0]);
+  return last;
+}
+
 // Removes checkpoint staging directories a killed session left behind (nothing else: other names stay).
 void remove_staging_leftovers(const std::string& checkpoints) {
   if (!fs::is_directory(fs::symlink_status(checkpoints))) return;
@@ -238,8 +251,30 @@ struct Trainer::State {
 
   // Restores rank 0's part of checkpoints/latest and the best score so far; returns the other ranks' states
   // (empty when there is no checkpoint). Throws UsageError for a checkpoint of another world size.
+  // Refuses a resume without checkpoints/latest in a run that has trained past its first checkpoint: it would
+  // start again from step 0 and drop the run's history (a run stopped before its first checkpoint restarts).
+  void check_latest_not_lost() const {
+    std::string evidence;
+    if (run().has("model.pt")) {
+      evidence = "model.pt is there";
+    } else if (fs::exists(best)) {
+      evidence = "checkpoints/best is there";
+    } else {
+      const double logged = last_logged_step(run().progress_path());
+      if (logged >= static_cast<double>(config().checkpoint_interval) * world_size()) {
+        evidence = fmt::format("progress.csv logs it to step {}", format_count(static_cast<std::int64_t>(logged)));
+      }
+    }
+    if (evidence.empty()) return;
+    throw UsageError(
+        fmt::format("{}: missing, yet the run trained past its first checkpoint ({}); put latest back "
+                    "to resume, or choose a new --run-dir",
+                    latest, evidence));
+  }
+
   std::vector<std::string> restore() {
     std::vector<std::string> others;
+    if (!fs::exists(latest)) check_latest_not_lost();
     if (fs::exists(latest)) {
       const CheckpointMeta stored_meta = read_checkpoint_meta(latest);
       if (stored_meta.world_size != world_size()) {
@@ -278,12 +313,16 @@ struct Trainer::State {
 
   // Throws Error (exit 1) when the run directory was removed, moved or replaced while this process trains:
   // writing on would recreate a directory without config.yaml or progress.csv that no rerun can resume.
+  // Before each write into the run: the directory is still this run's, and its checkpoints/ still its own
+  // (not swapped for a link since the start).
   void check_run_dir() const {
-    if (run().intact()) return;
-    throw Error(fmt::format("{}: the run directory was removed or replaced while training in it; stopped "
-                            "without writing there (rerun the command to start the run again)",
-                            run().path()),
-                kExitFailure);
+    if (!run().intact()) {
+      throw Error(fmt::format("{}: the run directory was removed or replaced while training in it; stopped "
+                              "without writing there (rerun the command to start the run again)",
+                              run().path()),
+                  kExitFailure);
+    }
+    check_checkpoints_directory(run());
   }
 
   // checkpoints/latest with every rank's state (rank 0 writes it).

@@ -223,6 +223,18 @@ void StagedFile::commit() {
   committed_ = true;
 }
 
+void check_distinct_outputs(const std::string& json, const std::string& video) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::weakly_canonical(fs::absolute(json, error), error) ==
+      fs::weakly_canonical(fs::absolute(video, error), error)) {
+    throw IoError(
+        fmt::format("--json {} and --video {}: the same file, so one would replace the other; give "
+                    "two names",
+                    printable(json), printable(video)));
+  }
+}
+
 void check_not_an_input(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs) {
   namespace fs = std::filesystem;
   std::error_code error;

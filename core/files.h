@@ -68,6 +68,10 @@ class StagedFile {
 /// or lies inside one of them that is a directory (an output must never overwrite what it is made from).
 void check_not_an_input(const std::string& path, const std::string& flag, const std::vector<std::string>& inputs);
 
+/// Throws IoError (exit 2) when the outputs `json` (--json) and `video` (--video) name the same file: one
+/// would replace the other.
+void check_distinct_outputs(const std::string& json, const std::string& video);
+
 /// Puts the finished directory `staged` at `path` atomically: swapped in one step with an existing `path`
 /// (renameat2 RENAME_EXCHANGE), whose old contents are then removed, or renamed into place when `path` does
 /// not exist. Readers see the old directory or the new one, never a mix or nothing. Throws IoError.

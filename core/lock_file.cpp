@@ -55,6 +55,12 @@ std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::s
     ::close(fd);
     throw IoError(fmt::format("{}: the {} is not a regular file; remove it", path, what));
   }
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && info.st_nlink > 1) {  // a hard link: writing the holder would change another file
+    ::close(fd);
+    throw IoError(fmt::format("{}: the {} is a hard link to another file ({} names); remove it", path, what,
+                              static_cast<unsigned long>(info.st_nlink)));
+  }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int e = errno;
     if (holder != nullptr) *holder = holder_of(fd);

@@ -56,6 +56,31 @@ std::string checkpoint_dir(const EvalConfig& config) {
                   config.run));
 }
 
+/// The run directory the evaluation reads from: --run, or the run whose checkpoints/ holds --checkpoint (its
+/// marker there); "" for a checkpoint outside any run.
+std::string run_of(const EvalConfig& config, const std::string& checkpoint) {
+  if (!config.run.empty()) return config.run;
+  const fs::path parent = fs::path(checkpoint).lexically_normal().parent_path();
+  if (parent.filename() != "checkpoints") return "";
+  const fs::path run = parent.parent_path().empty() ? fs::path(".") : parent.parent_path();
+  return fs::exists(fs::symlink_status(run / ".ivrl-run")) ? run.string() : "";
+}
+
+/// What an output must never replace: the checkpoint and, for a run, its own files (the event files too).
+std::vector<std::string> protected_inputs(const std::string& checkpoint, const std::string& run) {
+  std::vector<std::string> inputs = {checkpoint};
+  if (run.empty()) return inputs;
+  for (const char* name :
+       {"checkpoints", "config.yaml", "scenario.yaml", "progress.csv", "model.pt", "eval.json", ".ivrl-run"}) {
+    inputs.push_back((fs::path(run) / name).string());
+  }
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(run, error)) {
+    if (entry.path().filename().string().rfind("events.out.tfevents.", 0) == 0) inputs.push_back(entry.path().string());
+  }
+  return inputs;
+}
+
 int evaluate(const EvalConfig& config) {
   if (!config.json.empty()) check_output_path(config.json, "--json");
   if (!config.video.empty()) check_output_path(config.video, "--video");
@@ -63,15 +88,10 @@ int evaluate(const EvalConfig& config) {
   const torch::Device device = networks::resolve_device(config.device);
   networks::configure_torch(1);
   const std::string dir = checkpoint_dir(config);
-  std::vector<std::string> inputs = {dir};  // what the evaluation reads, and a run's own results
-  if (!config.run.empty()) {
-    for (const char* name :
-         {"checkpoints", "config.yaml", "scenario.yaml", "progress.csv", "model.pt", "eval.json", ".ivrl-run"}) {
-      inputs.push_back((fs::path(config.run) / name).string());
-    }
-  }
+  const std::vector<std::string> inputs = protected_inputs(dir, run_of(config, dir));
   if (!config.json.empty()) check_not_an_input(config.json, "--json", inputs);
   if (!config.video.empty()) check_not_an_input(config.video, "--video", inputs);
+  if (!config.json.empty() && !config.video.empty()) check_distinct_outputs(config.json, config.video);
   agents::LoadedPolicy loaded = agents::load_policy(dir, device);
   const envs::EnvSpec& spec = loaded.spec;
   const agents::ActionChoice choice =

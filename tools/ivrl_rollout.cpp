@@ -234,6 +234,7 @@ int main(int argc, char** argv) {
     if (!video.empty()) ivrl::envs::check_mp4_name(video, "--video");
     if (!json.empty()) ivrl::check_not_an_input(json, "--json", inputs);
     if (!video.empty()) ivrl::check_not_an_input(video, "--video", inputs);
+    if (!json.empty() && !video.empty()) ivrl::check_distinct_outputs(json, video);
     return rollout(config, policy_source(schema), json, video);
   });
 }

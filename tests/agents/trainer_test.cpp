@@ -84,6 +84,30 @@ TEST(Trainer, AStoppedSessionResumesWhereItStoppedWithoutRepeatingRows) {
   EXPECT_TRUE(fs::exists(run + "/model.pt"));
 }
 
+// A run whose checkpoints/latest went missing after it trained past its first checkpoint is refused, not
+// silently started again from step 0 (which dropped its progress.csv rows and would replace model.pt).
+TEST(Trainer, ALostLatestIsRefusedNotARestartFromZero) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  stop_at_step_100(run);  // latest at 100, progress to 100 (checkpoints every 80 steps)
+  fs::remove_all(run + "/checkpoints/latest");
+  const std::string progress = read_file(run + "/progress.csv");
+  try {
+    Trainer again(session(run));
+    ADD_FAILURE() << "restarted without latest";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), run +
+                                         "/checkpoints/latest: missing, yet the run trained past its first "
+                                         "checkpoint (progress.csv logs it to step 100); put latest back to "
+                                         "resume, or choose a new --run-dir");
+  }
+  EXPECT_EQ(read_file(run + "/progress.csv"), progress);
+  const std::string finished = scratch.file("finished");
+  EXPECT_EQ(Trainer(session(finished)).run(), TrainOutcome::kFinished);
+  fs::remove_all(finished + "/checkpoints/latest");
+  EXPECT_THROW(Trainer(session(finished)), UsageError);
+}
+
 TEST(Trainer, AnotherConfigIsRefusedNamingTheSettingAndTheRunIsKept) {
   ScratchDir scratch;
   const std::string run = scratch.file("run");

@@ -48,5 +48,21 @@ TEST(LockFile, AMissingFileIsNotHeldAndASymlinkIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(scratch.file("target")));
 }
 
+// A marker that is a hard link to another file is refused: writing the holder would rewrite that file.
+TEST(LockFile, AHardLinkIsRefusedAndTheOtherFileKept) {
+  ScratchDir scratch;
+  ivrl::testing::write_text(scratch.file("notes.txt"), "mine");
+  std::filesystem::create_hard_link(scratch.file("notes.txt"), scratch.file("marker"));
+  try {
+    LockFile::try_lock(scratch.file("marker"), "t", "thing's marker");
+    FAIL() << "a hard link was locked";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), scratch.file("marker") +
+                                         ": the thing's marker is a hard link to another file "
+                                         "(2 names); remove it");
+  }
+  EXPECT_EQ(slurp(scratch.file("notes.txt")), "mine");
+}
+
 }  // namespace
 }  // namespace ivrl

@@ -81,6 +81,21 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   expect_bad_input("--run " + run + " --json " + run + "/eval.json", "which this command reads");
   expect_bad_input("--run " + run + " --video " + run + "/checkpoints/latest/v.mp4", "which this command reads");
   EXPECT_EQ(read_file(run + "/checkpoints/latest/meta.yaml"), meta_before);
+  // A checkpoint given by path protects its run's files as --run does (the event file too), and one output
+  // never replaces the other.
+  const std::string config_before = read_file(run + "/config.yaml");
+  const std::string latest = run + "/checkpoints/latest";
+  expect_bad_input("--checkpoint " + latest + " --json " + run + "/config.yaml", "which this command reads");
+  expect_bad_input("--checkpoint " + latest + " --json " + run + "/.ivrl-run", "which this command reads");
+  for (const auto& entry : fs::directory_iterator(run)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("events.out.tfevents.", 0) != 0) continue;
+    expect_bad_input("--run " + run + " --json " + entry.path().string(), "which this command reads");
+    expect_bad_input("--checkpoint " + latest + " --json " + entry.path().string(), "which this command reads");
+  }
+  EXPECT_EQ(read_file(run + "/config.yaml"), config_before);
+  expect_bad_input("--run " + run + " --json " + dir_.file("a.mp4") + " --video " + dir_.file("a.mp4"),
+                   "the same file, so one would replace the other");
   const std::string meta_path = run + "/checkpoints/latest/meta.yaml";
   const std::string meta = read_file(meta_path);
   std::string other = meta;
