@@ -19,6 +19,7 @@
 #include "core/allocator.h"
 #include "core/config.h"
 #include "core/error.h"
+#include "core/signals.h"
 #include "core/text.h"
 #include "tools/openmp_policy.h"
 
@@ -80,6 +81,14 @@ inline std::string one_line(const std::string& message) {
 /// Writes `line` to standard error; a failure there cannot be reported, so it is ignored (never an abort).
 inline void tell_stderr(const std::string& line) {
   [[maybe_unused]] const int ignored = std::fputs(line.c_str(), stderr);
+}
+
+/// Throws Error (exit 130) when SIGINT or SIGTERM arrived (StopSignals, installed by the tool): what `done`
+/// says was cut short, and nothing is written (staged outputs are removed as the error unwinds).
+inline void throw_if_interrupted(const std::string& done) {
+  if (!StopSignals::requested()) return;
+  throw Error(fmt::format("interrupted by signal {} after {}; nothing was written", StopSignals::signal(), done),
+              kExitInterrupted);
 }
 
 /// The line that reports that standard output could not be written; `error` is the failed write's errno.

@@ -136,8 +136,10 @@ int evaluate(const EvalConfig& config) {
       panel.episode = static_cast<int>(env.episodes_started(0));
     }
   };
+  StopSignals::install();  // Ctrl-C ends the episodes at once; the staged video is removed, nothing written
   const envs::EpisodeLog log =
       agents::evaluate_policy(policy, loaded.config.env, config.episodes, config.seed, observer);
+  tools::throw_if_interrupted(fmt::format("{} of {} episodes", log.size(), config.episodes));
 
   const std::vector<envs::MetricSummary> summary = log.summarize();
   const std::string how = choice == agents::ActionChoice::kSample ? "sampled" : "greedy";

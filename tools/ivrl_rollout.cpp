@@ -168,7 +168,8 @@ int rollout(const RolloutConfig& config, const PolicySource& source, const std::
   env.reset(batch);
   if (video) video->write(batch.data());
   std::int64_t episode_steps = 0;
-  while (log.size() < static_cast<std::size_t>(config.episodes)) {
+  StopSignals::install();  // Ctrl-C ends the episodes at once; the staged video is removed, nothing written
+  while (log.size() < static_cast<std::size_t>(config.episodes) && !StopSignals::requested()) {
     action[0] = choose(env);
     env.step(action, batch);
     if (!env.done(0)) check_episode_ends(spec, ++episode_steps);
@@ -179,6 +180,7 @@ int rollout(const RolloutConfig& config, const PolicySource& source, const std::
     }
     if (video && log.size() < static_cast<std::size_t>(config.episodes)) video->write(batch.data());
   }
+  ivrl::tools::throw_if_interrupted(fmt::format("{} of {} episodes", log.size(), config.episodes));
   const std::vector<envs::MetricSummary> summary = log.summarize();
   fmt::print("{}: {} episodes, policy {}, frame skip {}, {} actions\n", spec.name, log.size(), config.policy,
              spec.frame_skip, spec.num_actions);

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "core/crc32c.h"
 #include "core/files.h"
@@ -56,6 +59,26 @@ TEST_F(IvrlEval, EvaluatesARunFromItsStoredConfigAndRecordsTheNeedsPanel) {
   EXPECT_EQ(sampled.exit_code, 0) << sampled.err;
   EXPECT_NE(sampled.out.find("1 episodes, sampled"), std::string::npos) << sampled.out;
   EXPECT_NE(slurp(json).find("\"actions\": \"sample\""), std::string::npos) << slurp(json);
+}
+
+// Ctrl-C during the episodes ends them at once: exit 130, one line, and nothing left behind (the staged
+// video's temporary was left at tens of MB when the signal killed the process).
+TEST_F(IvrlEval, AnInterruptedEvaluationWritesNothing) {
+  const std::string run = train(
+      "--algo ppo --env defend_the_center --steps 256 --num-envs 2 --set ac.n_steps=128 "
+      "--set eval_interval=0 --set eval_episodes=0");
+  fs::create_directories(dir_.file("out"));
+  const pid_t pid = spawn_program(
+      IVRL_EVAL_PATH,
+      {"--run", run, "--episodes", "100000", "--json", dir_.file("out/e.json"), "--video", dir_.file("out/e.mp4")},
+      dir_.file("err.txt"));
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 130);
+  const std::string err = slurp(dir_.file("err.txt"));
+  EXPECT_NE(err.find("ivrl-eval: error: interrupted by signal 2 after "), std::string::npos) << err;
+  EXPECT_NE(err.find(" of 100000 episodes; nothing was written"), std::string::npos) << err;
+  EXPECT_TRUE(fs::is_empty(dir_.file("out")));
 }
 
 TEST_F(IvrlEval, BadInputIsOneLine) {
