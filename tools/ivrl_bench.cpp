@@ -84,6 +84,25 @@ void apply_flags(ConfigSchema& schema, const EnvBenchFlags& flags) {
   for (const std::string& assignment : flags.sets) apply_override(schema, assignment);
 }
 
+// Throws UsageError naming --num-envs when the envs (their render buffers, frame stacks and batch slices, as
+// a training run's estimate counts them) would not fit the memory available.
+void check_env_memory(const EnvBenchConfig& bench) {
+  agents::TrainConfig config;
+  config.algo = "a2c";
+  config.env = bench.env;
+  config.num_envs = bench.num_envs;
+  const envs::EnvSpec spec = envs::make_env_factory(bench.env)(0)->spec();
+  const agents::MemoryEstimate estimate = agents::estimate_run_memory(config, spec);
+  const std::uint64_t needed = estimate.process + estimate.envs;
+  const std::uint64_t available = available_memory_bytes();
+  if (needed > available) {
+    throw UsageError(
+        fmt::format("--num-envs {}: {} envs of {} would take about {}, more than the {} of memory "
+                    "available; lower --num-envs or the render size (--resolution)",
+                    bench.num_envs, bench.num_envs, spec.name, format_bytes(needed), format_bytes(available)));
+  }
+}
+
 int bench_env(const EnvBenchFlags& flags) {
   if (!flags.json.empty()) check_output_path(flags.json, "--json");
   EnvBenchConfig config;
@@ -96,6 +115,7 @@ int bench_env(const EnvBenchFlags& flags) {
   }
   // The JSON never overwrites what the command reads: the config file or a scenario given as a file.
   if (!flags.json.empty()) check_not_an_input(flags.json, "--json", {flags.config, config.env.name});
+  check_env_memory(config);
   envs::VectorEnv env(envs::make_env_factory(config.env),
                       envs::VectorEnvOptions{config.num_envs, config.threads, config.seed});
   flags.env.check_applicable(env.spec());

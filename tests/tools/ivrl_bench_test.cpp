@@ -97,6 +97,11 @@ TEST_F(IvrlBench, AMicroBenchmarkThatCannotFitIsRefused) {
                    "--size 1024 --batch 65536: the nature-CNN Q-network and its batches would take about");
 }
 
+TEST_F(IvrlBench, EnvsThatCannotFitAreRefused) {
+  expect_bad_input("env --env defend_the_center --num-envs 65536 --resolution 1920x1080 --steps 1 --repeats 1",
+                   "--num-envs 65536: 65536 envs of defend_the_center would take about");
+}
+
 TEST_F(IvrlBench, MissingConfigFileIsBadInput) {
   expect_bad_input("env --env cartpole --config " + dir_.file("none.yaml"), "cannot open config file");
 }
