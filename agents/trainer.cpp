@@ -249,8 +249,6 @@ struct Trainer::State {
     if (resume) check_same_config(run(), session.config_yaml);
   }
 
-  // Restores rank 0's part of checkpoints/latest and the best score so far; returns the other ranks' states
-  // (empty when there is no checkpoint). Throws UsageError for a checkpoint of another world size.
   // Refuses a resume without checkpoints/latest in a run that has trained past its first checkpoint: it would
   // start again from step 0 and drop the run's history (a run stopped before its first checkpoint restarts).
   void check_latest_not_lost() const {
@@ -272,6 +270,8 @@ struct Trainer::State {
                     latest, evidence));
   }
 
+  // Restores rank 0's part of checkpoints/latest and the best score so far; returns the other ranks' states
+  // (empty when there is no checkpoint). Throws UsageError for a checkpoint of another world size.
   std::vector<std::string> restore() {
     std::vector<std::string> others;
     if (!fs::exists(latest)) check_latest_not_lost();
@@ -311,10 +311,9 @@ struct Trainer::State {
         "load its part of checkpoints/latest");
   }
 
-  // Throws Error (exit 1) when the run directory was removed, moved or replaced while this process trains:
-  // writing on would recreate a directory without config.yaml or progress.csv that no rerun can resume.
-  // Before each write into the run: the directory is still this run's, and its checkpoints/ still its own
-  // (not swapped for a link since the start).
+  // Before each write into the run: throws Error (exit 1) when the run directory was removed, moved or
+  // replaced while this process trains (writing on would recreate a directory without config.yaml or
+  // progress.csv that no rerun can resume), UsageError when its checkpoints/ was swapped for a link.
   void check_run_dir() const {
     if (!run().intact()) {
       throw Error(fmt::format("{}: the run directory was removed or replaced while training in it; stopped "

@@ -60,7 +60,9 @@ std::string checkpoint_dir(const EvalConfig& config) {
 /// marker there); "" for a checkpoint outside any run.
 std::string run_of(const EvalConfig& config, const std::string& checkpoint) {
   if (!config.run.empty()) return config.run;
-  const fs::path parent = fs::path(checkpoint).lexically_normal().parent_path();
+  fs::path path = fs::path(checkpoint).lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();  // a trailing slash
+  const fs::path parent = path.parent_path();
   if (parent.filename() != "checkpoints") return "";
   const fs::path run = parent.parent_path().empty() ? fs::path(".") : parent.parent_path();
   return fs::exists(fs::symlink_status(run / ".ivrl-run")) ? run.string() : "";

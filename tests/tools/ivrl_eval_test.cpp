@@ -110,6 +110,7 @@ TEST_F(IvrlEval, BadInputIsOneLine) {
   const std::string latest = run + "/checkpoints/latest";
   expect_bad_input("--checkpoint " + latest + " --json " + run + "/config.yaml", "which this command reads");
   expect_bad_input("--checkpoint " + latest + " --json " + run + "/.ivrl-run", "which this command reads");
+  expect_bad_input("--checkpoint " + latest + "/ --json " + run + "/model.pt", "which this command reads");
   for (const auto& entry : fs::directory_iterator(run)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("events.out.tfevents.", 0) != 0) continue;
