@@ -72,7 +72,20 @@ TEST_F(IvrlEval, AnInterruptedEvaluationWritesNothing) {
       IVRL_EVAL_PATH,
       {"--run", run, "--episodes", "100000", "--json", dir_.file("out/e.json"), "--video", dir_.file("out/e.mp4")},
       dir_.file("err.txt"));
-  std::this_thread::sleep_for(std::chrono::seconds(4));
+  // The staged video appears once the episodes are about to start (the stop handler is installed there).
+  const auto staged = [&] {
+    for (const auto& entry : fs::directory_iterator(dir_.file("out"))) {
+      if (entry.path().filename().string().find(".tmp-") != std::string::npos) return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < 1200 && !staged(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (!staged()) {
+    ::kill(pid, SIGKILL);
+    wait_exit(pid);
+    FAIL() << "no staged video within 60 s: " << slurp(dir_.file("err.txt"));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130);
   const std::string err = slurp(dir_.file("err.txt"));
