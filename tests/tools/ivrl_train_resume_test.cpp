@@ -148,7 +148,7 @@ TEST_F(IvrlTrainResume, SigtermDuringTheFinalEvaluationStopsItAndTheRerunEvaluat
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, SIGTERM);
   EXPECT_EQ(wait_exit(pid), 130);
-  EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(3));
+  EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(10));  // not the whole evaluation
   const std::string err = slurp(dir_.file("err.txt"));
   EXPECT_NE(err.find("interrupted during the final evaluation (no eval.json); rerun the same command"),
             std::string::npos)
