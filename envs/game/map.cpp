@@ -1,6 +1,7 @@
 #include "envs/game/map.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -16,6 +17,23 @@ bool segment_touches_box(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi, double slack) {
   return distance(closest, center) <= length(half) + slack;
 }
 }  // namespace
+
+std::uint64_t grid_cell_tests(const std::vector<Wall>& walls, double cell_size) {
+  std::uint64_t tests = 0;
+  for (const Wall& wall : walls) {
+    // Cells the box spans along each axis: at most its extent over the cell size, plus one for each end.
+    const auto span = [&](double a, double b) { return static_cast<std::uint64_t>(std::abs(a - b) / cell_size) + 2; };
+    tests += span(wall.a.x, wall.b.x) * span(wall.a.y, wall.b.y);
+  }
+  return tests;
+}
+
+std::size_t Map::most_walls_in_a_cell() const {
+  std::size_t most = 0;
+  for (std::size_t c = 0; c + 1 < cell_offsets_.size(); ++c)
+    most = std::max(most, cell_offsets_[c + 1] - cell_offsets_[c]);
+  return most;
+}
 
 Map::Map(std::vector<Wall> walls, const MapSurfaces& surfaces, double cell_size)
     : walls_(std::move(walls)), surfaces_(surfaces), cell_size_(cell_size) {

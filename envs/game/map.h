@@ -42,10 +42,21 @@ struct MapSurfaces {
   int ceiling_texture = 0;      ///< flat texture of the ceiling
 };
 
+/// The grid's cell edge in map units.
+inline constexpr double kMapCellSize = 128.0;
+
+/// Grid cells that building the map's grid tests for `walls` (each wall's bounding box in cells of
+/// `cell_size`): bounded by scenario readers before a map is built, since one long diagonal wall costs as
+/// many tests as its box has cells.
+std::uint64_t grid_cell_tests(const std::vector<Wall>& walls, double cell_size = kMapCellSize);
+
 class Map {
  public:
   /// Builds the map and its grid; `cell_size` is the grid's cell edge in map units.
-  Map(std::vector<Wall> walls, const MapSurfaces& surfaces, double cell_size = 128.0);
+  Map(std::vector<Wall> walls, const MapSurfaces& surfaces, double cell_size = kMapCellSize);
+
+  /// The most walls any one grid cell holds (what a ray or a render column may test in one cell).
+  std::size_t most_walls_in_a_cell() const;
 
   const std::vector<Wall>& walls() const { return walls_; }
   const MapSurfaces& surfaces() const { return surfaces_; }

@@ -22,6 +22,9 @@ namespace {
 // cells of 128 units), and at most this many walls, monsters and items.
 constexpr double kMaxCoordinate = kMaxPointCoordinate;
 constexpr std::size_t kMaxWalls = 16384;
+// Bounds on what the walls cost (not only their number): the grid's construction, and the walls one cell holds.
+constexpr std::uint64_t kMaxGridCellTests = std::uint64_t{1} << 24U;
+constexpr std::size_t kMaxWallsPerCell = 2048;
 constexpr std::size_t kMaxMonsters = 256;
 constexpr std::size_t kMaxItems = 256;
 constexpr std::size_t kMaxStarts = 256;
@@ -111,8 +114,23 @@ std::shared_ptr<const Map> read_map(YamlReader& reader) {
     read_wall_item(item, walls);
   }
   if (walls.empty()) map.fail("walls: give at least one wall");
+  // Building the grid tests each wall's box of cells: one wall across the whole map costs 250,000 tests.
+  const std::uint64_t tests = grid_cell_tests(walls);
+  if (tests > kMaxGridCellTests) {
+    map.fail(
+        fmt::format("walls: their bounding boxes span {} grid cells of {} x {} units in all, more than the {} "
+                    "allowed; split long diagonal walls or use fewer",
+                    tests, kMapCellSize, kMapCellSize, kMaxGridCellTests));
+  }
   map.finish();
-  return std::make_shared<const Map>(std::move(walls), surfaces);
+  auto built = std::make_shared<const Map>(std::move(walls), surfaces);
+  if (built->most_walls_in_a_cell() > kMaxWallsPerCell) {  // every ray and render column through it tests them all
+    map.fail(
+        fmt::format("walls: {} walls cross one grid cell of {} x {} units, more than the {} allowed; remove "
+                    "stacked or duplicate walls",
+                    built->most_walls_in_a_cell(), kMapCellSize, kMapCellSize, kMaxWallsPerCell));
+  }
+  return built;
 }
 
 void check_placement(const YamlReader& reader, const Map& map, Vec2 p, double radius, const std::string& what) {

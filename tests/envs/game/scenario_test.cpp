@@ -97,6 +97,28 @@ TEST(Scenario, SizesCoordinatesAndNamesAreBounded) {
   EXPECT_NE(error_of(with("name: test_room", "name: test_room\nname: again")).find("appears twice"), std::string::npos);
 }
 
+// What the walls cost is bounded, not only their number: building the grid tests each wall's box of cells (a
+// 280 KB file of diagonal walls took 29 s and 422 MB), and every ray or render column through a cell tests
+// all its walls (a stack of walls in one place made each frame 35 times slower).
+TEST(Scenario, WallsThatCostTooMuchAreRefused) {
+  const auto back_and_forth = [](const std::string& a, const std::string& b, int points) {
+    std::string path = "\n    - path: [";
+    for (int i = 0; i < points; ++i) path += std::string(i > 0 ? ", " : "") + (i % 2 == 0 ? a : b);
+    return path + "]";
+  };
+  const std::string room = "- loop: [[-1024, -1024], [1024, -1024], [1024, 1024], [-1024, 1024]]";
+  const std::string diagonal = error_of(with(room, room + back_and_forth("[-32000, -32000]", "[32000, 32000]", 101)));
+  EXPECT_NE(diagonal.find("walls: their bounding boxes span 25200544 grid cells of 128 x 128 units in all, more than "
+                          "the 16777216 allowed"),
+            std::string::npos)
+      << diagonal;
+  const std::string stacked = error_of(with(room, room + back_and_forth("[-100, -190]", "[-100, 250]", 2051)));
+  EXPECT_NE(stacked.find("walls: 2050 walls cross one grid cell of 128 x 128 units, more than the 2048 allowed"),
+            std::string::npos)
+      << stacked;
+  EXPECT_EQ(error_of(with(room, room + back_and_forth("[-100, -190]", "[-100, 250]", 2049))), "");  // 2048: allowed
+}
+
 // The keys of the standard scenarios: spawners, position boxes, start spots, a damaging floor.
 TEST(Scenario, SpawnersBoxesAndStartsAreChecked) {
   EXPECT_NE(error_of(with("position: [200, 0]", "position_box: [[200, 50], [200, -50]]"))
