@@ -248,6 +248,18 @@ ItemSpawn read_item(YamlReader& item) {
   return spawn;
 }
 
+// True when a point of an 8 x 8 lattice over the box [low, high] (the cells' centres) is inside the map.
+bool box_reaches_inside(const Map& map, Vec2 low, Vec2 high) {
+  constexpr int kLattice = 8;
+  for (int i = 0; i < kLattice; ++i) {
+    for (int j = 0; j < kLattice; ++j) {
+      const Vec2 p{low.x + (high.x - low.x) * (i + 0.5) / kLattice, low.y + (high.y - low.y) * (j + 0.5) / kLattice};
+      if (map.inside(p)) return true;
+    }
+  }
+  return false;
+}
+
 ItemSpawner read_item_spawner(YamlReader& r, const Map& map) {
   ItemSpawner spawner;
   const std::string name = r.required_text("class");
@@ -262,6 +274,9 @@ ItemSpawner read_item_spawner(YamlReader& r, const Map& map) {
   spawner.area_low = map.min_corner();
   spawner.area_high = map.max_corner();
   if (r.has("area")) read_box(r, "area", &spawner.area_low, &spawner.area_high);
+  if (!box_reaches_inside(map, spawner.area_low, spawner.area_high)) {  // every spawn would try and fail
+    r.fail("area: none of it lies inside the map's walls; give a box over the floor where the items appear");
+  }
   if (spawner.initial == 0 && spawner.period_tics == 0)
     r.fail("give initial > 0 or period_tics > 0 (it spawns nothing)");
   r.finish();

@@ -138,6 +138,15 @@ TEST(Scenario, SpawnersBoxesAndStartsAreChecked) {
                          spawner + ", max_alive: 200}\n" + "  - {class: Demon, position: [300, 0], max_alive: 100}\n"))
                 .find("monster_spawners[1]: the spawners' max_alive add up to more than 256"),
             std::string::npos);
+  // An area outside the walls: every spawn would try its 32 spots and fail, each testing every wall.
+  EXPECT_NE(
+      error_of(testing::room_yaml(
+                   "[]", 50, "item_spawners: [{class: Medikit, period_tics: 1, area: [[2000, 2000], [2100, 2100]]}]\n"))
+          .find("area: none of it lies inside the map's walls"),
+      std::string::npos);
+  EXPECT_EQ(error_of(testing::room_yaml(
+                "[]", 50, "item_spawners: [{class: Medikit, period_tics: 1, area: [[900, 900], [2100, 2100]]}]\n")),
+            "");  // partly inside: allowed
   EXPECT_NE(error_of(testing::room_yaml("[]", 50, "item_spawners: [{class: Medikit}]\n")).find("it spawns nothing"),
             std::string::npos);
   EXPECT_NE(error_of(testing::room_yaml("[]", 50, "item_spawners: [{class: Medikit, initial: 9, max_present: 8}]\n"))
