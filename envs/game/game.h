@@ -15,6 +15,9 @@
 namespace ivrl::envs::game {
 
 inline constexpr int kTicsPerSecond = 35;
+/// The longest episode, in tics (about 355 days of game time): one whose scenario has no timeout and nothing
+/// that ends it is truncated here, before the tic counter (an int) could overflow.
+inline constexpr int kMaxEpisodeTics = 1 << 30;
 
 /// Buttons held during one tic.
 struct TicInput {
@@ -134,7 +137,10 @@ class Game {
   bool episode_over() const { return player_.dead || goal_reached_ || timed_out(); }
   /// True once an item that ends the episode was picked up.
   bool goal_reached() const { return goal_reached_; }
-  bool timed_out() const { return scenario_->episode_timeout > 0 && tic_ >= scenario_->episode_timeout; }
+  /// At the scenario's episode_timeout, or at kMaxEpisodeTics whatever it says (the tic counter never wraps).
+  bool timed_out() const {
+    return (scenario_->episode_timeout > 0 && tic_ >= scenario_->episode_timeout) || tic_ >= kMaxEpisodeTics;
+  }
   int tic() const { return tic_; }
   int kills() const { return kills_; }
   /// The scenario reward variable: kill rewards so far.
