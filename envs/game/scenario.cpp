@@ -305,12 +305,19 @@ void read_player_starts(YamlReader& player, PlayerStart& start) {
   check_coordinate(player, start.position, "player position");
 }
 
-void read_random_spawns(YamlReader& r, RandomSpawns& spawns) {
+void read_random_spawns(YamlReader& r, const Map& map, RandomSpawns& spawns) {
   spawns.enabled = true;
   spawns.start_tic = r.integer("start_tic", 105, 0, 100000000);
   spawns.period_tics = r.integer("period_tics", 10, 1, 1000000);
   spawns.max_monsters = r.integer("max_monsters", 32, 1, 256);
   spawns.min_player_distance = r.number("min_player_distance", 192, 0, 1e6);
+  const double diagonal = length(map.max_corner() - map.min_corner());
+  if (spawns.min_player_distance > diagonal) {  // no spot could qualify: every spawn would try and fail
+    r.fail(
+        fmt::format("min_player_distance {}: farther than any two points of the map ({:.0f} apart at most); "
+                    "give a smaller distance",
+                    spawns.min_player_distance, diagonal));
+  }
   YamlReader probability = r.section("probability");
   double total = 0;
   for (int k = 0; k < kNumMonsterKinds; ++k) {
@@ -506,7 +513,7 @@ std::shared_ptr<const Scenario> parse_scenario(const std::string& text, const st
   scenario->floor_damage = read_floor_damage(reader);
   if (reader.has("random_spawns")) {
     YamlReader spawns = reader.section("random_spawns");
-    read_random_spawns(spawns, scenario->random_spawns);
+    read_random_spawns(spawns, *scenario->map, scenario->random_spawns);
   }
   for (const YAML::Node& node : reader.sequence("utilities")) {
     YamlReader u(node, source, fmt::format("utilities[{}]", scenario->utilities.size()));

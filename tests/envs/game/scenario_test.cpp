@@ -138,6 +138,11 @@ TEST(Scenario, SpawnersBoxesAndStartsAreChecked) {
                          spawner + ", max_alive: 200}\n" + "  - {class: Demon, position: [300, 0], max_alive: 100}\n"))
                 .find("monster_spawners[1]: the spawners' max_alive add up to more than 256"),
             std::string::npos);
+  // Random monster spawns farther from the player than the map is wide: none could ever qualify.
+  EXPECT_NE(
+      error_of(testing::room_yaml("[]", 50, "random_spawns: {min_player_distance: 1000000, probability: {Demon: 1}}\n"))
+          .find("min_player_distance 1000000: farther than any two points of the map (3258 apart at most)"),
+      std::string::npos);
   // An area outside the walls: every spawn would try its 32 spots and fail, each testing every wall.
   EXPECT_NE(
       error_of(testing::room_yaml(
