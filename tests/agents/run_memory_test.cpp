@@ -18,14 +18,26 @@ envs::EnvSpec pixels(int channels) {
   return spec;
 }
 
-TEST(RunMemory, TheReplayBufferIsCountedPerSlot) {
+// DQN on Defend the Center with a replay buffer of a million slots.
+TrainConfig million_slot_dqn() {
   TrainConfig config;
   config.algo = "dqn";
   config.env.name = "defend_the_center";
   config.dqn.buffer_size = 1000000;
+  return config;
+}
+
+// 4 stacked 84x84 gray frames, as the frame pipeline says: the buffer stores one frame per slot.
+envs::EnvSpec stacked_pixels() {
   envs::EnvSpec spec = pixels(4);
-  spec.frame_stack = 4;  // what the frame pipeline says: the buffer stores one frame per slot
+  spec.frame_stack = 4;
   spec.utilities.resize(4);
+  return spec;
+}
+
+TEST(RunMemory, TheReplayBufferIsCountedPerSlot) {
+  TrainConfig config = million_slot_dqn();
+  const envs::EnvSpec spec = stacked_pixels();
   const MemoryEstimate estimate = estimate_run_memory(config, spec);
   // One 84x84 frame per slot plus action, reward and flags: 7065 bytes (the utilities are not stored).
   EXPECT_EQ(estimate.buffer, 1000000ULL * 7065ULL);
@@ -36,13 +48,8 @@ TEST(RunMemory, TheReplayBufferIsCountedPerSlot) {
 // Writing a checkpoint holds the buffer three times (itself, the archive's copy, state.pt's bytes), and so
 // does a resume: a run that fits only until its first checkpoint is refused at the start.
 TEST(RunMemory, ACheckpointOfTheReplayBufferIsCountedTwiceMore) {
-  TrainConfig config;
-  config.algo = "dqn";
-  config.env.name = "defend_the_center";
-  config.dqn.buffer_size = 1000000;
-  envs::EnvSpec spec = pixels(4);
-  spec.frame_stack = 4;
-  spec.utilities.resize(4);
+  TrainConfig config = million_slot_dqn();
+  const envs::EnvSpec spec = stacked_pixels();
   const MemoryEstimate with = estimate_run_memory(config, spec);
   EXPECT_EQ(with.checkpoint, 2 * with.buffer);
   EXPECT_NE(with.describe("replay buffer").find(" + checkpoint copies 14.1 GB = "), std::string::npos)

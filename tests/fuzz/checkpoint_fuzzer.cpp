@@ -2,7 +2,8 @@
 // replay buffer's load, VectorEnv::restore) the way an attacker would: the input is a state.pt, and the
 // harness writes a checkpoint directory around it whose meta.yaml carries its correct size and CRC-32C, so
 // the bytes reach ivrl's archive parser (agents/archive.cpp) and our loaders. Any input either loads or is an
-// ivrl::Error, and a loop that loads trains on for a few steps. The first byte picks the loop: even, DQN on CartPole; odd, A2C on CartPole (both with small networks).
+// ivrl::Error, and a loop that loads trains on for a few steps. The first byte picks the loop: even, DQN on CartPole;
+// odd, A2C on CartPole (both with small networks).
 
 #include <stdlib.h>
 #include <unistd.h>
