@@ -52,15 +52,22 @@ void check_same_config(const RunDir& run, const std::string& now) {
 // Keeps progress.csv's header and the rows up to `steps` (those after the checkpoint come again). A last
 // line without its newline is a row cut short (a full disk, the file size limit) and is dropped with them;
 // a file without a complete header is emptied, and the log writes the header again.
+// progress.csv's complete lines: up to its last newline (a last line without one was cut short); "" when
+// there is no file or no complete line.
+std::string complete_lines(const std::string& path) {
+  if (!fs::exists(path)) return "";
+  std::string text = read_file(path);
+  text.resize(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  return text;
+}
+
 void truncate_progress(const std::string& path, std::int64_t steps) {
   if (!fs::exists(path)) return;
-  std::string text = read_file(path);
-  const std::size_t last_newline = text.rfind('\n');
-  if (last_newline == std::string::npos) {
+  const std::string text = complete_lines(path);
+  if (text.empty()) {
     write_file_atomic(path, "");
     return;
   }
-  text.resize(last_newline + 1);
   const CsvTable table = parse_csv_numbers(text, path);
   std::size_t keep = table.header_end;
   for (std::size_t i = 0; i < table.rows.size() && table.rows[i][0] <= static_cast<double>(steps); ++i) {
@@ -89,11 +96,8 @@ bool is_staging_name(std::string_view name) {
 
 // The largest env_steps that the complete rows of progress.csv at `path` log (0 when none or no file).
 double last_logged_step(const std::string& path) {
-  if (!fs::exists(path)) return 0;
-  std::string text = read_file(path);
-  const std::size_t last_newline = text.rfind('\n');
-  if (last_newline == std::string::npos) return 0;
-  text.resize(last_newline + 1);
+  const std::string text = complete_lines(path);
+  if (text.empty()) return 0;
   const CsvTable table = parse_csv_numbers(text, path);
   double last = 0;
   for (const auto& row : table.rows) last = std::max(last, row[0]);
