@@ -1,11 +1,33 @@
 // Hitscan bullets, projectiles and damage rolls.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "envs/game/game.h"
 
 namespace ivrl::envs::game {
+namespace {
+
+// How far past the map and every thing in it a missile flies before the void takes it.
+constexpr double kVoidMargin = kMapCellSize;
+
+// The box holding the map's walls and every thing that a missile could still hit, grown by kVoidMargin.
+struct WorldBox {
+  Vec2 lo;
+  Vec2 hi;
+
+  void add(Vec2 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  bool contains(Vec2 p) const {
+    return p.x >= lo.x - kVoidMargin && p.x <= hi.x + kVoidMargin && p.y >= lo.y - kVoidMargin &&
+           p.y <= hi.y + kVoidMargin;
+  }
+};
+
+}  // namespace
 
 int Game::roll(Damage damage) {
   if (damage.multiplier <= 0) return 0;
@@ -68,6 +90,13 @@ void Game::spawn_projectile(int owner) {
 }
 
 void Game::move_projectiles() {
+  // A closed map stops every missile at a wall; in an open one (a path or a line need not close) one that
+  // misses would fly on for ever and hold a slot, and once all are held ranged monsters could not fire.
+  WorldBox world{map().min_corner(), map().max_corner()};
+  if (!player_.dead) world.add(player_.pos);
+  for (int i = 0; i < static_cast<int>(monsters_.size()); ++i) {
+    if (alive(i)) world.add(monsters_[static_cast<std::size_t>(i)].pos);
+  }
   for (Projectile& p : projectiles_) {
     if (!p.active) continue;
     const double step = length(p.vel);
@@ -102,6 +131,7 @@ void Game::move_projectiles() {
       p.active = false;
     } else {
       p.pos += p.vel;
+      p.active = world.contains(p.pos);  // past everything it could hit: gone
     }
   }
 }

@@ -136,6 +136,38 @@ TEST(Monsters, FireballsStopAtTheirOwnSpeciesWithoutHarm) {
   EXPECT_TRUE(thrown);                   // the far imp did throw
 }
 
+// A map need not close: a fireball that misses and leaves through an open side is gone once it is past the
+// walls and every thing, so its slot is free and the imp goes on throwing for as long as the episode runs.
+TEST(Monsters, FireballsThatLeaveAnOpenMapFreeTheirSlots) {
+  std::string yaml = testing::room_yaml("[{class: DoomImp, position: [600, 0], speed: 0, angle: 180}]");
+  const std::string walls = "loop: [[-1024, -1024], [1024, -1024], [1024, 1024], [-1024, 1024]]";
+  yaml.replace(yaml.find(walls), walls.size(), "path: [[-1024, 1024], [1024, 1024], [1024, -1024], [-1024, -1024]]");
+  Game game(parse_scenario(yaml, "open_room.yaml"));
+  game.reset(1);
+  game.mutable_player().health = 1000000;
+  const Vec2 imp = game.monsters()[0].pos;
+  int throws = 0;
+  int last_throw = -1;
+  std::size_t most_in_flight = 0;
+  for (int t = 0; t < 60000; ++t) {
+    game.tick(TicInput{});
+    std::size_t in_flight = 0;
+    for (const Projectile& p : game.projectiles()) {
+      if (!p.active) continue;
+      ++in_flight;
+      if (distance(p.pos, imp) < 20) {  // thrown this tic: step aside, so that it misses
+        ++throws;
+        last_throw = t;
+        game.mutable_player().pos = {0, game.player().pos.y > 0 ? -150.0 : 150.0};
+      }
+    }
+    most_in_flight = std::max(most_in_flight, in_flight);
+  }
+  EXPECT_GT(throws, 300);  // more than the 256 slots
+  EXPECT_GT(last_throw, 59000);
+  EXPECT_LE(most_in_flight, 8u);  // each gone soon after it left
+}
+
 // P_DamageMobj (ZDoom 2.8): a hit from the monster's own target renews its grudge (threshold = 100); another
 // attacker, the player included, is taken on only when it holds none; the grudge counts down per chase step.
 TEST(Monsters, RetaliationFollowsThreshold) {
