@@ -1,6 +1,7 @@
 #include "envs/game/map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -130,12 +131,46 @@ RayHit Map::cast_ray(Vec2 origin, Vec2 dir, double max_t, WallMask mask) const {
 
 bool Map::inside(Vec2 p) const {
   // An odd direction keeps the ray off shared end points in practice.
-  const Vec2 dir = direction(0.6180339887);
+  const Vec2 dir = direction(kInsideRayAngle);
+  if (!contains(p)) return solid_crossings_of_every_wall(p, dir) % 2 == 1;
+  // Walk the grid cells along the ray as cast_ray does, noting each crossed wall once: a wall is listed in
+  // every cell it touches, and a cell's walls may be crossed outside it, so crossings are told apart by
+  // wall index rather than by where they lie.
+  std::array<std::int32_t, kMostCrossingsWalked> crossed{};
+  std::size_t count = 0;
+  int cx = cell_x(p.x);
+  int cy = cell_y(p.y);
+  double t_max_x = (min_.x + (cx + 1) * cell_size_ - p.x) / dir.x;  // dir points up and to the right
+  double t_max_y = (min_.y + (cy + 1) * cell_size_ - p.y) / dir.y;
+  const double t_delta_x = cell_size_ / dir.x;
+  const double t_delta_y = cell_size_ / dir.y;
+  while (cx < cells_x_ && cy < cells_y_) {
+    for (const std::int32_t* w = cell_begin(cx, cy); w != cell_end(cx, cy); ++w) {
+      const Wall& wall = walls_[static_cast<std::size_t>(*w)];
+      if (!wall.solid || ray_segment(p, dir, wall.a, wall.b, nullptr) < 0) continue;
+      if (std::find(crossed.begin(), crossed.begin() + static_cast<std::ptrdiff_t>(count), *w) !=
+          crossed.begin() + static_cast<std::ptrdiff_t>(count))
+        continue;
+      if (count == crossed.size()) return solid_crossings_of_every_wall(p, dir) % 2 == 1;  // a maze: count all
+      crossed[count++] = *w;
+    }
+    if (t_max_x < t_max_y) {
+      ++cx;
+      t_max_x += t_delta_x;
+    } else {
+      ++cy;
+      t_max_y += t_delta_y;
+    }
+  }
+  return count % 2 == 1;
+}
+
+int Map::solid_crossings_of_every_wall(Vec2 p, Vec2 dir) const {
   int crossings = 0;
   for (const Wall& wall : walls_) {
     if (wall.solid && ray_segment(p, dir, wall.a, wall.b, nullptr) >= 0) ++crossings;
   }
-  return crossings % 2 == 1;
+  return crossings;
 }
 
 bool Map::line_of_sight(Vec2 from, Vec2 to) const {

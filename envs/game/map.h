@@ -42,6 +42,11 @@ struct MapSurfaces {
   int ceiling_texture = 0;      ///< flat texture of the ceiling
 };
 
+/// The direction (radians) of the ray that Map::inside casts: into the first quadrant, off the axes.
+inline constexpr double kInsideRayAngle = 0.6180339887;
+/// Map::inside tells this many crossed walls apart while it walks the grid; past them it counts every wall.
+inline constexpr std::size_t kMostCrossingsWalked = 64;
+
 /// The grid's cell edge in map units.
 inline constexpr double kMapCellSize = 128.0;
 
@@ -86,9 +91,12 @@ class Map {
       }
     }
   }
-  /// True when `p` lies inside the walls: a ray from it crosses solid walls an odd number of
-  /// times (so a point inside a pillar, or outside the outer wall, is not inside).
+  /// True when `p` lies inside the walls: a ray from it at kInsideRayAngle crosses solid walls an odd
+  /// number of times (so a point inside a pillar, or outside the outer wall, is not inside). Within the
+  /// bounding box it tests only the walls of the grid cells the ray passes.
   bool inside(Vec2 p) const;
+  /// How many solid walls the ray p + t·dir (t ≥ 0) crosses, testing every wall.
+  int solid_crossings_of_every_wall(Vec2 p, Vec2 dir) const;
   /// True when `p` is inside the map's bounding box.
   bool contains(Vec2 p) const { return p.x >= min_.x && p.x <= max_.x && p.y >= min_.y && p.y <= max_.y; }
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/rng.h"
+
 namespace ivrl::envs::game {
 namespace {
 
@@ -81,6 +83,49 @@ TEST(Map, ManySegmentsCostNoMoreToCastThrough) {
   const RayHit hit = map.cast_ray({0, 0}, {1, 0}, 1e6, WallMask::kSolid);
   EXPECT_EQ(hit.wall, 1024);
   EXPECT_DOUBLE_EQ(hit.t, 50);
+}
+
+// A maze of rooms, pillars and long diagonals crossing many cells: the grid walk of inside() agrees with
+// counting every wall at random points, on cell edges, at wall end points and outside the bounding box.
+TEST(Map, InsideWalksTheGridAndMatchesCountingEveryWall) {
+  std::vector<Wall> walls;
+  const auto loop = [&](std::vector<Vec2> points) {
+    for (std::size_t i = 0; i < points.size(); ++i) walls.push_back(Wall{points[i], points[(i + 1) % points.size()]});
+  };
+  loop({{-2000, -1500}, {2000, -1500}, {2000, 1500}, {-2000, 1500}});
+  for (int i = -3; i <= 3; ++i) {
+    for (int j = -2; j <= 2; ++j) {
+      const Vec2 c{i * 500.0 + 37, j * 500.0 - 11};
+      loop({c + Vec2{-60, -40}, c + Vec2{60, -40}, c + Vec2{60, 40}, c + Vec2{-60, 40}});
+    }
+  }
+  walls.push_back(Wall{{-1900, -1400}, {1900, 1300}});  // open lines across many cells
+  walls.push_back(Wall{{-1900, 1400}, {1700, -1450}});
+  walls.push_back(Wall{{-300, 0}, {300, 0}, false, true});  // not solid: never counted
+  const Map map(walls, MapSurfaces{}, 128);
+  const Vec2 dir = direction(kInsideRayAngle);
+  const auto brute = [&](Vec2 p) { return map.solid_crossings_of_every_wall(p, dir) % 2 == 1; };
+  Rng rng(7);
+  int inside = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p{rng.uniform(-2300, 2300), rng.uniform(-1800, 1800)};
+    ASSERT_EQ(map.inside(p), brute(p)) << p.x << ", " << p.y;
+    inside += map.inside(p) ? 1 : 0;
+  }
+  EXPECT_GT(inside, 5000);  // both answers are common
+  EXPECT_LT(inside, 15000);
+  for (int k = 0; k < 400; ++k) {  // on cell edges: the grid starts one cell outside the walls
+    const Vec2 p{map.min_corner().x + 128.0 * (k % 36), map.min_corner().y + 128.0 * (k / 36) + rng.uniform(0, 5)};
+    ASSERT_EQ(map.inside(p), brute(p)) << p.x << ", " << p.y;
+  }
+  for (const Wall& wall : map.walls()) {
+    for (Vec2 p : {wall.a, wall.b, (wall.a + wall.b) * 0.5}) ASSERT_EQ(map.inside(p), brute(p)) << p.x << ", " << p.y;
+  }
+  for (Vec2 p : {Vec2{-5000, -5000}, Vec2{-2300, 0}, Vec2{0, 9000}}) EXPECT_EQ(map.inside(p), brute(p));
+  const Map room = square_with_pillar();
+  EXPECT_TRUE(room.inside({0, 0}));
+  EXPECT_FALSE(room.inside({600, 0}));
+  EXPECT_FALSE(room.inside({-5000, -5000}));
 }
 
 }  // namespace
