@@ -33,6 +33,7 @@ add_library(ivrl_core STATIC
   staged_output.cpp
   sweep_runs.cpp
   mp4_layout.cpp
+  open_directory.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")

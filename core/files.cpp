@@ -57,36 +57,35 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
 }
 
 namespace {
-[[noreturn]] void fail_write(const std::string& path, const std::string& tmp, int fd, int error) {
+
+// Removes the temporary `tmp` (in directory `dir_fd`, or a path with AT_FDCWD) and throws naming `path`.
+[[noreturn]] void fail_write(const std::string& path, int dir_fd, const std::string& tmp, int fd, int error) {
   if (fd >= 0) ::close(fd);
-  ::unlink(tmp.c_str());
+  ::unlinkat(dir_fd, tmp.c_str(), 0);
   throw IoError(
       fmt::format("{}: cannot write: {}{}", path, std::strerror(error), write_failure_fix(error, /*resumable=*/false)),
       exit_code_for_errno(error));
 }
-}  // namespace
 
-namespace {
-
-// Writes `content` to the new file `tmp` and fsyncs it; on failure removes `tmp` and throws naming `path`.
-// Returns false, writing nothing, when `tmp` already exists: the file is created exclusively and never
-// through a symbolic link, so a file or link planted at that name (in a directory another user can write)
-// cannot redirect the write.
-bool write_synced(const std::string& path, const std::string& tmp, std::string_view content) {
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+// Writes `content` to the new file `tmp` (in directory `dir_fd`) and fsyncs it; on failure removes `tmp` and
+// throws naming `path`. Returns false, writing nothing, when `tmp` already exists: the file is created
+// exclusively and never through a symbolic link, so a file or link planted at that name (in a directory
+// another user can write) cannot redirect the write.
+bool write_synced(const std::string& path, int dir_fd, const std::string& tmp, std::string_view content) {
+  const int fd = ::openat(dir_fd, tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0 && errno == EEXIST) return false;
-  if (fd < 0) fail_write(path, tmp, -1, errno);
+  if (fd < 0) fail_write(path, dir_fd, tmp, -1, errno);
   std::size_t written = 0;
   while (written < content.size()) {
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail_write(path, tmp, fd, errno);
+      fail_write(path, dir_fd, tmp, fd, errno);
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) fail_write(path, tmp, fd, errno);
-  if (::close(fd) != 0) fail_write(path, tmp, -1, errno);
+  if (::fsync(fd) != 0) fail_write(path, dir_fd, tmp, fd, errno);
+  if (::close(fd) != 0) fail_write(path, dir_fd, tmp, -1, errno);
   return true;
 }
 
@@ -98,12 +97,12 @@ void sync_directory(const std::string& dir) {
   ::close(fd);
 }
 
-}  // namespace
-
-void write_file_atomic(const std::string& path, std::string_view content) {
+// Replaces `name` (in directory `dir_fd`; messages say `path`) through a fresh temporary beside it.
+void replace_atomically(const std::string& path, int dir_fd, const std::string& name, std::string_view content) {
   // A rename would replace a device node, FIFO or socket itself (as root, /dev/null with a regular file).
   struct stat node {};
-  if (::lstat(path.c_str(), &node) == 0 && !S_ISREG(node.st_mode) && !S_ISLNK(node.st_mode)) {
+  if (::fstatat(dir_fd, name.c_str(), &node, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(node.st_mode) &&
+      !S_ISLNK(node.st_mode)) {
     throw IoError(fmt::format("{}: is {}, not a regular file; give a file name", path,
                               S_ISDIR(node.st_mode) ? "a directory" : "a device, FIFO or socket"));
   }
@@ -111,17 +110,27 @@ void write_file_atomic(const std::string& path, std::string_view content) {
   // planted link) is skipped, never written through.
   std::random_device random;
   for (int attempt = 0; attempt < 16; ++attempt) {
-    const std::string tmp = fmt::format("{}.tmp-{}-{:08x}", path, ::getpid(), random());
-    if (!write_synced(path, tmp, content)) continue;
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) fail_write(path, tmp, -1, errno);
+    const std::string tmp = fmt::format("{}.tmp-{}-{:08x}", name, ::getpid(), random());
+    if (!write_synced(path, dir_fd, tmp, content)) continue;
+    if (::renameat(dir_fd, tmp.c_str(), dir_fd, name.c_str()) != 0) fail_write(path, dir_fd, tmp, -1, errno);
     return;
   }
   throw IoError(
       fmt::format("{}: cannot write: 16 temporary names beside it are taken; remove the {}.tmp-* files", path, path));
 }
 
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  replace_atomically(path, AT_FDCWD, path, content);
+}
+
+void write_file_atomic_at(int dir_fd, const std::string& name, const std::string& path, std::string_view content) {
+  replace_atomically(path, dir_fd, name, content);
+}
+
 void write_file_synced(const std::string& path, std::string_view content) {
-  if (!write_synced(path, path, content)) {
+  if (!write_synced(path, AT_FDCWD, path, content)) {
     throw IoError(fmt::format("{}: exists already; a new file was expected here", path));
   }
 }

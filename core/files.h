@@ -25,6 +25,10 @@ std::string read_file(const std::string& path, std::size_t max_bytes = kMaxTextF
 /// alone.
 void write_file_atomic(const std::string& path, std::string_view content);
 
+/// write_file_atomic for the file `name` (no '/') in the directory open as `dir_fd` (core/open_directory.h),
+/// whatever that directory's path has become since; messages name `path`, the file as the user knows it.
+void write_file_atomic_at(int dir_fd, const std::string& name, const std::string& path, std::string_view content);
+
 /// Writes `content` to `path`, a new file (created exclusively, never through a symbolic link), and flushes it
 /// to disk. Throws IoError naming the path, also when it exists already.
 void write_file_synced(const std::string& path, std::string_view content);

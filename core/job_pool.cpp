@@ -18,6 +18,9 @@ std::vector<JobEnd> JobPool::step(double seconds) {
   while (!stopped_ && next_ < jobs_.size() && running_.size() < max_running_) {
     const std::size_t index = next_++;
     try {
+      if (jobs_[index].before_start) {
+        if (std::string why = jobs_[index].before_start(); !why.empty()) throw Error(std::move(why));
+      }
       ChildOptions options;
       options.log_path = jobs_[index].log_path;
       options.env = jobs_[index].env;

@@ -4,6 +4,7 @@
 // can stop it: no new starts, a signal to those running, and their ends still reported.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,6 +19,8 @@ struct JobSpec {
   std::vector<std::string> argv;                              ///< argv[0] is a path
   std::string log_path;                                       ///< standard output and error are appended here
   std::vector<std::pair<std::string, std::string>> env = {};  ///< variables set (or replaced) for it
+  /// Called just before it starts: a non-empty answer (why not) keeps it from starting, as a start error.
+  std::function<std::string()> before_start = {};
 };
 
 /// A job that ended (or could not start: then `start_error` says why and `exit` is a default).

@@ -1,13 +1,17 @@
-// ivrl-sweep GRID.yaml [--root DIR] [--jobs N] [--export DIR] [--dry-run]: runs a grid of ordinary ivrl-train runs (one
-// run directory ROOT/ENV/ALGO[@VARIANT]/seedS per cell, core/sweep_grid.h), at most N at a time, each a separate
-// process. Every cell is resolved and checked before anything is written. The cores are split between the
-// jobs: a job's torch and env threads are capped at cores / N (a cell resumed keeps the threads it started
-// with, so its config still matches). Rerunning the same command resumes unfinished runs and skips finished
-// ones (eval.json at the grid's steps); a failing run is reported and the others go on; SIGINT/SIGTERM stop
-// every run at its next update (each writes checkpoints/latest) and exit 130. One sweep per root at a time.
+// ivrl-sweep GRID.yaml [--root DIR] [--jobs N] [--export DIR] [--stop-grace S] [--dry-run]: runs a grid of ordinary
+// ivrl-train runs (one run directory ROOT/ENV/ALGO[@VARIANT]/seedS per cell, core/sweep_grid.h), at most N at a time,
+// each a separate process. Every cell is resolved and checked before anything is written. The cores are split between
+// the jobs: a job's torch and env threads are capped at cores / N (a cell resumed keeps the threads it started with, so
+// its config still matches). Rerunning the same command resumes unfinished runs and skips finished ones (eval.json at
+// the grid's steps); a failing run is reported and the others go on; SIGINT/SIGTERM stop every run at its next update
+// (each writes checkpoints/latest; one still running S seconds later is killed) and exit 130. One sweep per root at a
+// time. Nothing is written through a link put below --root or --export.
 
+#include <fcntl.h>
+#include <limits.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -23,6 +27,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -33,6 +38,7 @@
 #include "core/job_pool.h"
 #include "core/json_reader.h"
 #include "core/lock_file.h"
+#include "core/open_directory.h"
 #include "core/progress.h"
 #include "core/run_dir.h"
 #include "core/signals.h"
@@ -54,6 +60,7 @@ constexpr const char* kRootMarker = ".ivrl-sweep";
 struct SweepFlags {
   std::string grid, root, export_dir;
   int jobs = 0;
+  double stop_grace_s = 300;  ///< after a stop, how long runs may take to write latest before SIGKILL
   bool dry_run = false;
 };
 
@@ -158,6 +165,17 @@ std::vector<std::string> thread_sets(const agents::TrainConfig& resolved, const 
     load_yaml_file((fs::path(cell.run_dir) / "config.yaml").string(), schema);
     torch_threads = stored.torch_threads;
     env_threads = stored.env_threads;
+    // A run resumes with the threads it started with (its config must match); a grid that sets others
+    // now would fail the run only once its turn came.
+    for (const auto& [key, was, now] : {std::tuple{"torch_threads", stored.torch_threads, resolved.torch_threads},
+                                        std::tuple{"env_threads", stored.env_threads, resolved.env_threads}}) {
+      if (user_sets(key) && was != now) {
+        throw UsageError(
+            fmt::format("{}: was started with {}={} and the grid sets {}; a resumed run keeps its "
+                        "threads: set {}={} in the grid, or choose another --root",
+                        cell.run_dir, key, was, now, key, was));
+      }
+    }
   }
   std::vector<std::string> sets;
   if (!user_sets("torch_threads")) sets.push_back(fmt::format("torch_threads={}", torch_threads));
@@ -227,8 +245,15 @@ std::vector<Cell> plan_cells(const SweepGrid& grid, const std::string& root, con
     if (!export_dir.empty()) {
       check_cell_paths(export_dir, c.dir, false, "--export");
       const std::string exported_dir = (fs::path(export_dir) / c.dir).string();
+      std::error_code error;
       if (fs::exists(fs::path(exported_dir) / "config.yaml")) {
         check_same_settings(cell.settings, exported_dir, "choose another --export");
+      } else if (fs::exists(exported_dir) && !fs::is_empty(exported_dir, error)) {
+        throw UsageError(
+            fmt::format("{}: holds files but no config.yaml, so not a run that a sweep exported; an "
+                        "export writes only into its own directories: move them, or choose "
+                        "another --export",
+                        exported_dir));
       }
       exported = finished_steps(exported_dir);
     }
@@ -270,43 +295,67 @@ std::string command_line(const std::vector<std::string>& argv) {
     const bool plain = !a.empty() && std::all_of(a.begin(), a.end(), [](char c) {
       return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("._-/=+,:@").find(c) != std::string::npos;
     });
-    line += (line.empty() ? "" : " ") + (plain ? a : "'" + printable(a) + "'");
+    std::string quoted = "'";
+    for (const char c : printable(a)) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    line += (line.empty() ? "" : " ") + (plain ? a : quoted + "'");
   }
   return line;
 }
 
+/// Up to `bytes` of the regular file `path`, its last ones with `from_end`, else its first ("" when it is
+/// missing, a link, or not a regular file): opened without following links or blocking (a FIFO planted at a
+/// log's name would hang the sweep).
+std::string file_part(const std::string& path, std::size_t bytes, bool from_end) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return "";
+  struct stat info {};
+  std::string part;
+  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode)) {
+    const auto size = static_cast<std::size_t>(info.st_size);
+    const std::size_t from = from_end && size > bytes ? size - bytes : 0;
+    part.resize(std::min(bytes, size - from));
+    const ssize_t got = ::pread(fd, part.data(), part.size(), static_cast<off_t>(from));
+    part.resize(got > 0 ? static_cast<std::size_t>(got) : 0);
+  }
+  ::close(fd);
+  return part;
+}
+
 /// The last non-empty line of a log (its last 4 KiB), printable.
 std::string last_log_line(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return "";
-  const std::streamoff size = in.tellg();
-  const std::streamoff from = std::max<std::streamoff>(0, size - 4096);
-  in.seekg(from);
-  std::string tail(static_cast<std::size_t>(size - from), '\0');
-  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  std::string tail = file_part(path, 4096, /*from_end=*/true);
   while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
   const std::size_t cut = tail.find_last_of("\r\n");
   return printable(cut == std::string::npos ? tail : tail.substr(cut + 1));
 }
 
-/// "45,000/1,000,000 steps, 1,234 steps/s, score 5.20" from a running cell's progress.csv ("" before any row).
+/// "45,000/1,000,000 steps, 1,234 steps/s, score 5.20" from a running cell's progress.csv: its header and last
+/// complete row only (the file grows for hours), values that are not finite counts shown as "?".
 std::string progress_of(const Cell& cell, std::int64_t total) {
   const std::string path = (fs::path(cell.run_dir) / "progress.csv").string();
-  std::error_code error;
-  if (!fs::is_regular_file(path, error)) return "starting";
+  std::string head = file_part(path, 64 << 10, /*from_end=*/false);
+  if (const std::size_t newline = head.find('\n'); newline != std::string::npos) head.resize(newline + 1);
+  if (head.empty() || head.back() != '\n') return "starting";
+  std::string tail = file_part(path, 64 << 10, /*from_end=*/true);
+  const std::size_t end = tail.find_last_of('\n');
+  if (end == std::string::npos) return "starting";
+  tail.resize(end);
+  const std::size_t begin = tail.find_last_of('\n');
+  const std::string row = begin == std::string::npos ? tail : tail.substr(begin + 1);
+  if (row + "\n" == head || row.empty()) return "starting";
   try {
-    const CsvTable table = read_csv_numbers(path);
+    const CsvTable table = parse_csv_numbers(head + row + "\n", path);
     if (table.rows.empty()) return "starting";
-    const std::vector<double>& row = table.rows.back();
     const auto value = [&](const char* name) {
       const int col = table.column(name);
-      return col < 0 ? std::nan("") : row[static_cast<std::size_t>(col)];
+      return col < 0 ? std::nan("") : table.rows.back()[static_cast<std::size_t>(col)];
     };
-    std::string text =
-        fmt::format("{}/{} steps", format_count(static_cast<std::int64_t>(value("env_steps"))), format_count(total));
-    if (std::isfinite(value("agent_steps_per_s"))) {
-      text += fmt::format(", {} steps/s", format_count(static_cast<std::int64_t>(value("agent_steps_per_s"))));
-    }
+    const auto count = [](double v) {  // a count in int64's range, else "?"
+      return std::isfinite(v) && std::abs(v) < 9e18 ? format_count(static_cast<std::int64_t>(v)) : std::string("?");
+    };
+    std::string text = fmt::format("{}/{} steps", count(value("env_steps")), format_count(total));
+    if (std::isfinite(value("agent_steps_per_s")))
+      text += fmt::format(", {} steps/s", count(value("agent_steps_per_s")));
     if (std::isfinite(value("score_mean"))) text += fmt::format(", score {:.2f}", value("score_mean"));
     return text;
   } catch (const Error&) {
@@ -379,25 +428,67 @@ std::string export_cell(const Cell& cell, const std::string& export_root, std::i
       const std::optional<double> finished = finished_steps(to.string());
       if (finished && *finished >= static_cast<double>(steps)) return "";
     }
-    fs::create_directories(to);
+    // Reached without following links, whatever was put below the export root since the plan.
+    const OpenDirectory target(export_root, cell.cell.dir, /*create=*/true);
     for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
-      write_file_atomic((to / name).string(), read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
+      target.write_file_atomic(name, read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
     }
     return "";
   } catch (const std::exception& e) {
-    return fmt::format("export to {} failed: {}", export_root, tools::one_line(e.what()));
+    return fmt::format("export to {} failed: {}", printable(export_root), tools::one_line(e.what()));
   }
 }
 
-/// Throws UsageError when --root or --export cannot be a directory of runs (checked before anything is printed
-/// or written).
+/// True when `inner` lies strictly inside `outer` (both as they resolve now, links followed).
+bool strictly_inside(const fs::path& inner, const fs::path& outer) {
+  std::error_code error;
+  const fs::path a = fs::weakly_canonical(fs::absolute(inner), error);
+  const fs::path b = fs::weakly_canonical(fs::absolute(outer), error);
+  auto ai = a.begin();
+  for (auto bi = b.begin(); bi != b.end(); ++bi, ++ai) {
+    if (bi->empty()) continue;  // a trailing separator
+    if (ai == a.end() || *ai != *bi) return false;
+  }
+  return ai != a.end() && !ai->empty();
+}
+
+/// Throws UsageError unless --export names a directory that can be made and written: no control characters,
+/// not a file, its nearest existing folder writable (checked before any run, not after the first finishes).
+void check_export_dir(const std::string& export_dir) {
+  const std::string shown = printable(export_dir);
+  if (has_control_characters(export_dir)) {
+    throw UsageError(fmt::format("--export {}: contains a control character; choose another name", shown));
+  }
+  if (export_dir.size() >= PATH_MAX) {
+    throw UsageError(
+        fmt::format("--export: a path of {} bytes; at most {} are allowed", export_dir.size(), PATH_MAX - 1));
+  }
+  std::error_code error;
+  if (fs::exists(export_dir, error) && !fs::is_directory(export_dir, error)) {
+    throw UsageError(fmt::format("--export {}: exists and is not a directory; choose a directory", shown));
+  }
+  fs::path existing = fs::absolute(export_dir, error);
+  while (!fs::exists(existing, error) && existing.has_relative_path()) existing = existing.parent_path();
+  if (!fs::is_directory(existing, error) || ::access(existing.c_str(), W_OK) != 0) {
+    throw UsageError(fmt::format("--export {}: {} is not a writable directory; choose another --export", shown,
+                                 printable(existing.string())));
+  }
+}
+
+/// Throws UsageError when --root or --export cannot be a directory of runs, or when one lies inside the other
+/// (an export would land in a run directory, or runs among the exports); checked before anything is written.
 void check_output_dirs(const std::string& root, const std::string& export_dir) {
   RunDir::check_path(root);
   if (fs::exists(root) && !fs::is_directory(root)) {
-    throw UsageError(fmt::format("--root {}: exists and is not a directory; choose another --root", root));
+    throw UsageError(fmt::format("--root {}: exists and is not a directory; choose another --root", printable(root)));
   }
-  if (!export_dir.empty() && fs::exists(export_dir) && !fs::is_directory(export_dir)) {
-    throw UsageError(fmt::format("--export {}: exists and is not a directory; choose a directory", export_dir));
+  if (export_dir.empty()) return;
+  check_export_dir(export_dir);
+  if (strictly_inside(export_dir, root) || strictly_inside(root, export_dir)) {
+    throw UsageError(
+        fmt::format("--export {} and --root {}: one lies inside the other; choose directories apart "
+                    "(or the same one)",
+                    printable(export_dir), printable(root)));
   }
 }
 
@@ -470,8 +561,14 @@ int sweep(const SweepFlags& flags) {
   check_no_world();
   const std::string grid_text = read_file(flags.grid, kMaxConfigFileBytes);
   const SweepGrid grid = parse_sweep_grid(grid_text, flags.grid);
-  const std::string root =
-      flags.root.empty() ? (fs::path("runs/sweeps") / fs::path(flags.grid).stem()).string() : flags.root;
+  const std::string stem = fs::path(flags.grid).stem().string();
+  if (flags.root.empty() && !is_safe_name(stem)) {
+    throw UsageError(
+        fmt::format("{}: its name '{}' cannot name the default root runs/sweeps/NAME; rename the "
+                    "file or pass --root DIR",
+                    printable(flags.grid), printable(stem)));
+  }
+  const std::string root = flags.root.empty() ? (fs::path("runs/sweeps") / stem).string() : flags.root;
   const int cores = available_cores();
   const int jobs = flags.jobs > 0 ? flags.jobs : std::max(1, cores / 2);
   const int share = std::max(1, cores / jobs);
@@ -483,6 +580,8 @@ int sweep(const SweepFlags& flags) {
   std::optional<LockFile> lock;
   if (!flags.dry_run) {
     lock.emplace(claim_root(root));
+    // Planned once the runs a killed sweep left behind have ended (they write their latest checkpoint).
+    wait_for_busy_runs(plan_cells(grid, root, flags.grid, share, train, flags.export_dir));
     cells = plan_cells(grid, root, flags.grid, share, train, flags.export_dir);
   }
   const auto count = [&](CellState s) {
@@ -506,11 +605,19 @@ int sweep(const SweepFlags& flags) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i].state == CellState::kDone || cells[i].state == CellState::kExported) continue;
     fs::create_directories(fs::path(cells[i].run_dir).parent_path());
-    specs.push_back(JobSpec{cells[i].argv, cells[i].run_dir + ".log", job_env});
+    JobSpec spec{cells[i].argv, cells[i].run_dir + ".log", job_env};
+    spec.before_start = [&root, &cell = cells[i]]() -> std::string {  // a link put in since the plan
+      try {
+        check_cell_paths(root, cell.cell.dir, true, "--root");
+      } catch (const Error& e) {
+        return e.what();
+      }
+      return "";
+    };
+    specs.push_back(std::move(spec));
     cell_of.push_back(i);
   }
   write_file_atomic((fs::path(root) / "grid.yaml").string(), grid_text);
-  wait_for_busy_runs(cells);
   std::vector<std::string> failures;
   if (!flags.export_dir.empty()) {
     for (const Cell& cell : cells) {
@@ -530,12 +637,26 @@ int sweep(const SweepFlags& flags) {
     return fmt::format("{} runs: {} done, {} running, {} failed, {} waiting", cells.size(), done, pool.running().size(),
                        failed, pool.waiting());
   };
+  std::optional<Clock::time_point> stop_deadline;
+  bool killed = false;
   while (!pool.finished()) {
     const std::vector<JobEnd> ends = pool.step(0.5);
     // After the step: a terminal's Ctrl-C reaches the runs too, and those that end at once are stopped runs.
     if (StopSignals::requested() && !pool.stopped()) {
       board.event("stopping: every run writes checkpoints/latest and exits");
       pool.stop(SIGTERM);
+      stop_deadline =
+          Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(flags.stop_grace_s));
+    }
+    if (stop_deadline && !killed && Clock::now() >= *stop_deadline && !pool.running().empty()) {
+      std::string names;  // a run that hangs (or was stopped with SIGSTOP) must not hold the sweep for ever
+      for (const std::size_t j : pool.running()) names += (names.empty() ? "" : ", ") + cells[cell_of[j]].cell.dir;
+      board.event(
+          fmt::format("still running {:.0f} s after the stop: {}; killing (SIGKILL): rerun to resume "
+                      "from their last checkpoint",
+                      flags.stop_grace_s, names));
+      pool.stop(SIGKILL);
+      killed = true;
     }
     for (const std::size_t j : pool.running()) {
       if (std::find(started.begin(), started.end(), j) == started.end()) {
@@ -549,14 +670,15 @@ int sweep(const SweepFlags& flags) {
       const bool interrupted = (end.exit.exited && end.exit.status == kExitInterrupted) ||
                                (!end.exit.exited && (end.exit.signal == SIGINT || end.exit.signal == SIGTERM));
       if (end.ok() && steps && *steps >= static_cast<double>(grid.steps)) {
-        ++done;
         const std::string why = flags.export_dir.empty() ? "" : export_cell(cell, flags.export_dir, grid.steps);
-        if (!why.empty()) {
+        if (why.empty()) {
+          ++done;
+        } else {  // finished, but not where it was asked to be: a rerun exports it
           ++failed;
           failures.push_back(fmt::format("{}: {}", cell.cell.dir, why));
         }
         board.event(fmt::format("done  {}{}", cell.cell.dir, why.empty() ? "" : " (" + why + ")"));
-      } else if (pool.stopped() && interrupted) {
+      } else if (pool.stopped() && (interrupted || (killed && !end.exit.exited && end.exit.signal == SIGKILL))) {
         ++stopped;
         board.event(fmt::format("stopped {} (rerun to resume)", cell.cell.dir));
       } else {
@@ -597,6 +719,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 256));
     app.add_option("--export", flags.export_dir,
                    "copy each finished run's config.yaml, progress.csv and eval.json to DIR/ENV/ALGO/seedS");
+    app.add_option("--stop-grace", flags.stop_grace_s,
+                   "after SIGINT/SIGTERM, seconds the runs get to write checkpoints/latest before SIGKILL (default "
+                   "300)")
+        ->check(CLI::Range(0.0, 86400.0));
     app.add_flag("--dry-run", flags.dry_run, "list the runs, their state and commands; write nothing");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;
     return sweep(flags);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -83,6 +84,24 @@ TEST(JobPool, AJobThatCannotStartIsReportedAndTheRestRun) {
   EXPECT_FALSE(ends[0].ok());
   EXPECT_EQ(ends[1].index, 1u);
   EXPECT_TRUE(ends[1].ok());
+}
+
+// The check runs when the job's turn comes (after job 0 made its file), not when the pool is made.
+TEST(JobPool, AJobsCheckRunsJustBeforeItStartsAndCanKeepItFromStarting) {
+  ScratchDir scratch;
+  const std::string made = scratch.file("made-by-job-0");
+  std::vector<JobSpec> jobs{shell("touch '" + made + "'", scratch.file("log-0")),
+                            shell("touch '" + scratch.file("ran-1") + "'", scratch.file("log-1")),
+                            shell("exit 0", scratch.file("log-2"))};
+  jobs[1].before_start = [&] { return std::filesystem::exists(made) ? made + ": in the way" : ""; };
+  jobs[2].before_start = [] { return std::string(); };
+  JobPool pool(std::move(jobs), 1);
+  const std::vector<JobEnd> ends = drain(pool, 1);
+  ASSERT_EQ(ends.size(), 3u);
+  EXPECT_TRUE(ends[0].ok());
+  EXPECT_EQ(ends[1].start_error, made + ": in the way");
+  EXPECT_FALSE(std::filesystem::exists(scratch.file("ran-1")));
+  EXPECT_TRUE(ends[2].ok());
 }
 
 TEST(JobPool, AJobGetsTheVariablesItsSpecSets) {

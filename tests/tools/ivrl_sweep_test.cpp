@@ -352,5 +352,103 @@ TEST_F(IvrlSweep, AnExportMadeByAnotherSweepMeanwhileIsKeptOrRefusedNotOverwritt
   EXPECT_NE(slurp(run_files + "/config.yaml").find("eval_episodes: 3"), std::string::npos);
 }
 
+// Waits up to a minute for `path` to exist; false if it never does.
+bool wait_for(const std::string& path) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(fs::symlink_status(path)) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return fs::exists(fs::symlink_status(path));
+}
+
+// Files in an export's cell directory that no sweep exported (no config.yaml) are never written over, and an
+// export that cannot be written, or that lies inside the root, is refused before any run starts.
+TEST_F(IvrlSweep, AnExportDirectoryIsCheckedBeforeAnyRunAndForeignFilesAreKept) {
+  const std::string one = dir_.file("one.yaml");
+  write_text(one, "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 1000\nset: [\"eval_episodes=2\"]\n");
+  const std::string exported = dir_.file("export");
+  fs::create_directories(exported + "/cartpole/ppo/seed1");
+  write_text(exported + "/cartpole/ppo/seed1/eval.json", "my results\n");
+  expect_bad_input(one + " --root " + root() + " --export " + exported,
+                   exported + "/cartpole/ppo/seed1: holds files but no config.yaml");
+  EXPECT_EQ(slurp(exported + "/cartpole/ppo/seed1/eval.json"), "my results\n");
+  expect_bad_input(one + " --root " + root() + " --export /proc/self/missing/export",
+                   "--export /proc/self/missing/export: /proc/self is not a writable directory");
+  expect_bad_input(one + " --root " + root() + " --export \"$(printf 'x\\033[2Jy')\"",
+                   "--export x\\x1b[2Jy: contains a control character");
+  expect_bad_input(one + " --root " + root() + " --export " + root() + "/cartpole", "one lies inside the other");
+  expect_bad_input(one + " --root " + exported + "/runs --export " + exported, "one lies inside the other");
+  EXPECT_FALSE(fs::exists(root()));
+}
+
+// A quote in a path survives --dry-run's command line: pasted into a shell it is one argument, not a command.
+TEST_F(IvrlSweep, ADryRunQuotesEveryArgumentForTheShell) {
+  const std::string quoted_root = dir_.file("it's");
+  const CommandResult r = run(grid(100) + " --root \"" + quoted_root + "\" --dry-run");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t at = r.out.find("--run-dir '");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string line = r.out.substr(r.out.rfind('\n', at) + 1, r.out.find('\n', at) - r.out.rfind('\n', at) - 1);
+  const std::string cmd = line.substr(line.find(' ') + 1);  // without the state column
+  write_text(dir_.file("args.sh"), "printf '%s\\n' " + cmd.substr(cmd.find(" --")) + "\n");
+  const CommandResult args = run_command("sh " + dir_.file("args.sh"), dir_);
+  EXPECT_NE(args.out.find("\n" + quoted_root + "/cartpole/a2c/seed1\n"), std::string::npos) << args.out << cmd;
+}
+
+// A resumed run keeps the threads it started with; a grid that now sets others is refused at the plan, before
+// grid.yaml is replaced, rather than failing the run when its turn comes.
+TEST_F(IvrlSweep, AGridThatChangesAResumedRunsThreadsIsRefusedAtThePlan) {
+  ASSERT_EQ(run(grid(1000) + " --root " + root()).exit_code, 0);
+  const std::string stored_grid = slurp(root() + "/grid.yaml");
+  expect_bad_input(grid(2000, ", \"torch_threads=2\"") + " --root " + root(),
+                   cell(kCells[0]) + ": was started with torch_threads=1 and the grid sets 2");
+  EXPECT_EQ(slurp(root() + "/grid.yaml"), stored_grid);
+}
+
+// A link put below the root after the plan (for a cell not started yet) keeps that cell from starting, and one
+// put below --export before the copy keeps the export from writing through it; the target stays untouched.
+TEST_F(IvrlSweep, ALinkPutInAfterThePlanIsNeverWrittenThrough) {
+  const std::string victim = dir_.file("victim");
+  fs::create_directories(victim);
+  const std::string exported = dir_.file("export");
+  const std::string log = dir_.file("sweep.log");
+  ChildProcess sweep =
+      ChildProcess::start({IVRL_SWEEP_PATH, grid(30000), "--root", root(), "--jobs", "1", "--export", exported}, log);
+  ASSERT_TRUE(wait_for(cell(kCells[0]) + "/config.yaml")) << slurp(log);
+  fs::remove_all(cell("cartpole/ppo"));
+  fs::create_directory_symlink(victim, cell("cartpole/ppo"));
+  fs::create_directories(exported);
+  fs::create_directory_symlink(victim, exported + "/cartpole");
+  const ExitStatus exit = sweep.wait();
+  EXPECT_TRUE(exit.exited && exit.status == 1) << slurp(log);
+  const std::string out = slurp(log);
+  EXPECT_NE(out.find("cartpole/ppo/seed1: " + root() + "/cartpole/ppo: is a symbolic link"), std::string::npos) << out;
+  EXPECT_NE(
+      out.find("cartpole/a2c/seed1: export to " + exported + " failed: " + exported + "/cartpole: is a symbolic link"),
+      std::string::npos)
+      << out;
+  EXPECT_TRUE(fs::is_empty(victim));
+}
+
+// A run that does not stop (here SIGSTOPped) is killed once the grace has passed, so a stop always ends the sweep.
+TEST_F(IvrlSweep, ARunThatIgnoresTheStopIsKilledAfterTheGrace) {
+  const std::string log = dir_.file("sweep.log");
+  ChildProcess sweep =
+      ChildProcess::start({IVRL_SWEEP_PATH, grid(10000000), "--root", root(), "--jobs", "1", "--stop-grace", "1"}, log);
+  ASSERT_TRUE(wait_for(cell(kCells[0]) + "/config.yaml")) << slurp(log);
+  std::string holder;
+  ASSERT_FALSE(LockFile::try_lock(cell(kCells[0]) + "/.ivrl-run", "x", "marker", &holder).has_value());
+  ASSERT_FALSE(holder.empty());
+  const pid_t run_pid = static_cast<pid_t>(std::stol(holder));
+  ASSERT_EQ(::kill(run_pid, SIGSTOP), 0);
+  sweep.signal(SIGTERM);
+  const ExitStatus exit = sweep.wait();
+  EXPECT_TRUE(exit.exited && exit.status == 130) << slurp(log);
+  EXPECT_NE(slurp(log).find("still running 1 s after the stop: cartpole/a2c/seed1; killing (SIGKILL)"),
+            std::string::npos)
+      << slurp(log);
+  EXPECT_NE(::kill(run_pid, 0), 0);  // gone
+}
+
 }  // namespace
 }  // namespace ivrl::testing

@@ -1,0 +1,89 @@
+#include "core/open_directory.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "core/text.h"
+
+namespace ivrl {
+namespace {
+
+[[noreturn]] void fail_open(const std::string& path, int error) {
+  throw IoError(fmt::format("{}: cannot open the directory: {}", printable(path), std::strerror(error)),
+                exit_code_for_errno(error));
+}
+
+// The directory `name` below `parent_fd` (shown as `path`), made first when missing and `create`; never a link.
+int open_component(int parent_fd, const std::string& name, const std::string& path, bool create) {
+  if (create && ::mkdirat(parent_fd, name.c_str(), 0755) != 0 && errno != EEXIST) fail_open(path, errno);
+  const int fd = ::openat(parent_fd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd >= 0) return fd;
+  const int error = errno;
+  struct stat node {};
+  const bool found = ::fstatat(parent_fd, name.c_str(), &node, AT_SYMLINK_NOFOLLOW) == 0;
+  if (found && S_ISLNK(node.st_mode)) {
+    throw IoError(
+        fmt::format("{}: is a symbolic link; nothing is written through a link below the directory "
+                    "given: remove it, or give its target itself",
+                    printable(path)));
+  }
+  if (found && !S_ISDIR(node.st_mode)) {
+    throw IoError(fmt::format("{}: is not a directory; remove it or choose another directory", printable(path)));
+  }
+  fail_open(path, error);
+}
+
+}  // namespace
+
+OpenDirectory::OpenDirectory(const std::string& base, const std::string& relative, bool create) : path_(base) {
+  namespace fs = std::filesystem;
+  std::error_code made;
+  if (create) fs::create_directories(base, made);  // the base's own path is the user's: links are followed
+  fd_ = ::open(base.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) fail_open(base, errno);
+  for (const fs::path& part : fs::path(relative)) {
+    const std::string name = part.string();
+    if (name.empty() || name == ".") continue;
+    if (name == ".." || name == "/") {
+      ::close(fd_);
+      throw IoError(fmt::format("{}: '{}' leaves the directory; give a path below it", printable(relative), name));
+    }
+    path_ = (fs::path(path_) / name).string();
+    int next = -1;
+    try {
+      next = open_component(fd_, name, path_, create);
+    } catch (...) {
+      ::close(fd_);
+      throw;
+    }
+    ::close(fd_);
+    fd_ = next;
+  }
+}
+
+OpenDirectory::~OpenDirectory() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+OpenDirectory::OpenDirectory(OpenDirectory&& other) noexcept : path_(std::move(other.path_)), fd_(other.fd_) {
+  other.fd_ = -1;
+}
+
+void OpenDirectory::write_file_atomic(const std::string& name, std::string_view content) const {
+  if (name.empty() || name.find('/') != std::string::npos) {
+    throw IoError(fmt::format("{}: '{}' is not a file name", printable(path_), printable(name)));
+  }
+  write_file_atomic_at(fd_, name, (std::filesystem::path(path_) / name).string(), content);
+  ::fsync(fd_);  // the rename is durable
+}
+
+}  // namespace ivrl

@@ -1,0 +1,37 @@
+#pragma once
+// A directory held open by descriptor and reached from a base directory one component at a time without
+// following symbolic links, so a link planted below the base, before or while a long job runs, cannot
+// redirect what is written there; files inside it are replaced atomically through the descriptor.
+
+#include <string>
+#include <string_view>
+
+namespace ivrl {
+
+class OpenDirectory {
+ public:
+  /// Opens `base`/`relative`: `base` as given (links followed: the user's own choice), then each component of
+  /// `relative` (no "..") with O_NOFOLLOW, creating missing ones (mode 0755) when `create`. Throws IoError
+  /// (exit 2) naming the component that is a symbolic link, not a directory, or missing (without `create`),
+  /// or the OS's reason.
+  OpenDirectory(const std::string& base, const std::string& relative, bool create);
+  ~OpenDirectory();
+  OpenDirectory(OpenDirectory&& other) noexcept;
+  OpenDirectory& operator=(OpenDirectory&&) = delete;
+  OpenDirectory(const OpenDirectory&) = delete;
+  OpenDirectory& operator=(const OpenDirectory&) = delete;
+
+  /// The path it was opened as (for messages).
+  const std::string& path() const { return path_; }
+
+  /// Replaces the file `name` in this directory with `content` atomically (core/files.h's write_file_atomic,
+  /// through the descriptor): a temporary created exclusively, flushed, then renamed over `name`. A `name`
+  /// that is a directory, device, FIFO or socket is refused; a symbolic link is replaced, its target left alone.
+  void write_file_atomic(const std::string& name, std::string_view content) const;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+}  // namespace ivrl

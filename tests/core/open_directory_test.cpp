@@ -1,0 +1,100 @@
+// Directories reached without following links, and atomic writes through their descriptors.
+
+#include "core/open_directory.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/error.h"
+#include "core/files.h"
+#include "tests/test_support.h"
+
+namespace ivrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ivrl::testing::ScratchDir;
+
+// The message of the IoError that `make` throws ("" if none).
+template <class Make>
+std::string io_error_of(Make&& make) {
+  try {
+    make();
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OpenDirectory, CreatesTheComponentsAndReplacesFilesAtomically) {
+  ScratchDir dir;
+  const OpenDirectory cell(dir.file("export"), "env/algo/seed1", /*create=*/true);
+  EXPECT_EQ(cell.path(), dir.file("export/env/algo/seed1"));
+  cell.write_file_atomic("eval.json", "{}\n");
+  cell.write_file_atomic("eval.json", "{\"steps\": 3}\n");
+  EXPECT_EQ(read_file(dir.file("export/env/algo/seed1/eval.json")), "{\"steps\": 3}\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.file("export/env/algo/seed1")), fs::directory_iterator()), 1);
+}
+
+TEST(OpenDirectory, ALinkBelowTheBaseIsRefusedAndNothingIsWrittenThroughIt) {
+  ScratchDir dir;
+  fs::create_directories(dir.file("victim"));
+  fs::create_directories(dir.file("export"));
+  fs::create_directory_symlink(dir.file("victim"), dir.file("export/env"));
+  EXPECT_EQ(io_error_of([&] { OpenDirectory(dir.file("export"), "env/algo", true); }),
+            dir.file("export/env") +
+                ": is a symbolic link; nothing is written through a link below the directory given: remove it, or "
+                "give its target itself");
+  EXPECT_TRUE(fs::is_empty(dir.file("victim")));
+}
+
+TEST(OpenDirectory, TheBaseItselfMayBeALink) {
+  ScratchDir dir;
+  fs::create_directories(dir.file("real"));
+  fs::create_directory_symlink(dir.file("real"), dir.file("base"));
+  OpenDirectory(dir.file("base"), "a", true).write_file_atomic("f", "x");
+  EXPECT_EQ(read_file(dir.file("real/a/f")), "x");
+}
+
+// The descriptor holds the directory itself: a link swapped in for it after the open redirects nothing.
+TEST(OpenDirectory, ALinkSwappedInAfterTheOpenRedirectsNothing) {
+  ScratchDir dir;
+  fs::create_directories(dir.file("victim"));
+  const OpenDirectory cell(dir.file("export"), "env/algo", true);
+  fs::rename(dir.file("export/env/algo"), dir.file("export/env/moved"));
+  fs::create_directory_symlink(dir.file("victim"), dir.file("export/env/algo"));
+  cell.write_file_atomic("config.yaml", "a: 1\n");
+  EXPECT_TRUE(fs::is_empty(dir.file("victim")));
+  EXPECT_EQ(read_file(dir.file("export/env/moved/config.yaml")), "a: 1\n");
+}
+
+TEST(OpenDirectory, AFileWhereADirectoryBelongsOrAMissingOneIsOneLine) {
+  ScratchDir dir;
+  fs::create_directories(dir.file("export"));
+  ivrl::testing::write_text(dir.file("export/env"), "not a directory\n");
+  EXPECT_EQ(io_error_of([&] { OpenDirectory(dir.file("export"), "env/algo", true); }),
+            dir.file("export/env") + ": is not a directory; remove it or choose another directory");
+  EXPECT_EQ(io_error_of([&] { OpenDirectory(dir.file("export"), "other", false); }),
+            dir.file("export/other") + ": cannot open the directory: No such file or directory");
+  EXPECT_EQ(io_error_of([&] { OpenDirectory(dir.file("export"), "../x", true); }),
+            "../x: '..' leaves the directory; give a path below it");
+  EXPECT_FALSE(fs::exists(dir.file("x")));
+}
+
+TEST(OpenDirectory, AFileNameWithASlashOrADirectoryInTheWayIsRefused) {
+  ScratchDir dir;
+  const OpenDirectory cell(dir.file("d"), "", true);
+  fs::create_directories(dir.file("d/sub"));
+  EXPECT_EQ(io_error_of([&] { cell.write_file_atomic("sub/f", "x"); }), dir.file("d") + ": 'sub/f' is not a file name");
+  EXPECT_EQ(io_error_of([&] { cell.write_file_atomic("sub", "x"); }),
+            dir.file("d/sub") + ": is a directory, not a regular file; give a file name");
+  fs::create_symlink(dir.file("d/sub"), dir.file("d/link"));
+  cell.write_file_atomic("link", "x");  // a link is replaced, its target left alone
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir.file("d/link"))));
+  EXPECT_TRUE(fs::is_empty(dir.file("d/sub")));
+}
+
+}  // namespace
+}  // namespace ivrl
