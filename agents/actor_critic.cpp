@@ -241,14 +241,15 @@ AcAction ActorCriticAgent::act(const torch::Tensor& obs, bool greedy, torch::Ten
   const auto lp = log_p.accessor<float, 2>();
   auto chosen = action.log_probs.accessor<float, 1>();
   for (std::int64_t i = 0; i < n; ++i) {
-    int a = 0;
-    if (greedy) {
-      for (int j = 1; j < num_actions_; ++j) a = lp[i][j] > lp[i][a] ? j : a;
-    } else {
-      // Inverse-CDF sampling with the agent's own generator: reproducible and independent of torch's.
+    int mode = 0;
+    for (int j = 1; j < num_actions_; ++j) mode = lp[i][j] > lp[i][mode] ? j : mode;
+    int a = mode;
+    if (!greedy) {
+      // Inverse-CDF sampling with the agent's own generator: reproducible and independent of torch's. A u
+      // past the float probabilities' sum (short of 1 by rounding) takes the mode, never an improbable last
+      // action.
       const double u = rng_.uniform();
       double cumulative = 0;
-      a = num_actions_ - 1;
       for (int j = 0; j < num_actions_; ++j) {
         cumulative += std::exp(static_cast<double>(lp[i][j]));
         if (u < cumulative) {

@@ -71,7 +71,7 @@ const Acting& ActorCriticAlgorithm::act(const torch::Tensor& obs, const RunClock
   for (std::size_t i = 0; i < acted.actions.size(); ++i) chosen[static_cast<std::int64_t>(i)] = acted.actions[i];
   rollout_.record_action(t_, obs, actions_, acted.log_probs, acted.values,
                          config_.innate ? acted.weights : torch::Tensor());
-  acting_ = Acting{std::move(acted.actions), acted.weights};
+  acting_ = Acting{std::move(acted.actions), acted.weights, {}};
   return acting_;
 }
 

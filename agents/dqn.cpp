@@ -90,8 +90,9 @@ Acting DqnAgent::act(const torch::Tensor& obs, double epsilon) {
   const networks::ValueOutput values = online_->forward(obs.to(device_));
   const torch::Tensor greedy = values.q.argmax(1).to(torch::kCPU);
   // The needs W(s) of IV-DQN, else the baselines' fixed weights.
-  torch::Tensor needs =
+  const torch::Tensor needs =
       values.weights.defined() ? values.weights.to(torch::kCPU) : fixed_weights_.expand({n, num_utilities_}).clone();
+  torch::Tensor acted = needs;  // a copy once exploration draws its own weights
   const auto greedy_a = greedy.accessor<std::int64_t, 1>();
   for (std::int64_t i = 0; i < n; ++i) {
     if (epsilon > 0 && rng_.uniform() < epsilon) {  // greedy acting draws nothing from the RNG
@@ -100,13 +101,15 @@ Acting DqnAgent::act(const torch::Tensor& obs, double epsilon) {
         // The needs-behaviour distribution's exploration: random weights softmax(x), x ~ U[0, 1)^K.
         torch::Tensor x = torch::empty({num_utilities_}, torch::kFloat32);
         for (int k = 0; k < num_utilities_; ++k) x[k] = static_cast<float>(rng_.uniform());
-        needs[i] = torch::softmax(x, 0);
+        if (acted.is_same(needs)) acted = needs.clone();
+        acted[i] = torch::softmax(x, 0);
       }
     } else {
       out.actions[static_cast<std::size_t>(i)] = static_cast<int>(greedy_a[i]);
     }
   }
-  out.weights = needs;
+  out.weights = acted;
+  out.needs = needs;
   return out;
 }
 

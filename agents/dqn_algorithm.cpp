@@ -121,8 +121,9 @@ void DqnAlgorithm::load(const Archive& archive, const torch::Tensor& obs, std::i
   next_train_ = get_int(archive, "next_train");
   updates_ = get_int(archive, "updates");
   if (!has_replay) {
-    // Without the stored buffer the run goes on from an empty one, which fills before learning resumes.
-    begin(obs);
+    // Without the stored buffer the run goes on from an empty one, which fills before learning resumes; each
+    // env is mid-episode, so its stack's frames are stored as they are.
+    for (int i = 0; i < obs.size(0); ++i) buffer_.resume_episode(i, obs[i]);
     next_train_ = std::max(next_train_, steps + config_.learning_starts);
   }
 }

@@ -44,7 +44,7 @@ class ActorCriticPolicy : public Policy {
   Acting act(const torch::Tensor& obs, ActionChoice choice, const std::vector<std::uint8_t>& starts) override {
     agent_.begin_episodes(state_, obs.size(0), starts);
     AcAction a = agent_.act(obs, /*greedy=*/choice == ActionChoice::kGreedy, &state_);
-    return Acting{std::move(a.actions), a.weights};
+    return Acting{std::move(a.actions), a.weights, {}};
   }
   bool stochastic() const override { return true; }
   ActorCriticAgent& agent() { return agent_; }

@@ -39,11 +39,11 @@ std::int64_t ReplayBuffer::bytes_per_slot() const {
   return frame + 4 /*action*/ + 4 /*reward*/ + 1 /*flags*/;
 }
 
-void ReplayBuffer::write_frame(int env, std::int64_t t, const torch::Tensor& obs) {
-  // The newest frame is the last frame_shape[0] channels (pixels) or elements (vectors) of the observation.
-  const std::int64_t newest = options_.frame_shape[0];
-  const torch::Tensor frame = obs.narrow(0, obs.size(0) - newest, newest);
-  frames_[slot(env, t)].copy_(frame);
+void ReplayBuffer::write_frame(int env, std::int64_t t, const torch::Tensor& obs, int frame) {
+  // Frame j is channels (pixels) or elements (vectors) j·frame_shape[0] onwards; frame −1 is the newest.
+  const std::int64_t size = options_.frame_shape[0];
+  const std::int64_t from = frame < 0 ? obs.size(0) - size : frame * size;
+  frames_[slot(env, t)].copy_(obs.narrow(0, from, size));
   flags_[static_cast<std::size_t>(slot(env, t))] = 0;
   head_[static_cast<std::size_t>(env)] = t;
   ++written_[static_cast<std::size_t>(env)];
@@ -53,6 +53,12 @@ void ReplayBuffer::start_episode(int env, const torch::Tensor& obs) {
   const std::int64_t t = head_[static_cast<std::size_t>(env)] + 1;
   write_frame(env, t, obs);
   flags_[static_cast<std::size_t>(slot(env, t))] = kEpisodeStart;
+}
+
+void ReplayBuffer::resume_episode(int env, const torch::Tensor& obs) {
+  const std::int64_t first = head_[static_cast<std::size_t>(env)] + 1;
+  for (int j = 0; j < options_.stack; ++j) write_frame(env, first + j, obs, j);
+  flags_[static_cast<std::size_t>(slot(env, first))] = kEpisodeStart;  // no transitions: stacks only
 }
 
 void ReplayBuffer::add(int env, std::int64_t action, float reward, bool terminated, bool truncated,

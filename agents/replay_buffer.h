@@ -45,6 +45,10 @@ class ReplayBuffer {
 
   /// Records the first observation of an episode of env `env` (obs: one observation, stack frames).
   void start_episode(int env, const torch::Tensor& obs);
+  /// Records `obs` as env `env`'s observation in the middle of an episode whose earlier frames are not
+  /// stored (a resume without the stored buffer): all its stack frames are written, oldest first, so the
+  /// next transitions' stacks hold them rather than the newest one repeated.
+  void resume_episode(int env, const torch::Tensor& obs);
   /// Records the transition taken from env `env`'s last recorded observation and the observation it led
   /// to: `next_obs` when the episode goes on, else `final_obs` (the episode's last observation), after
   /// which call start_episode with the next episode's first observation.
@@ -74,7 +78,7 @@ class ReplayBuffer {
   std::int64_t slot(int env, std::int64_t t) const { return env * ring_ + t % ring_; }
   /// Slots of env `env`'s ring written so far (its first ones: a ring fills from slot 0).
   std::int64_t filled(int env) const;
-  void write_frame(int env, std::int64_t t, const torch::Tensor& obs);
+  void write_frame(int env, std::int64_t t, const torch::Tensor& obs, int frame = -1);
   /// True when transition (env, t) and everything its n-step return and stacks need are still stored.
   bool sampleable(int env, std::int64_t t, int n_step) const;
   /// Flat slot indices [stack] of the observation at (env, t), clamped at its episode's first frame.

@@ -86,6 +86,7 @@ void TrainingLoop::step_envs() {
 
   const RewardRule rule = algorithm_->reward_rule();
   const auto weights = acting.weights.accessor<float, 2>();
+  const auto needs = acting.logged_needs().accessor<float, 2>();
   step_.rewards = env_.rewards().data();
   step_.utilities = env_.utilities().data();
   step_.terminated = env_.terminated().data();
@@ -93,7 +94,7 @@ void TrainingLoop::step_envs() {
   for (int i = 0; i < n; ++i) {
     const auto index = static_cast<std::size_t>(i);
     innate_return_[index] += step_reward(rule, step_.rewards[i], &weights[i][0], step_.utilities_of(i), k);
-    log_.add_weights(&weights[i][0]);
+    log_.add_weights(&needs[i][0]);  // W(s), not exploration's random draws
     const bool done = env_.done(i);
     step_.final_obs[index] = done ? observation_view(env_.final_observation(i).data(), env_.spec()) : torch::Tensor();
     if (done) {

@@ -77,6 +77,9 @@ TEST(Dqn, ActingReturnsTheWeightsUsed) {
   EXPECT_TRUE(torch::allclose(greedy.weights.sum(1), torch::ones({5})));
   EXPECT_TRUE(torch::allclose(random.weights.sum(1), torch::ones({5})));
   EXPECT_FALSE(torch::allclose(greedy.weights, random.weights));  // exploration draws its own weights
+  // What a run logs as the needs is W(s) whatever the exploration drew (ε = 1: every weight random).
+  EXPECT_TRUE(torch::equal(random.logged_needs(), greedy.weights));
+  EXPECT_TRUE(torch::equal(greedy.logged_needs(), greedy.weights));
   const torch::Tensor q = iv.q_values(obs);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(greedy.actions[static_cast<std::size_t>(i)], q[i].argmax().item<int>());
 }

@@ -177,6 +177,39 @@ TEST(ReplayBuffer, PixelStacksAreRebuiltFromSingleFramesAndClampedAtEpisodeStart
   }
 }
 
+// A resume without the stored buffer starts mid-episode: the first transitions' stacks are the observation's
+// own frames (1, 2, 3, 4 here), not its newest frame four times.
+TEST(ReplayBuffer, AResumedEpisodeKeepsEveryFrameOfItsStack) {
+  ReplayBufferOptions options;
+  options.capacity = 64;
+  options.frame_shape = {1, 1, 1};
+  options.stack = 4;
+  options.pixels = true;
+  options.num_actions = 4;
+  ReplayBuffer buffer(options);
+  const auto stacked = [](int newest) {  // frames newest−3 .. newest
+    torch::Tensor obs = torch::empty({4, 1, 1}, torch::kUInt8);
+    for (int j = 0; j < 4; ++j) obs[j].fill_(newest - 3 + j);
+    return obs;
+  };
+  buffer.resume_episode(0, stacked(4));
+  EXPECT_EQ(buffer.size(), 0);  // the earlier frames are no transitions
+  buffer.add(0, 1, 0.F, false, false, stacked(5));
+  buffer.add(0, 2, 0.F, true, false, stacked(6));
+  EXPECT_EQ(buffer.size(), 2);
+  Rng rng(3);
+  const ReplayBatch batch = buffer.sample(50, 1, 0.9, rng);
+  for (int b = 0; b < 50; ++b) {
+    const int newest = batch.obs[b][3][0][0].item<int>();
+    ASSERT_TRUE(newest == 4 || newest == 5) << newest;
+    EXPECT_EQ(batch.actions[b].item<std::int64_t>(), newest - 3);
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_EQ(batch.obs[b][j][0][0].item<int>(), newest - 3 + j);
+      EXPECT_EQ(batch.next_obs[b][j][0][0].item<int>(), newest - 2 + j);
+    }
+  }
+}
+
 TEST(ReplayBuffer, AMillionAtariTransitionsFitInSevenPointOneGigabytes) {
   ReplayBufferOptions options;
   options.capacity = 16;
