@@ -29,6 +29,17 @@ ReplayBufferOptions vector_options(std::int64_t capacity, int envs = 1) {
   return options;
 }
 
+// 64 slots of gray frames of `frame_shape`, `stack` to an observation, 4 actions.
+ReplayBufferOptions pixel_options(std::vector<std::int64_t> frame_shape, int stack) {
+  ReplayBufferOptions options;
+  options.capacity = 64;
+  options.frame_shape = std::move(frame_shape);
+  options.stack = stack;
+  options.pixels = true;
+  options.num_actions = 4;
+  return options;
+}
+
 // Plays one episode of `length` steps into `buffer`: action t, reward t.
 void play(ReplayBuffer& buffer, int env, int episode, int length, bool truncate) {
   buffer.start_episode(env, vec_obs(episode, 0));
@@ -144,13 +155,7 @@ TEST(ReplayBuffer, EnvsWriteSeparateRings) {
 }
 
 TEST(ReplayBuffer, PixelStacksAreRebuiltFromSingleFramesAndClampedAtEpisodeStarts) {
-  ReplayBufferOptions options;
-  options.capacity = 64;
-  options.frame_shape = {1, 2, 2};
-  options.stack = 3;
-  options.pixels = true;
-  options.num_actions = 4;
-  ReplayBuffer buffer(options);
+  ReplayBuffer buffer(pixel_options({1, 2, 2}, 3));
   // Observation at step t of the episode holds frames (t−2, t−1, t), each filled with 10·episode + t.
   auto stacked = [](int episode, int t) {
     torch::Tensor obs = torch::empty({3, 2, 2}, torch::kUInt8);
@@ -180,13 +185,7 @@ TEST(ReplayBuffer, PixelStacksAreRebuiltFromSingleFramesAndClampedAtEpisodeStart
 // A resume without the stored buffer starts mid-episode: the first transitions' stacks are the observation's
 // own frames (1, 2, 3, 4 here), not its newest frame four times.
 TEST(ReplayBuffer, AResumedEpisodeKeepsEveryFrameOfItsStack) {
-  ReplayBufferOptions options;
-  options.capacity = 64;
-  options.frame_shape = {1, 1, 1};
-  options.stack = 4;
-  options.pixels = true;
-  options.num_actions = 4;
-  ReplayBuffer buffer(options);
+  ReplayBuffer buffer(pixel_options({1, 1, 1}, 4));
   const auto stacked = [](int newest) {  // frames newest−3 .. newest
     torch::Tensor obs = torch::empty({4, 1, 1}, torch::kUInt8);
     for (int j = 0; j < 4; ++j) obs[j].fill_(newest - 3 + j);
