@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/memory.h"
+#include "core/open_directory.h"
 
 namespace ivrl::agents {
 
@@ -79,32 +80,30 @@ void write_checkpoint(const std::string& dir, TrainingLoop& loop, const Checkpoi
   ConfigSchema schema;
   meta.describe(schema);
 
-  const std::string staged = fmt::format("{}.tmp-{}", dir, ::getpid());
-  std::error_code ignored;
-  fs::remove_all(staged, ignored);
-  bool created = false;  // only this process's staging directory is removed on failure
+  // The checkpoint's folder (checkpoints/) is reached from its parent without following a link and held
+  // open: one swapped for a link while the state is written cannot redirect the files or the removals.
+  const fs::path target(dir);
+  const fs::path folder_path = target.parent_path();
+  const OpenDirectory folder =
+      folder_path.empty() ? OpenDirectory(".", "", false)
+                          : OpenDirectory(folder_path.has_parent_path() ? folder_path.parent_path().string() : ".",
+                                          folder_path.filename().string(), /*create=*/true);
+  const std::string name = target.filename().string();
+  const std::string staged = fmt::format("{}.tmp-{}", name, ::getpid());
+  folder.remove_tree(staged);  // a leftover of this pid's earlier, killed, life
+  bool created = false;        // only this process's staging directory is removed on failure
   try {
-    // mkdir itself, so that a directory or link planted at the staging name since the removal is not used.
-    fs::create_directory(fs::path(staged).parent_path());  // checkpoints/, in a run directory that must exist
-    if (!fs::create_directory(staged)) {
-      throw IoError(
-          fmt::format("{}: appeared while the checkpoint was being staged; another process is writing here", staged));
-    }
+    // Made here, exclusively: a directory or link planted at the staging name since the removal is not used.
+    const OpenDirectory files = folder.create_child(staged);
     created = true;
-    write_file_synced(staged + "/state.pt", state);
-    for (std::size_t r = 0; r < rank_states.size(); ++r) {
-      write_file_synced(staged + "/" + rank_state_name(r + 1), rank_states[r]);
-    }
-    write_file_synced(staged + "/config.yaml", texts.config_yaml);
-    if (!texts.scenario_yaml.empty()) write_file_synced(staged + "/scenario.yaml", texts.scenario_yaml);
-    write_file_synced(staged + "/meta.yaml", to_yaml(schema));  // last: its presence marks a whole checkpoint
-    replace_directory(staged, dir);
-  } catch (const fs::filesystem_error& e) {
-    if (created) fs::remove_all(staged, ignored);
-    throw IoError(fmt::format("{}: cannot write the checkpoint: {}", dir, e.code().message()),
-                  exit_code_for_errno(e.code().value()));
+    files.write_new_file("state.pt", state);
+    for (std::size_t r = 0; r < rank_states.size(); ++r) files.write_new_file(rank_state_name(r + 1), rank_states[r]);
+    files.write_new_file("config.yaml", texts.config_yaml);
+    if (!texts.scenario_yaml.empty()) files.write_new_file("scenario.yaml", texts.scenario_yaml);
+    files.write_new_file("meta.yaml", to_yaml(schema));  // last: its presence marks a whole checkpoint
+    folder.replace_child(staged, name);
   } catch (...) {
-    if (created) fs::remove_all(staged, ignored);
+    if (created) folder.remove_tree(staged);
     throw;
   }
 }

@@ -135,6 +135,12 @@ void write_file_synced(const std::string& path, std::string_view content) {
   }
 }
 
+void write_file_synced_at(int dir_fd, const std::string& name, const std::string& path, std::string_view content) {
+  if (!write_synced(path, dir_fd, name, content)) {
+    throw IoError(fmt::format("{}: exists already; a new file was expected here", path));
+  }
+}
+
 std::FILE* open_for_appending(const std::string& path, bool binary) {
   // Without blocking (a FIFO would wait for a reader) and without following a link; then checked with fstat.
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);

@@ -29,6 +29,9 @@ void write_file_atomic(const std::string& path, std::string_view content);
 /// whatever that directory's path has become since; messages name `path`, the file as the user knows it.
 void write_file_atomic_at(int dir_fd, const std::string& name, const std::string& path, std::string_view content);
 
+/// write_file_synced for the new file `name` in the directory open as `dir_fd`; messages name `path`.
+void write_file_synced_at(int dir_fd, const std::string& name, const std::string& path, std::string_view content);
+
 /// Writes `content` to `path`, a new file (created exclusively, never through a symbolic link), and flushes it
 /// to disk. Throws IoError naming the path, also when it exists already.
 void write_file_synced(const std::string& path, std::string_view content);

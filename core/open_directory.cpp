@@ -1,6 +1,8 @@
 #include "core/open_directory.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <stdio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,6 +11,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -76,6 +79,67 @@ OpenDirectory::~OpenDirectory() {
 
 OpenDirectory::OpenDirectory(OpenDirectory&& other) noexcept : path_(std::move(other.path_)), fd_(other.fd_) {
   other.fd_ = -1;
+}
+
+OpenDirectory OpenDirectory::create_child(const std::string& name) const {
+  const std::string path = (std::filesystem::path(path_) / name).string();
+  if (::mkdirat(fd_, name.c_str(), 0755) != 0) {
+    const int error = errno;
+    if (error == EEXIST) {
+      throw IoError(
+          fmt::format("{}: appeared while it was being made; another process is writing here", printable(path)));
+    }
+    fail_open(path, error);
+  }
+  return OpenDirectory(path, open_component(fd_, name, path, /*create=*/false));
+}
+
+void OpenDirectory::write_new_file(const std::string& name, std::string_view content) const {
+  write_file_synced_at(fd_, name, (std::filesystem::path(path_) / name).string(), content);
+}
+
+void OpenDirectory::replace_child(const std::string& staged, const std::string& name) const {
+  const std::string path = (std::filesystem::path(path_) / name).string();
+  if (::renameat2(fd_, staged.c_str(), fd_, name.c_str(), RENAME_EXCHANGE) == 0) {
+    ::fsync(fd_);
+    remove_tree(staged);  // the old contents, now at `staged`
+    return;
+  }
+  if (errno != ENOENT || ::renameat(fd_, staged.c_str(), fd_, name.c_str()) != 0) {
+    const int error = errno;
+    throw IoError(
+        fmt::format("{}: cannot replace with {}: {}", printable(path), printable(staged), std::strerror(error)),
+        exit_code_for_errno(error));
+  }
+  ::fsync(fd_);
+}
+
+namespace {
+
+// remove_tree below `parent_fd`; `depth` bounds the recursion (a checkpoint is one level deep).
+void remove_tree_at(int parent_fd, const char* name, int depth) {
+  if (::unlinkat(parent_fd, name, 0) == 0 || (errno != EISDIR && errno != EPERM) || depth > 64) return;
+  const int fd = ::openat(parent_fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  DIR* dir = ::fdopendir(fd);
+  if (dir == nullptr) {
+    ::close(fd);
+    return;
+  }
+  std::vector<std::string> entries;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string entry_name = entry->d_name;
+    if (entry_name != "." && entry_name != "..") entries.push_back(entry_name);
+  }
+  for (const std::string& entry : entries) remove_tree_at(::dirfd(dir), entry.c_str(), depth + 1);
+  ::closedir(dir);  // closes fd
+  ::unlinkat(parent_fd, name, AT_REMOVEDIR);
+}
+
+}  // namespace
+
+void OpenDirectory::remove_tree(const std::string& name) const {
+  remove_tree_at(fd_, name.c_str(), 0);
 }
 
 void OpenDirectory::write_file_atomic(const std::string& name, std::string_view content) const {

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace ivrl {
 
@@ -24,12 +25,32 @@ class OpenDirectory {
   /// The path it was opened as (for messages).
   const std::string& path() const { return path_; }
 
+  /// The new directory `name` inside this one, made here (mode 0755) and opened without following a link.
+  /// Throws IoError when `name` exists already (another process is writing here) or cannot be made.
+  OpenDirectory create_child(const std::string& name) const;
+
+  /// Writes `content` to `name`, a new file in this directory (created exclusively, never through a link),
+  /// and flushes it to disk. Throws IoError naming the path, also when it exists already.
+  void write_new_file(const std::string& name, std::string_view content) const;
+
+  /// Puts directory `staged` (in this directory) at `name` atomically: exchanged in one step with an existing
+  /// `name` (renameat2 RENAME_EXCHANGE), whose old contents are then removed, or renamed when `name` does not
+  /// exist; then flushes this directory. Throws IoError.
+  void replace_child(const std::string& staged, const std::string& name) const;
+
+  /// Removes the entry `name` of this directory and, when it is a directory, everything in it, never
+  /// following a link (a link is removed, its target left alone). A missing `name` is no error; others are
+  /// ignored (best effort: cleaning up after a failure).
+  void remove_tree(const std::string& name) const;
+
   /// Replaces the file `name` in this directory with `content` atomically (core/files.h's write_file_atomic,
   /// through the descriptor): a temporary created exclusively, flushed, then renamed over `name`. A `name`
   /// that is a directory, device, FIFO or socket is refused; a symbolic link is replaced, its target left alone.
   void write_file_atomic(const std::string& name, std::string_view content) const;
 
  private:
+  OpenDirectory(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+
   std::string path_;
   int fd_ = -1;
 };

@@ -96,5 +96,43 @@ TEST(OpenDirectory, AFileNameWithASlashOrADirectoryInTheWayIsRefused) {
   EXPECT_TRUE(fs::is_empty(dir.file("d/sub")));
 }
 
+// What a checkpoint write does: stage a new directory, fill it, swap it in for the old one, remove the old.
+TEST(OpenDirectory, AStagedChildReplacesTheOldOneInOneStep) {
+  ScratchDir dir;
+  const OpenDirectory folder(dir.file("run/checkpoints"), "", true);
+  const auto stage = [&](const std::string& text) {
+    const OpenDirectory staged = folder.create_child("latest.tmp-1");
+    staged.write_new_file("meta.yaml", text);
+    EXPECT_NE(io_error_of([&] { staged.write_new_file("meta.yaml", "again"); }).find("exists already"),
+              std::string::npos);
+    folder.replace_child("latest.tmp-1", "latest");
+  };
+  stage("first\n");  // renamed: nothing to exchange with
+  EXPECT_EQ(read_file(dir.file("run/checkpoints/latest/meta.yaml")), "first\n");
+  stage("second\n");  // exchanged, the old contents removed
+  EXPECT_EQ(read_file(dir.file("run/checkpoints/latest/meta.yaml")), "second\n");
+  EXPECT_FALSE(fs::exists(dir.file("run/checkpoints/latest.tmp-1")));
+  fs::create_directories(dir.file("run/checkpoints/latest.tmp-1"));
+  EXPECT_EQ(
+      io_error_of([&] { folder.create_child("latest.tmp-1"); }),
+      dir.file("run/checkpoints/latest.tmp-1") + ": appeared while it was being made; another process is writing here");
+}
+
+TEST(OpenDirectory, RemovingATreeNeverFollowsALink) {
+  ScratchDir dir;
+  fs::create_directories(dir.file("victim"));
+  ivrl::testing::write_text(dir.file("victim/keep"), "x");
+  fs::create_directories(dir.file("d/tree/sub"));
+  ivrl::testing::write_text(dir.file("d/tree/sub/f"), "x");
+  fs::create_directory_symlink(dir.file("victim"), dir.file("d/tree/link"));
+  fs::create_directory_symlink(dir.file("victim"), dir.file("d/top-link"));
+  const OpenDirectory d(dir.file("d"), "", false);
+  d.remove_tree("tree");
+  d.remove_tree("top-link");
+  d.remove_tree("missing");
+  EXPECT_TRUE(fs::is_empty(dir.file("d")));
+  EXPECT_EQ(read_file(dir.file("victim/keep")), "x");
+}
+
 }  // namespace
 }  // namespace ivrl
