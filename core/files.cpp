@@ -89,14 +89,6 @@ bool write_synced(const std::string& path, int dir_fd, const std::string& tmp, s
   return true;
 }
 
-// fsyncs directory `dir` so a rename inside it is durable.
-void sync_directory(const std::string& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
-
 // Replaces `name` (in directory `dir_fd`; messages say `path`) through a fresh temporary beside it.
 void replace_atomically(const std::string& path, int dir_fd, const std::string& name, std::string_view content) {
   // A rename would replace a device node, FIFO or socket itself (as root, /dev/null with a regular file).
@@ -265,28 +257,6 @@ void check_not_an_input(const std::string& path, const std::string& flag, const 
                                 printable(path), printable(input)));
     }
   }
-}
-
-void replace_directory(const std::string& staged, const std::string& path) {
-  namespace fs = std::filesystem;
-  const std::string parent = fs::path(path).parent_path().string();
-  if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
-    sync_directory(parent.empty() ? "." : parent);
-    std::error_code ignored;
-    fs::remove_all(staged, ignored);  // the old contents, now at `staged`
-    return;
-  }
-  if (errno != ENOENT) {
-    const int error = errno;
-    throw IoError(fmt::format("{}: cannot replace with {}: {}", path, staged, std::strerror(error)),
-                  exit_code_for_errno(error));
-  }
-  if (std::rename(staged.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    throw IoError(fmt::format("{}: cannot move {} into place: {}", path, staged, std::strerror(error)),
-                  exit_code_for_errno(error));
-  }
-  sync_directory(parent.empty() ? "." : parent);
 }
 
 }  // namespace ivrl

@@ -79,9 +79,4 @@ void check_not_an_input(const std::string& path, const std::string& flag, const 
 /// would replace the other.
 void check_distinct_outputs(const std::string& json, const std::string& video);
 
-/// Puts the finished directory `staged` at `path` atomically: swapped in one step with an existing `path`
-/// (renameat2 RENAME_EXCHANGE), whose old contents are then removed, or renamed into place when `path` does
-/// not exist. Readers see the old directory or the new one, never a mix or nothing. Throws IoError.
-void replace_directory(const std::string& staged, const std::string& path);
-
 }  // namespace ivrl

@@ -231,28 +231,3 @@ TEST(Files, BinaryContentSurvives) {
 
 }  // namespace
 }  // namespace ivrl
-
-namespace ivrl {
-namespace {
-
-TEST(Files, ReplaceDirectoryMovesIntoPlaceOrSwapsWithTheOldOne) {
-  ivrl::testing::ScratchDir dir;
-  const std::string target = dir.file("latest");
-  std::filesystem::create_directories(dir.file("stage1"));
-  write_file_synced(dir.file("stage1/a.txt"), "first");
-  replace_directory(dir.file("stage1"), target);
-  EXPECT_EQ(read_file(target + "/a.txt"), "first");
-  EXPECT_FALSE(std::filesystem::exists(dir.file("stage1")));
-
-  std::filesystem::create_directories(dir.file("stage2"));
-  write_file_synced(dir.file("stage2/b.txt"), "second");
-  replace_directory(dir.file("stage2"), target);
-  EXPECT_EQ(read_file(target + "/b.txt"), "second");
-  EXPECT_FALSE(std::filesystem::exists(target + "/a.txt"));  // the old contents are gone, not merged
-  EXPECT_FALSE(std::filesystem::exists(dir.file("stage2")));
-  EXPECT_THROW(replace_directory(dir.file("missing"), target), IoError);
-  EXPECT_EQ(read_file(target + "/b.txt"), "second");
-}
-
-}  // namespace
-}  // namespace ivrl

@@ -112,6 +112,9 @@ TEST(OpenDirectory, AStagedChildReplacesTheOldOneInOneStep) {
   stage("second\n");  // exchanged, the old contents removed
   EXPECT_EQ(read_file(dir.file("run/checkpoints/latest/meta.yaml")), "second\n");
   EXPECT_FALSE(fs::exists(dir.file("run/checkpoints/latest.tmp-1")));
+  EXPECT_NE(io_error_of([&] { folder.replace_child("missing", "latest"); }).find("cannot replace with missing"),
+            std::string::npos);
+  EXPECT_EQ(read_file(dir.file("run/checkpoints/latest/meta.yaml")), "second\n");
   fs::create_directories(dir.file("run/checkpoints/latest.tmp-1"));
   EXPECT_EQ(
       io_error_of([&] { folder.create_child("latest.tmp-1"); }),
