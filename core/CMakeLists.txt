@@ -34,6 +34,7 @@ add_library(ivrl_core STATIC
   sweep_runs.cpp
   mp4_layout.cpp
   open_directory.cpp
+  usable_cores.cpp
 )
 target_include_directories(ivrl_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ivrl_core PUBLIC IVRL_VERSION="${PROJECT_VERSION}")

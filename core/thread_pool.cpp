@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/usable_cores.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define IVRL_CPU_RELAX() _mm_pause()
@@ -24,8 +26,7 @@ ThreadPool::ThreadPool(int num_threads) : num_threads_(num_threads) {
   }
   // Spinning only pays while every thread has a core; oversubscribed, a spinner steals the core that the
   // thread it waits for needs.
-  const unsigned cores = std::thread::hardware_concurrency();
-  spin_iterations_ = cores == 0 || static_cast<unsigned>(num_threads) <= cores ? kSpinIterations : 0;
+  spin_iterations_ = num_threads <= usable_cores() ? kSpinIterations : 0;
   threads_.reserve(static_cast<std::size_t>(num_threads - 1));
   for (int worker = 1; worker < num_threads; ++worker) threads_.emplace_back([this, worker] { worker_loop(worker); });
 }

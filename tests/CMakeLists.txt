@@ -5,6 +5,7 @@ ivrl_add_test(core_csv_reader_test SOURCES core/csv_reader_test.cpp LIBS ivrl_co
 ivrl_add_test(core_csv_writer_test SOURCES core/csv_writer_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_files_test SOURCES core/files_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_open_directory_test SOURCES core/open_directory_test.cpp LIBS ivrl_core)
+ivrl_add_test(core_usable_cores_test SOURCES core/usable_cores_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_exit_status_test SOURCES core/exit_status_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_json_reader_test SOURCES core/json_reader_test.cpp LIBS ivrl_core)
 ivrl_add_test(core_json_writer_test SOURCES core/json_writer_test.cpp LIBS ivrl_core)

@@ -9,7 +9,6 @@
 
 #include <fcntl.h>
 #include <limits.h>
-#include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -44,6 +43,7 @@
 #include "core/signals.h"
 #include "core/sweep_grid.h"
 #include "core/text.h"
+#include "core/usable_cores.h"
 #include "core/yaml_document.h"
 #include "envs/registry.h"
 #include "tools/cli.h"
@@ -88,13 +88,6 @@ const char* state_name(CellState s) {
       break;
   }
   return "new";
-}
-
-int available_cores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (::sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
 }
 
 /// ivrl-train next to this executable.
@@ -569,7 +562,7 @@ int sweep(const SweepFlags& flags) {
                     printable(flags.grid), printable(stem)));
   }
   const std::string root = flags.root.empty() ? (fs::path("runs/sweeps") / stem).string() : flags.root;
-  const int cores = available_cores();
+  const int cores = usable_cores();  // a container's CPU quota included
   const int jobs = flags.jobs > 0 ? flags.jobs : std::max(1, cores / 2);
   const int share = std::max(1, cores / jobs);
   const std::string train = train_program();
