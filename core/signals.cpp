@@ -4,6 +4,7 @@
 
 #include <csignal>
 #include <cstdint>
+#include <initializer_list>
 
 namespace ivrl {
 
@@ -11,7 +12,7 @@ namespace {
 
 // The process-wide state a signal handler can touch: the stop signal that arrived, and when (monotonic ms).
 volatile std::sig_atomic_t g_signal = 0;
-std::int64_t g_first_ms = 0;  // written only by the handler (both signals are blocked while it runs) and clear()
+std::int64_t g_first_ms = 0;  // written only by the handler (the stop signals are blocked while it runs) and clear()
 
 std::int64_t monotonic_ms() {  // clock_gettime is async-signal-safe
   timespec now{};
@@ -39,11 +40,14 @@ void StopSignals::install() {
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
-  sigaddset(&action.sa_mask, SIGINT);  // the handlers never interrupt each other
-  sigaddset(&action.sa_mask, SIGTERM);
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, sig);  // never interrupt each other
   action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // A terminal's hangup stops like SIGTERM, unless the process was started to ignore it (nohup, setsid
+  // wrappers): that choice is kept.
+  struct sigaction hangup {};
+  if (sigaction(SIGHUP, nullptr, &hangup) == 0 && hangup.sa_handler != SIG_IGN) sigaction(SIGHUP, &action, nullptr);
 }
 
 bool StopSignals::requested() {

@@ -1,9 +1,9 @@
 #pragma once
-// Graceful stops: SIGINT and SIGTERM set a flag that long-running loops poll at safe points (after an
-// update), so they can write their state and exit 130 instead of dying mid-write. A second signal of the
-// same kind at least kDuplicateWindowMs after the first takes its default action at once, so a repeated
-// Ctrl-C still kills a stuck process; one sooner is the same request arriving twice (a process group's signal
-// that ivrl-sweep also forwards to its runs) and is ignored.
+// Graceful stops: SIGINT, SIGTERM and SIGHUP (a terminal's hangup, unless started ignoring it: nohup) set a flag that
+// long-running loops poll at safe points (after an update), so they can write their state and exit 130 instead of dying
+// mid-write. A second signal of the same kind at least kDuplicateWindowMs after the first takes its default action at
+// once, so a repeated Ctrl-C still kills a stuck process; one sooner is the same request arriving twice (a process
+// group's signal that ivrl-sweep also forwards to its runs) and is ignored.
 
 namespace ivrl {
 
@@ -12,9 +12,9 @@ class StopSignals {
   /// A second signal of the same kind sooner than this after the first is taken as the same request.
   static constexpr int kDuplicateWindowMs = 2000;
 
-  /// Installs the handlers for SIGINT and SIGTERM (idempotent).
+  /// Installs the handlers for SIGINT, SIGTERM and (when not ignored) SIGHUP (idempotent).
   static void install();
-  /// True once SIGINT or SIGTERM arrived.
+  /// True once one of them arrived.
   static bool requested();
   /// The signal that arrived (0: none).
   static int signal();

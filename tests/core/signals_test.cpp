@@ -28,6 +28,26 @@ TEST(StopSignals, SigintAndSigtermSetTheFlagInsteadOfKilling) {
   EXPECT_EQ(kExitInterrupted, 130);
 }
 
+// A terminal's hangup stops a run like SIGTERM; a process started to ignore it (nohup) keeps ignoring it.
+TEST(StopSignals, AHangupStopsUnlessTheProcessWasStartedIgnoringIt) {
+  for (const bool nohup : {false, true}) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      std::signal(SIGHUP, nohup ? SIG_IGN : SIG_DFL);
+      StopSignals::clear();
+      StopSignals::install();
+      std::raise(SIGHUP);
+      if (nohup) ::_exit(StopSignals::requested() ? 5 : 0);
+      ::_exit(StopSignals::signal() == SIGHUP ? 0 : 6);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "nohup " << nohup << ": killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "nohup " << nohup;
+  }
+}
+
 // The first SIGTERM asks for a stop; the same kind again within the window is the same request (a process
 // group's signal that ivrl-sweep also forwards) and changes nothing; one later kills, as SIGTERM's default
 // action does (it used to take a third: the second only restored the default).
