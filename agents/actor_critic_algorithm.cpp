@@ -144,4 +144,17 @@ void ActorCriticAlgorithm::load(const Archive& archive, const torch::Tensor& /*o
   updates_ = steps / (static_cast<std::int64_t>(config_.n_steps) * rewards_.size(0));  // one per full rollout
 }
 
+void ActorCriticAlgorithm::set_gradient_reducer(GradientReducer* reducer) {
+  agent_.set_gradient_reducer(reducer);
+  if (novelty_) novelty_->set_gradient_reducer(reducer);
+}
+
+std::vector<torch::Tensor> ActorCriticAlgorithm::replicated_tensors() {
+  std::vector<torch::Tensor> tensors = Algorithm::replicated_tensors();
+  if (novelty_) {
+    for (const torch::Tensor& t : novelty_->parameters()) tensors.push_back(t);
+  }
+  return tensors;
+}
+
 }  // namespace ivrl::agents

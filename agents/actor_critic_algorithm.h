@@ -41,7 +41,9 @@ class ActorCriticAlgorithm : public Algorithm {
 
   std::vector<int> greedy(const torch::Tensor& obs, const std::vector<std::uint8_t>& starts) override;
   torch::nn::Module& network() override { return agent_.network(); }
-  void set_gradient_reducer(GradientReducer* reducer) override { agent_.set_gradient_reducer(reducer); }
+  void set_gradient_reducer(GradientReducer* reducer) override;
+  /// The network's parameters and buffers, and the novelty bonus's networks when it is on.
+  std::vector<torch::Tensor> replicated_tensors() override;
   void save_model(const std::string& path) override { agent_.save(path); }
   void save(Archive& archive) override;
   void load(const Archive& archive, const torch::Tensor& obs, std::int64_t steps) override;

@@ -129,6 +129,7 @@ torch::Tensor NoveltyBonus::rollout_bonus(const torch::Tensor& obs, const torch:
   last_loss_ = loss.item<double>();
   networks_->optimizer->zero_grad();
   loss.backward();
+  if (reducer_ != nullptr) reducer_->average_gradients(networks_->predictor->parameters());
   networks_->optimizer->step();
   const torch::Tensor raw = per_sample.detach().to(torch::kCPU, torch::kFloat64).view({steps, envs}) *
                             (1.0 - done.to(torch::kFloat64));  // a final observation is the next episode's business
@@ -146,6 +147,12 @@ torch::Tensor NoveltyBonus::rollout_bonus(const torch::Tensor& obs, const torch:
   const torch::Tensor bonus = (raw / rms).to(torch::kFloat32);
   last_bonus_ = bonus.mean().item<double>();
   return bonus;
+}
+
+std::vector<torch::Tensor> NoveltyBonus::parameters() const {
+  std::vector<torch::Tensor> tensors = networks_->target->parameters();
+  for (const torch::Tensor& p : networks_->predictor->parameters()) tensors.push_back(p);
+  return tensors;
 }
 
 void NoveltyBonus::save(Archive& archive) {

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "agents/gradient_reducer.h"
 #include "agents/running_moments.h"
 
 namespace ivrl::agents {
@@ -57,6 +58,12 @@ class NoveltyBonus {
   /// Restores what save() wrote. Throws CheckpointError on a mismatch.
   void load(const Archive& archive);
 
+  /// Averages the predictor's gradients through `reducer` (not owned; null: none) before each of its steps, so
+  /// that a data-parallel world trains one predictor.
+  void set_gradient_reducer(GradientReducer* reducer) { reducer_ = reducer; }
+  /// The target's and the predictor's parameters: what the ranks of a world must hold alike.
+  std::vector<torch::Tensor> parameters() const;
+
  private:
   struct Networks;
   /// `obs` [B, obs...] as float inputs on the device: a pixel observation's newest plane in [0, 1], or the vector.
@@ -68,9 +75,10 @@ class NoveltyBonus {
 
   NoveltyBonusOptions options_;
   std::unique_ptr<Networks> networks_;
-  RunningMoments obs_moments_;     ///< per element of a network input, before normalising
-  RunningMoments return_moments_;  ///< of the envs' discounted novelty sums
-  torch::Tensor novelty_sums_;     ///< [N]: each env's discounted sum so far (never reset: a scale only)
+  RunningMoments obs_moments_;          ///< per element of a network input, before normalising
+  RunningMoments return_moments_;       ///< of the envs' discounted novelty sums
+  torch::Tensor novelty_sums_;          ///< [N]: each env's discounted sum so far (never reset: a scale only)
+  GradientReducer* reducer_ = nullptr;  ///< data-parallel averaging, if any
   double last_loss_ = 0;
   double last_bonus_ = 0;
 };

@@ -126,6 +126,30 @@ TEST(TrainerWorld, TwoRanksWriteOneRunWithBitIdenticalNetworksAndEveryRanksState
   }
 }
 
+// The exploration bonus is part of what a world trains as one: its random target starts alike on every rank
+// (rank 0's) and its predictor steps on gradients averaged over the ranks (each normalises its own inputs).
+TEST(TrainerWorld, TheNoveltyBonusNetworksAreAlikeOnEveryRank) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  const int port = free_local_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    TrainSession s = session("ppo", run);
+    s.config.ac.novelty = 0.02;
+    return train_rank(std::move(s), rank, port);
+  });
+  ASSERT_EQ(codes, (std::vector<int>{0, 0}));
+  const std::string latest = run + "/checkpoints/latest";
+  const CheckpointMeta meta = verify_checkpoint(latest);
+  const Archive zero = state_of(latest + "/state.pt");
+  const Archive one = Archive::from_bytes(read_rank_states(latest, meta).at(0));
+  ASSERT_TRUE(zero.has_child("novelty")) << "no bonus in the checkpoint";
+  const Archive& a = zero.child("novelty");
+  const Archive& b = one.child("novelty");
+  EXPECT_TRUE(same_tensors(a.child("networks"), b.child("networks")));
+  EXPECT_TRUE(same_tensors(a.child("optimizer"), b.child("optimizer")));
+  EXPECT_FALSE(same_tensors(a.child("obs_moments"), b.child("obs_moments")));  // each rank's own inputs
+}
+
 TEST(TrainerWorld, ADamagedOrMissingRankStateIsACheckpointErrorNamingTheFile) {
   ScratchDir scratch;
   const std::string run = scratch.file("run");
