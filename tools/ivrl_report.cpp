@@ -29,6 +29,7 @@
 #include "core/text.h"
 #include "tools/cli.h"
 #include "tools/gnuplot.h"
+#include "tools/score_references.h"
 
 namespace {
 
@@ -124,8 +125,9 @@ class Report {
   BootstrapOptions bootstrap(double confidence = 0.95) const {
     return BootstrapOptions{options_.bootstrap, confidence, static_cast<std::uint64_t>(options_.seed)};
   }
-  /// "mean · IQM [low, high]" of `values` over seeds, or "–".
-  std::string summary(const std::vector<double>& values) const;
+  /// "mean · IQM [low, high]" of `values` over the seeds of a group of `runs` runs ("[–]" for one value; "–"
+  /// for none; "(k of n runs)" when some runs lack the value).
+  std::string summary(const std::vector<double>& values, std::size_t runs) const;
   std::string env_table(const std::string& env, const AlgoRuns& runs) const;
   std::string headline_table() const;
   /// Every group (ALGO or ALGO@VARIANT) of any scenario, in table order; only the IV ones when `iv_only`.
@@ -139,6 +141,7 @@ class Report {
   std::optional<std::string> datablock(const std::string& name, const std::vector<Run>& runs, int column_of_first,
                                        double scale) const;
   std::map<std::string, TaskScores> normalised_scores() const;
+  std::pair<std::vector<std::string>, std::vector<std::string>> referenced_scenarios() const;
   std::string aggregate_table() const;
 
   const Sweep& sweep_;
@@ -147,12 +150,15 @@ class Report {
   std::vector<std::string> figures_;  ///< the PNG files written, in order
 };
 
-std::string Report::summary(const std::vector<double>& values) const {
+std::string Report::summary(const std::vector<double>& values, std::size_t runs) const {
   if (values.empty()) return "–";
+  // Fewer values than runs: some runs lack this one (a missing or non-finite entry); said, not hidden.
+  const std::string of = values.size() < runs ? fmt::format(" ({} of {} runs)", values.size(), runs) : "";
+  if (values.size() < 2) return fmt::format("{:.2f} · {:.2f} [–]{}", values[0], values[0], of);  // no spread
   const TaskScores table{values};
   const Estimate e = stratified_bootstrap(
       table, [](const TaskScores& t) { return interquartile_mean(flatten(t)); }, bootstrap());
-  return fmt::format("{:.2f} · {:.2f} [{:.2f}, {:.2f}]", mean_of(values), e.value, e.low, e.high);
+  return fmt::format("{:.2f} · {:.2f} [{:.2f}, {:.2f}]{}", mean_of(values), e.value, e.low, e.high, of);
 }
 
 std::string Report::env_table(const std::string& env, const AlgoRuns& runs) const {
@@ -168,9 +174,9 @@ std::string Report::env_table(const std::string& env, const AlgoRuns& runs) cons
     };
     const std::vector<double> goal = eval_values(list, "goal_mean");
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", algo, list.size(),
-                      summary(values_of(list, [](const Run& r) { return r.train_score; })),
-                      summary(eval_values(list, "score_mean")), mean_eval("kills_mean"), mean_eval("episode_tics_mean"),
-                      mean_eval("final_health_mean"), mean_eval("final_ammo_mean"),
+                      summary(values_of(list, [](const Run& r) { return r.train_score; }), list.size()),
+                      summary(eval_values(list, "score_mean"), list.size()), mean_eval("kills_mean"),
+                      mean_eval("episode_tics_mean"), mean_eval("final_health_mean"), mean_eval("final_ammo_mean"),
                       goal.empty() ? std::string("–") : fmt::format("{:.0f}%", 100 * mean_of(goal)));
   }
   return md + "\n";
@@ -390,23 +396,27 @@ std::string Report::needs_figure(const std::string& env, const AlgoRuns& runs) {
   return fmt::format("![needs weights on {}]({})\n\n", env, file);
 }
 
-// Per algorithm, its greedy scores normalised per scenario between the worst (0) and the best (1) run of the
-// sweep there (scenarios where all runs score alike are left out).
+// "ENV random R, target T" for each of `envs` (all with a reference).
+std::string reference_list(const std::vector<std::string>& envs) {
+  std::string list;
+  for (const std::string& env : envs) {
+    const tools::ScoreReference ref = *tools::score_reference(env);
+    list += fmt::format("{}{}: random {:g}, target {:g}", list.empty() ? "" : "; ", env, ref.random, ref.target);
+  }
+  return list;
+}
+
+// Per algorithm, its greedy scores normalised per scenario by fixed references, (s − random) / (target − random)
+// (tools/score_references.h); scenarios without a reference are left out.
 std::map<std::string, TaskScores> Report::normalised_scores() const {
   std::map<std::string, TaskScores> by_algo;
   for (const auto& [env, runs] : sweep_.envs) {
-    std::vector<double> all;
-    for (const auto& [algo, list] : runs) {
-      for (const double v : eval_values(list, "score_mean")) all.push_back(v);
-    }
-    if (all.size() < 2) continue;
-    const double lo = *std::min_element(all.begin(), all.end());
-    const double hi = *std::max_element(all.begin(), all.end());
-    if (!(hi > lo)) continue;
+    const std::optional<tools::ScoreReference> ref = tools::score_reference(env);
+    if (!ref) continue;
     for (const auto& [algo, list] : runs) {
       std::vector<double> normalised;
       for (const double v : eval_values(list, "score_mean")) {
-        normalised.push_back((v - lo) / (hi - lo));
+        normalised.push_back((v - ref->random) / (ref->target - ref->random));
       }
       if (!normalised.empty()) by_algo[algo].push_back(std::move(normalised));
     }
@@ -414,8 +424,16 @@ std::map<std::string, TaskScores> Report::normalised_scores() const {
   return by_algo;
 }
 
+/// The scenarios of the sweep that have a fixed reference, and those that do not.
+std::pair<std::vector<std::string>, std::vector<std::string>> Report::referenced_scenarios() const {
+  std::pair<std::vector<std::string>, std::vector<std::string>> split;
+  for (const auto& [env, runs] : sweep_.envs) (tools::score_reference(env) ? split.first : split.second).push_back(env);
+  return split;
+}
+
 std::string Report::aggregate_table() const {
-  if (sweep_.envs.size() < 2) return "";
+  const auto [referenced, others] = referenced_scenarios();
+  if (referenced.size() < 2) return "";
   const std::map<std::string, TaskScores> by_algo = normalised_scores();
   std::vector<std::string> algos;
   for (const auto& [algo, table] : by_algo) algos.push_back(algo);
@@ -426,25 +444,32 @@ std::string Report::aggregate_table() const {
     const TaskScores& table = by_algo.at(algo);
     const Estimate e = stratified_bootstrap(
         table, [](const TaskScores& t) { return interquartile_mean(flatten(t)); }, bootstrap());
-    md += fmt::format("| {} | {} | {} | {:.2f} | {:.2f} [{:.2f}, {:.2f}] |\n", algo, table.size(),
-                      flatten(table).size(), mean_of(flatten(table)), e.value, e.low, e.high);
+    const std::string interval = flatten(table).size() < 2 ? "[–]" : fmt::format("[{:.2f}, {:.2f}]", e.low, e.high);
+    md += fmt::format("| {} | {} | {} | {:.2f} | {:.2f} {} |\n", algo, table.size(), flatten(table).size(),
+                      mean_of(flatten(table)), e.value, interval);
   }
   if (md.empty()) return "";
-  return "### All scenarios\n\nGreedy scores normalised per scenario (0: the worst run of the sweep there, 1: the "
-         "best), the IQM over all runs and scenarios with a stratified-bootstrap 95% interval (runs resampled within "
-         "each scenario).\n\n| algo | scenarios | runs | mean | IQM [95% CI] |\n|---|---|---|---|---|\n" +
-         md + "\n";
+  std::string left_out;
+  for (const std::string& env : others) left_out += (left_out.empty() ? "" : ", ") + env;
+  return "### All scenarios\n\nGreedy scores normalised per scenario by fixed references, (score − random play) / "
+         "(target − random play): 0 is random play, 1 meets issue 14's target (" +
+         reference_list(referenced) +
+         "; tools/score_references.h), so adding runs never moves them. The IQM over all runs and scenarios with a "
+         "stratified-bootstrap 95% interval (runs resampled within each scenario). Compare rows over the same "
+         "scenarios only." +
+         (left_out.empty() ? std::string() : " Without a reference, left out: " + left_out + ".") +
+         "\n\n| algo | scenarios | runs | mean | IQM [95% CI] |\n|---|---|---|---|---|\n" + md + "\n";
 }
 
 std::string Report::profile_figure() {
   const std::map<std::string, TaskScores> by_algo = normalised_scores();
-  if (by_algo.empty()) return "";
+  if (by_algo.empty()) return "";  // no scenario with a reference
   std::vector<double> taus;
-  for (int i = 0; i <= 50; ++i) taus.push_back(i / 50.0);
+  for (int i = 0; i <= 125; ++i) taus.push_back(-0.5 + i / 50.0);
   std::string script =
       "set terminal pngcairo size 1000,560 noenhanced font 'DejaVu Sans,11'\nset output\nset key "
-      "bottom left\nset grid\nset xlabel 'normalised greedy score tau (0: worst run, 1: best run "
-      "of the scenario)'\nset ylabel 'fraction of runs with score > tau'\nset yrange [0:1]\n";
+      "bottom left\nset grid\nset xlabel 'normalised greedy score tau (0: random play, 1: the scenario target)'\nset "
+      "xrange [-0.5:2]\nset ylabel 'fraction of runs with score > tau'\nset yrange [0:1]\n";
   std::string plot;
   int index = 0;
   for (const auto& [algo, table] : by_algo) {
@@ -471,10 +496,12 @@ std::string Report::markdown() {
   md +=
       ".\n\nScores are the scenario's native score. \"Last 100 episodes\" is the training score in the run's "
       "last progress row (exploration on); \"greedy\" is the final greedy evaluation (eval.json). Across seeds: "
-      "the mean, the interquartile mean (the mean of the middle 50% of runs: with fewer than 4 runs, the mean) and "
-      "its 95% percentile interval over ";
+      "the mean, the interquartile mean (the 25% trimmed mean: floor(n/4) runs cut at each end, as rliable's; with "
+      "fewer than 4 runs, the mean) and its 95% percentile interval over ";
   md += fmt::format(
-      "{} stratified-bootstrap resamples (seed {}; Agarwal et al. 2021). Kills, episode tics, health "
+      "{} stratified-bootstrap resamples (seed {}; Agarwal et al. 2021; none for a single run, \"[–]\"). With 3 "
+      "runs the interval is the range of the seeds (each resample repeats one seed with probability 1/27 > 2.5%): "
+      "read it as a range, not as 95% coverage. Kills, episode tics, health "
       "and ammo are the greedy evaluation's, averaged over seeds.\n\n",
       options_.bootstrap, options_.seed);
   md += headline_table();

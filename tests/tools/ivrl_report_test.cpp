@@ -92,9 +92,8 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   EXPECT_NE(md.find("| cartpole | iv-ppo | 4 | health=0.30 kills=0.70 | kills | 4 of 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("arena/iv-ppo/seed2 (2,000 of 2,000 steps)"), std::string::npos) << md;  // unfinished
   EXPECT_NE(md.find("9 finished runs in 2 scenarios; 1 unfinished (left out)"), std::string::npos) << md;
-  // Across scenarios, normalised per scenario (cartpole: (s - 1) / 4; arena: s): iv-ppo {0.75, 0.5, 0.25, 1}
-  // and {1}: mean 0.70, IQM of 5 (cut 1 each side) (0.5 + 0.75 + 1) / 3 = 0.75.
-  EXPECT_NE(md.find("| iv-ppo | 2 | 5 | 0.70 | 0.75 ["), std::string::npos) << md;
+  // Only arena has a fixed reference: no aggregate over one scenario (the profile draws it).
+  EXPECT_EQ(md.find("### All scenarios"), std::string::npos) << md;
   for (const char* png :
        {"score_cartpole.png", "innate_cartpole.png", "needs_cartpole.png", "score_arena.png", "profile.png"}) {
     const std::string data = slurp(out() + "/" + png);
@@ -105,6 +104,41 @@ TEST_F(IvrlReport, TablesHoldTheHandComputedIqmIntervalAndProbabilityOfImproveme
   const std::string first = md;
   ASSERT_EQ(run(root() + " --out " + out() + " --bootstrap 20000").exit_code, 0);
   EXPECT_EQ(slurp(out() + "/report.md"), first);
+}
+
+// Across scenarios a greedy score s is (s − random) / (target − random) by fixed references (Defend the Center:
+// random 0.61, target 18; Defend the Line: 13.05, 22), so runs added to the sweep never move another row.
+TEST_F(IvrlReport, TheAggregateNormalisesByFixedReferencesThatNewRunsDoNotMove) {
+  add_run("defend_the_center", "ppo", 1, 18, 0);        // 1
+  add_run("defend_the_center", "ppo", 2, 0.61, 0);      // 0
+  add_run("defend_the_line", "ppo", 1, 22, 0);          // 1
+  add_run("defend_the_line", "ppo", 2, 13.05, 0);       // 0: ppo {1, 0, 1, 0}, mean 0.5, IQM (0 + 1) / 2
+  add_run("defend_the_center", "iv-ppo", 1, 9.305, 0);  // 0.5
+  add_run("defend_the_line", "iv-ppo", 1, 31.845, 0);   // 2.1
+  add_run("cartpole", "ppo", 1, 100, 0);                // no reference
+  ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| ppo | 2 | 4 | 0.50 | 0.50 [0.00, 1.00] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| iv-ppo | 2 | 2 | 1.30 | 1.30 [1.30, 1.30] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("defend_the_center: random 0.61, target 18; defend_the_line: random 13.05, target 22"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Without a reference, left out: cartpole."), std::string::npos) << md;
+  add_run("defend_the_center", "a2c", 1, 100, 0);  // a new best run there: the others' rows stay as they were
+  ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
+  EXPECT_NE(slurp(out() + "/report.md").find("| ppo | 2 | 4 | 0.50 | 0.50 [0.00, 1.00] |"), std::string::npos);
+}
+
+// A value that some runs of a group lack is averaged over the others, and the cell says so.
+TEST_F(IvrlReport, ACellOverFewerRunsThanItsGroupSaysHowMany) {
+  add_run("cartpole", "ppo", 1, 1, 10);
+  add_run("cartpole", "ppo", 2, 3, 20);
+  add_run("cartpole", "ppo", 3, 5, std::nan(""));
+  ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
+  const std::string md = slurp(out() + "/report.md");
+  EXPECT_NE(md.find("| ppo | 3 | 15.00 · 15.00 [10.00, 20.00] (2 of 3 runs) | 3.00 · 3.00 [1.00, 5.00] |"),
+            std::string::npos)
+      << md;
 }
 
 // Needs weights that are NaN in every row (no finite weight logged): dashes, not "nan", and no run counted as
@@ -214,7 +248,7 @@ TEST_F(IvrlReport, OutOfRangeWrongTypedMissingMisplacedAndLinkedRunsAreNamedAndL
   }
   const std::string md = slurp(out() + "/report.md");
   EXPECT_NE(md.find("1 finished runs in 1 scenarios; 7 damaged (left out)"), std::string::npos) << md;
-  EXPECT_NE(md.find("| ppo | 1 | 10.00 · 10.00 [10.00, 10.00] | 1.00 · 1.00 [1.00, 1.00] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ppo | 1 | 10.00 · 10.00 [–] | 1.00 · 1.00 [–] |"), std::string::npos) << md;  // no spread
 }
 
 TEST_F(IvrlReport, AReportThatFailsLeavesItsOutputDirectoryAsItWas) {
@@ -239,14 +273,14 @@ TEST_F(IvrlReport, AReportThatFailsLeavesItsOutputDirectoryAsItWas) {
     EXPECT_EQ(entry.path().filename().string().rfind(".report.tmp-", 0), std::string::npos) << entry.path();
   }
   // A destination that is not a file is refused before anything moves in.
-  fs::remove(out() + "/profile.png");
-  fs::create_directory(out() + "/profile.png");
+  fs::remove(out() + "/innate_cartpole.png");
+  fs::create_directory(out() + "/innate_cartpole.png");
   const CommandResult blocked = run(root() + " --out " + out());
   EXPECT_EQ(blocked.exit_code, 2) << blocked.err;
-  EXPECT_NE(blocked.err.find(out() + "/profile.png: is not a regular file"), std::string::npos) << blocked.err;
+  EXPECT_NE(blocked.err.find(out() + "/innate_cartpole.png: is not a regular file"), std::string::npos) << blocked.err;
   EXPECT_EQ(slurp(out() + "/report.md"), md);
   EXPECT_EQ(slurp(out() + "/score_cartpole.png"), png);
-  fs::remove_all(out() + "/profile.png");
+  fs::remove_all(out() + "/innate_cartpole.png");
   // The next report replaces it whole.
   ASSERT_EQ(run(root() + " --out " + out()).exit_code, 0);
   EXPECT_NE(slurp(out() + "/report.md").find("3 finished runs"), std::string::npos);
