@@ -1,6 +1,7 @@
 #include "agents/training_log.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/progress.h"
 
@@ -16,7 +17,8 @@ void RecentMean::push(double value) {
 }
 
 double RecentMean::mean() const {
-  return values_.empty() ? 0.0 : sum_ / static_cast<double>(values_.size());
+  // No episode has ended yet: no score, not a score of 0 (progress.csv writes nan, the tools show "–").
+  return values_.empty() ? std::numeric_limits<double>::quiet_NaN() : sum_ / static_cast<double>(values_.size());
 }
 
 TrainingLog::TrainingLog(int num_utilities, int frame_skip)

@@ -13,7 +13,7 @@ struct ProgressRow {
   std::int64_t env_steps = 0;
   std::int64_t frames = 0;
   std::int64_t episodes = 0;
-  double score_mean = 0;          ///< native score, last 100 episodes
+  double score_mean = 0;          ///< native score, last 100 episodes (NaN before the first episode ends)
   double innate_return_mean = 0;  ///< summed innate (or baseline) reward per episode, last 100 episodes
   double episode_tics_mean = 0;
   double agent_steps_per_s = 0;
@@ -21,7 +21,7 @@ struct ProgressRow {
   std::vector<double> needs;    ///< mean needs weights acted with since the last row, per utility
 };
 
-/// Mean of the last (up to) 100 values pushed.
+/// Mean of the last (up to) 100 values pushed; NaN before the first.
 class RecentMean {
  public:
   void push(double value);

@@ -67,6 +67,7 @@ ivrl_add_test(agents_replay_buffer_test TORCH SOURCES agents/replay_buffer_test.
 ivrl_add_test(agents_distributed_test TORCH SOURCES agents/distributed_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_trainer_world_test TORCH SOURCES agents/trainer_world_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_world_row_test SOURCES agents/world_row_test.cpp LIBS ivrl_agents)
+ivrl_add_test(agents_training_log_test SOURCES agents/training_log_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_archive_test TORCH SOURCES agents/archive_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_state_archive_test TORCH SOURCES agents/state_archive_test.cpp LIBS ivrl_agents)
 ivrl_add_test(agents_training_device_test TORCH SOURCES agents/training_device_test.cpp LIBS ivrl_agents)
