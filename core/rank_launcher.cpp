@@ -75,7 +75,6 @@ int launch_ranks(const RankLaunch& launch) {
     ranks.push_back(Rank{ChildProcess::start(launch.argv, options), std::nullopt});  // a throw stops those started
   }
 
-  bool interrupted = false;
   int first_failure = -1;
   bool kill_pending = false;  // SIGKILL for the ranks still running at kill_at
   Clock::time_point kill_at;
@@ -84,7 +83,6 @@ int launch_ranks(const RankLaunch& launch) {
     if (StopSignals::requested()) {
       const int sig = StopSignals::signal();
       StopSignals::clear();  // every signal is forwarded; a rank's second, 2 s or more after its first, kills it
-      interrupted = true;
       for (Rank& r : ranks) r.process.signal(sig);
     }
     for (std::size_t i = 0; i < ranks.size(); ++i) {
@@ -93,7 +91,9 @@ int launch_ranks(const RankLaunch& launch) {
       r.ended = r.process.poll();
       if (!r.ended) continue;
       --running;
-      const bool stopped = interrupted && r.ended->exited && r.ended->status == 130;
+      // 130: the rank stopped at a signal (forwarded by us, or sent to one rank, which the world agrees on:
+      // every rank writes its part of latest and exits 130). Not a failure that must end the others.
+      const bool stopped = r.ended->exited && r.ended->status == kExitInterrupted;
       if (r.ended->ok() || stopped || first_failure >= 0) continue;
       first_failure = static_cast<int>(i);
       fmt::print(stderr, "{}: rank {} of {} ended ({}); stopping the other ranks\n", launch.name, i, launch.nproc,

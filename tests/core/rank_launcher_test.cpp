@@ -95,5 +95,17 @@ TEST(RankLauncher, AForwardedSigintStopsEveryRankWith130) {
   EXPECT_EQ(slurp(dir.file("r1")), "stopped\n");
 }
 
+// A signal sent to one rank (not through the launcher) stops the world too: the ranks agree, each exits 130,
+// and the launcher reports a stop (130), not a failure that needs the others killed.
+TEST(RankLauncher, ARankStoppedByItsOwnSignalIsAStopNotAFailure) {
+  ScratchDir dir;
+  const auto start = Clock::now();
+  const int code = launch_ranks(script(
+      "if [ $RANK = 1 ]; then sleep 0.3; exit 130; fi; sleep 0.6; echo on > " + dir.file("r0") + "; exit 130", 2));
+  EXPECT_EQ(code, 130);
+  EXPECT_EQ(slurp(dir.file("r0")), "on\n");  // not stopped by the launcher: it finished its own way
+  EXPECT_LT(seconds_since(start), 10.0);
+}
+
 }  // namespace
 }  // namespace ivrl
