@@ -15,6 +15,7 @@ add_library(ivrl_agents STATIC
   actor_critic.cpp
   actor_critic_algorithm.cpp
   algorithm.cpp
+  gradient_reducer.cpp
   archive.cpp
   state_archive.cpp
   training_loop.cpp

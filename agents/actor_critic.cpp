@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -362,7 +363,11 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped, double ent_co
     }
     return part.loss;
   });
-  if (reducer_ != nullptr) reducer_->average_gradients(params);
+  bool world_finite = true;  // in a world: no rank's loss was NaN (the averaged gradients would carry it)
+  if (reducer_ != nullptr) {
+    reducer_->average_gradients(params);
+    world_finite = gradients_finite(params);
+  }
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(params, config_.max_grad_norm);
   optimizer_->step();
 
@@ -372,7 +377,7 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped, double ent_co
     for (const LossTerms& part : terms) sum += (part.*term).defined() ? (part.*term).item<double>() : 0.0;
     return sum;
   };
-  metrics.loss = total(&LossTerms::loss);
+  metrics.loss = world_finite ? total(&LossTerms::loss) : std::numeric_limits<double>::quiet_NaN();
   metrics.policy_loss = total(&LossTerms::policy);
   metrics.value_loss = total(&LossTerms::value);
   metrics.needs_loss = total(&LossTerms::needs);

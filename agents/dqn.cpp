@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <limits>
 
 #include "agents/innate_reward.h"
 #include "agents/state_archive.h"
@@ -136,13 +137,17 @@ DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
   const torch::Tensor loss = huber_ ? torch::smooth_l1_loss(q, target) : torch::mse_loss(q, target);
   optimizer_->zero_grad();
   loss.backward();
-  if (reducer_ != nullptr) reducer_->average_gradients(network().parameters());
+  bool world_finite = true;  // in a world: no rank's loss was NaN (the averaged gradients would carry it)
+  if (reducer_ != nullptr) {
+    reducer_->average_gradients(network().parameters());
+    world_finite = gradients_finite(network().parameters());
+  }
   if (config_.max_grad_norm > 0) {
     torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
   }
   optimizer_->step();
   DqnMetrics metrics;
-  metrics.loss = loss.item<double>();
+  metrics.loss = world_finite ? loss.item<double>() : std::numeric_limits<double>::quiet_NaN();
   metrics.q_mean = q.mean().item<double>();
   metrics.target_mean = target.mean().item<double>();
   return metrics;

@@ -16,4 +16,9 @@ class GradientReducer {
   virtual void average_gradients(const std::vector<at::Tensor>& params) = 0;
 };
 
+/// True when every defined gradient of `params` is finite. After an average, every rank gets the same answer:
+/// a rank whose own loss is finite still learns that another rank's was not (the mean carries its NaN), so
+/// the whole world reports the non-finite update at the same step instead of one rank dying alone.
+bool gradients_finite(const std::vector<at::Tensor>& params);
+
 }  // namespace ivrl::agents

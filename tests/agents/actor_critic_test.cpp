@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "envs/cartpole.h"
+#include "tests/agents/nan_from_another_rank.h"
 
 namespace ivrl::agents {
 namespace {
@@ -96,6 +98,17 @@ TEST(ActorCriticAgent, ActsWithLogProbsOfTheChosenActionsAndFixedWeightsForBasel
   // Same seed, same observations: the same samples.
   ActorCriticAgent again(cartpole.spec(), config("ppo", false), torch::kCPU, 3);
   EXPECT_EQ(again.act(obs).actions, sampled.actions);
+}
+
+// In a world, an update whose averaged gradients carry another rank's NaN reports a NaN loss here too.
+TEST(ActorCriticAgent, AnotherRanksNanMakesTheLossNan) {
+  testing::NanFromAnotherRank world;
+  const envs::CartPole cartpole;
+  ActorCriticAgent agent(cartpole.spec(), config("ppo", false), torch::kCPU, 5);
+  const RolloutBuffer buffer = rollout({1.F}, 1);
+  EXPECT_TRUE(std::isfinite(agent.update(buffer, 0.0).loss));
+  agent.set_gradient_reducer(&world);
+  EXPECT_TRUE(std::isnan(agent.update(buffer, 0.0).loss));
 }
 
 TEST(ActorCriticAgent, A2cUpdateMakesThePositiveAdvantageActionMoreLikely) {

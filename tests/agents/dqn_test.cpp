@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "envs/cartpole.h"
+#include "tests/agents/nan_from_another_rank.h"
 
 namespace ivrl::agents {
 namespace {
@@ -106,6 +107,16 @@ TEST(Dqn, TargetsUseTheTargetNetworkAndDoubleQPicksWithTheOnlineOne) {
     const DqnMetrics metrics = agent.update(batch);
     EXPECT_NEAR(metrics.target_mean, expected.mean().item<double>(), 1e-5) << double_q;
   }
+}
+
+// In a world, an update whose averaged gradients are not finite reports a NaN loss on every rank, also on one
+// whose own loss was finite, so all of them stop at the same step.
+TEST(Dqn, AnotherRanksNanMakesTheLossNan) {
+  DqnAgent agent(envs::CartPole().spec(), small(true), torch::kCPU, 2);
+  EXPECT_TRUE(std::isfinite(agent.update(batch_of(8)).loss));
+  testing::NanFromAnotherRank world;
+  agent.set_gradient_reducer(&world);
+  EXPECT_TRUE(std::isnan(agent.update(batch_of(8)).loss));
 }
 
 TEST(Dqn, UpdatesReduceTheTdErrorOnAFixedBatch) {
