@@ -109,6 +109,8 @@ WorldPlace world_place_from(const std::function<const char*(const char*)>& looku
   place.rank = rank == nullptr ? 0 : parse_variable("RANK", rank, 0, place.world_size - 1);
   if (const char* local = lookup("LOCAL_RANK"))
     place.local_rank = parse_variable("LOCAL_RANK", local, 0, kMaxWorldSize - 1);
+  if (const char* local_world = lookup("LOCAL_WORLD_SIZE"))
+    place.local_world_size = parse_variable("LOCAL_WORLD_SIZE", local_world, 1, place.world_size);
   if (const char* port = lookup("MASTER_PORT")) place.master_port = master_port_from(port);
   if (const char* address = lookup("MASTER_ADDR")) {
     const std::string text = address;

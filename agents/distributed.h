@@ -23,13 +23,14 @@ struct WorldPlace {
   int rank = 0;                           ///< RANK: 0 .. world_size − 1; rank 0 hosts the rendezvous
   int world_size = 1;                     ///< WORLD_SIZE: the number of ranks
   int local_rank = 0;                     ///< LOCAL_RANK: index among the ranks of this machine
+  int local_world_size = 1;               ///< LOCAL_WORLD_SIZE: ranks on this machine (torchrun sets it)
   std::string master_addr = "127.0.0.1";  ///< MASTER_ADDR: host of rank 0
   int master_port = 29500;                ///< MASTER_PORT: its TCPStore port
 };
 
-/// The place described by RANK, WORLD_SIZE, LOCAL_RANK, MASTER_ADDR and MASTER_PORT as `lookup` (getenv's
-/// signature) returns them; none set: a single process. Throws ConfigError naming the variable, its value
-/// and what is allowed when one is malformed or they disagree (RANK without WORLD_SIZE, RANK ≥ WORLD_SIZE).
+/// The place described by RANK, WORLD_SIZE, LOCAL_RANK, LOCAL_WORLD_SIZE, MASTER_ADDR and MASTER_PORT as `lookup`
+/// (getenv's signature) returns them; none set: a single process. Throws ConfigError naming the variable, its value and
+/// what is allowed when one is malformed or they disagree (RANK without WORLD_SIZE, RANK ≥ WORLD_SIZE).
 WorldPlace world_place_from(const std::function<const char*(const char*)>& lookup);
 
 /// MASTER_PORT's value as a port (for --nproc, which launches its ranks on it); throws ConfigError naming it.

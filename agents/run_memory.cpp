@@ -86,12 +86,13 @@ std::uint64_t parameters(const envs::EnvSpec& spec, const std::vector<std::int64
 
 std::string MemoryEstimate::describe(const std::string& buffer_name) const {
   const std::string copies = checkpoint > 0 ? " + checkpoint copies " + format_bytes(checkpoint) : "";
-  return fmt::format("libraries {} + envs {} + {} {} + updates {} + network {}{} = {}", format_bytes(process),
+  const std::string ranks = gathered > 0 ? " + other ranks' states " + format_bytes(gathered) : "";
+  return fmt::format("libraries {} + envs {} + {} {} + updates {} + network {}{}{} = {}", format_bytes(process),
                      format_bytes(envs), buffer_name, format_bytes(buffer), format_bytes(update), format_bytes(network),
-                     copies, format_bytes(total()));
+                     copies, ranks, format_bytes(total()));
 }
 
-MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpec& spec) {
+MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, int world_size) {
   MemoryEstimate estimate;
   const auto n = static_cast<std::uint64_t>(config.num_envs);
   estimate.envs = (n + 1) * bytes_per_env(config, spec);  // + the evaluation env
@@ -125,19 +126,40 @@ MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpe
     estimate.network += 40 * gru;
     if (config.ac.novelty > 0) estimate.network += 16 * novelty_parameters(spec);
   }
+  // Another rank's state: its replay (when checkpointed) and its network's parameters and moments.
+  const std::uint64_t rank_state =
+      (is_dqn_family(config.algo) && config.checkpoint_replay ? estimate.buffer : 0) + estimate.network;
+  estimate.gathered = saturating_product(static_cast<std::uint64_t>(std::max(world_size, 1) - 1), rank_state);
   return estimate;
 }
 
-void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std::uint64_t available) {
-  const MemoryEstimate estimate = estimate_run_memory(config, spec);
-  if (estimate.total() <= available) return;
+std::uint64_t machine_memory(const TrainConfig& config, const envs::EnvSpec& spec, const MachineShare& share) {
+  const auto others = static_cast<std::uint64_t>(std::max(share.ranks_here, 1) - (share.rank0_here ? 1 : 0));
+  std::uint64_t need = saturating_product(others, estimate_run_memory(config, spec, 1).total());
+  if (share.rank0_here) {
+    const std::uint64_t rank0 = estimate_run_memory(config, spec, share.world_size).total();
+    if (__builtin_add_overflow(need, rank0, &need)) return std::numeric_limits<std::uint64_t>::max();
+  }
+  return need;
+}
+
+void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std::uint64_t available,
+                      const MachineShare& share) {
+  const std::uint64_t need = machine_memory(config, spec, share);
+  if (need <= available) return;
+  const MemoryEstimate estimate = estimate_run_memory(config, spec, share.rank0_here ? share.world_size : 1);
   const bool dqn = is_dqn_family(config.algo);
   const std::string section = dqn ? "dqn" : "ac";
   // The advice names what to lower for the largest part.
   std::string advice;
-  const std::uint64_t largest =
-      std::max({estimate.envs, estimate.buffer, estimate.update, estimate.network, estimate.checkpoint});
-  if (largest == estimate.checkpoint) {
+  const std::uint64_t largest = std::max(
+      {estimate.envs, estimate.buffer, estimate.update, estimate.network, estimate.checkpoint, estimate.gathered});
+  if (largest == estimate.gathered) {
+    advice = fmt::format(
+        "the world size (now {}) or dqn.buffer_size (now {}), or checkpoint without the replay buffer (--set "
+        "checkpoint_replay=false): rank 0 holds every rank's state while it writes a checkpoint",
+        share.world_size, config.dqn.buffer_size);
+  } else if (largest == estimate.checkpoint) {
     advice = fmt::format(
         "dqn.buffer_size (now {}) or --num-envs (now {}), or checkpoint without the replay "
         "buffer (--set checkpoint_replay=false: a resume then fills it again before learning)",
@@ -156,10 +178,13 @@ void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std:
   } else {
     advice = fmt::format("--num-envs (now {}) or the render size env.game.width x height", config.num_envs);
   }
-  throw UsageError(fmt::format("this run would allocate about {} ({}), more than the {} of memory available; lower {}",
-                               format_bytes(estimate.total()),
-                               estimate.describe(dqn ? "replay buffer" : "rollout buffer"), format_bytes(available),
-                               advice));
+  const std::string together =
+      share.ranks_here > 1 ? fmt::format(", {} for the {} ranks of this machine", format_bytes(need), share.ranks_here)
+                           : "";
+  throw UsageError(
+      fmt::format("this run would allocate about {} ({}){}, more than the {} of memory available; lower {}",
+                  format_bytes(estimate.total()), estimate.describe(dqn ? "replay buffer" : "rollout buffer"), together,
+                  format_bytes(available), advice));
 }
 
 }  // namespace ivrl::agents

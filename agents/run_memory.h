@@ -25,11 +25,14 @@ struct MemoryEstimate {
   /// Center, a full 20,000-slot buffer of 141 MB, checkpointed: peak RSS 632 MB, 358 MB with
   /// checkpoint_replay false; estimated 698 and 415 MB)
   std::uint64_t checkpoint = 0;
+  /// Rank 0 of a world of W: the other W − 1 ranks' states (each a replay buffer with checkpoint_replay, and
+  /// its network with optimizer moments), which it holds at once while it writes or reads a checkpoint.
+  std::uint64_t gathered = 0;
 
   /// The sum, saturating at the largest value (a hostile size must not wrap round to a small one).
   std::uint64_t total() const {
     std::uint64_t sum = 0;
-    for (const std::uint64_t part : {process, envs, buffer, update, network, checkpoint}) {
+    for (const std::uint64_t part : {process, envs, buffer, update, network, checkpoint, gathered}) {
       if (__builtin_add_overflow(sum, part, &sum)) return std::numeric_limits<std::uint64_t>::max();
     }
     return sum;
@@ -39,11 +42,23 @@ struct MemoryEstimate {
   std::string describe(const std::string& buffer_name) const;
 };
 
-/// The estimate for `config` on an env with `spec`.
-MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpec& spec);
+/// The estimate for `config` on an env with `spec`, for rank 0 of a world of `world_size` (1: a single run).
+MemoryEstimate estimate_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, int world_size = 1);
 
-/// Throws UsageError naming the estimate, the memory available and what to lower when the run would need
-/// more than `available` bytes.
-void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std::uint64_t available);
+/// Where this machine's ranks stand in their world: how many share its memory, and whether rank 0 (which
+/// gathers every rank's state at a checkpoint) is one of them.
+struct MachineShare {
+  int world_size = 1;      ///< ranks in the world
+  int ranks_here = 1;      ///< ranks on this machine (--nproc, or torchrun's LOCAL_WORLD_SIZE)
+  bool rank0_here = true;  ///< rank 0 is one of them
+};
+
+/// What the ranks of this machine need together: rank 0's estimate (when here) and the others'.
+std::uint64_t machine_memory(const TrainConfig& config, const envs::EnvSpec& spec, const MachineShare& share);
+
+/// Throws UsageError naming the estimate, the memory available and what to lower when the ranks of this
+/// machine (one, for a single run) would need more than `available` bytes together.
+void check_run_memory(const TrainConfig& config, const envs::EnvSpec& spec, std::uint64_t available,
+                      const MachineShare& share = {});
 
 }  // namespace ivrl::agents

@@ -79,6 +79,21 @@ WorldFlags world_flags(const RunFlags& run, const torch::Device& device) {
   return world;
 }
 
+// The ranks that share this machine's memory: --nproc's N (rank 0 among them), else this process's world
+// place (torchrun's LOCAL_WORLD_SIZE; rank 0 is here when this machine's first rank is rank 0).
+agents::MachineShare machine_share(const WorldFlags& world, const agents::WorldPlace& place) {
+  agents::MachineShare share;
+  if (world.nproc > 0) {
+    share.world_size = world.nproc;
+    share.ranks_here = world.nproc;
+    return share;
+  }
+  share.world_size = place.world_size;
+  share.ranks_here = place.local_world_size;
+  share.rank0_here = place.rank - place.local_rank == 0;
+  return share;
+}
+
 int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector<std::string>& rank_argv, char** argv) {
   agents::TrainConfig config;
   ConfigSchema schema;
@@ -98,9 +113,8 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
   networks::configure_torch(config.torch_threads);
   config.env.scenario_text = envs::scenario_text_of(config.env);  // the scenario file is read once, here
   envs::EnvSpec spec = envs::make_env_factory(config.env)(0)->spec();
-  // Ranks started here share this machine's memory.
-  agents::check_run_memory(config, spec,
-                           available_memory_bytes() / static_cast<std::uint64_t>(std::max(world.nproc, 1)));
+  // The ranks of this machine share its memory: --nproc's (rank 0 among them), or torchrun's LOCAL_WORLD_SIZE.
+  agents::check_run_memory(config, spec, available_memory_bytes(), machine_share(world, place));
   agents::TrainSession session;
   session.config_yaml = to_yaml(schema);
   session.run_path =

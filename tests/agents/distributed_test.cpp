@@ -47,6 +47,8 @@ TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
   EXPECT_EQ(second.local_rank, 1);
   EXPECT_EQ(second.master_addr, "node-7");
   EXPECT_EQ(second.master_port, 29511);
+  EXPECT_EQ(second.local_world_size, 1);  // unset: one rank on this machine
+  EXPECT_EQ(with({{"RANK", "1"}, {"WORLD_SIZE", "4"}, {"LOCAL_WORLD_SIZE", "2"}}).local_world_size, 2);
   auto error_of = [&](std::map<std::string, std::string> vars) {
     try {
       with(std::move(vars));
@@ -71,6 +73,8 @@ TEST(WorldPlace, ReadsTorchrunsVariablesAndRejectsMalformedOnes) {
             std::string::npos);
   EXPECT_NE(error_of({{"RANK", " 1"}, {"WORLD_SIZE", "2"}}).find("RANK=' 1'"), std::string::npos);
   EXPECT_NE(error_of({{"RANK", "+1"}, {"WORLD_SIZE", "2"}}).find("RANK='+1'"), std::string::npos);
+  EXPECT_EQ(error_of({{"RANK", "0"}, {"WORLD_SIZE", "2"}, {"LOCAL_WORLD_SIZE", "3"}}),
+            "environment variable LOCAL_WORLD_SIZE='3' is not an integer in [1, 2]; set it as torchrun does");
 }
 
 // A small regression model and a fixed batch of 2·B samples; rank r trains on half r.

@@ -70,6 +70,32 @@ TEST(RunMemory, ACheckpointOfTheReplayBufferIsCountedTwiceMore) {
   EXPECT_NO_THROW(check_run_memory(config, spec, 16000000000ULL));
 }
 
+// Rank 0 of a world holds every other rank's state while it writes a checkpoint (each a replay buffer here):
+// (W + 2) buffers at its peak; the ranks of one machine share its memory, rank 0 among them or not.
+TEST(RunMemory, RankZeroCountsEveryRanksStateAndAMachineItsRanks) {
+  TrainConfig config = million_slot_dqn();
+  const envs::EnvSpec spec = stacked_pixels();
+  const MemoryEstimate alone = estimate_run_memory(config, spec);
+  EXPECT_EQ(alone.gathered, 0U);
+  const MemoryEstimate rank0 = estimate_run_memory(config, spec, 4);
+  EXPECT_EQ(rank0.gathered, 3 * (alone.buffer + alone.network));
+  EXPECT_NE(rank0.describe("replay buffer").find(" + other ranks' states 21.4 GB = "), std::string::npos)
+      << rank0.describe("replay buffer");
+  EXPECT_EQ(machine_memory(config, spec, MachineShare{4, 4, true}), rank0.total() + 3 * alone.total());
+  EXPECT_EQ(machine_memory(config, spec, MachineShare{4, 2, false}), 2 * alone.total());  // another node's ranks
+  EXPECT_EQ(machine_memory(config, spec, MachineShare{}), alone.total());
+  // Each rank fits 32 GB, but rank 0's checkpoint of a world of 4 does not: refused, naming the world.
+  EXPECT_NO_THROW(check_run_memory(config, spec, 32000000000ULL, MachineShare{4, 1, false}));
+  try {
+    check_run_memory(config, spec, 32000000000ULL, MachineShare{4, 1, true});
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("lower the world size (now 4)"), std::string::npos) << e.what();
+  }
+  config.checkpoint_replay = false;  // then a rank's state is its network only
+  EXPECT_EQ(estimate_run_memory(config, spec, 4).gathered, 3 * alone.network);
+}
+
 TEST(RunMemory, ARunThatCannotFitIsRefusedWithWhatToLower) {
   TrainConfig config;
   config.algo = "ppo";
