@@ -95,6 +95,26 @@ std::string inert_because(const TrainConfig& config, const std::string& key) {
   if (key == "dqn.epsilon_episodes" && config.dqn.epsilon_schedule != "episodes") {
     return "the episodes schedule's, and dqn.epsilon_schedule is steps";
   }
+  const bool innate = is_dqn_family(config.algo) ? config.dqn.innate : config.ac.innate;
+  if (is_any(key, {"ac.needs_lr", "ac.needs_coef"}) && !config.ac.innate) {
+    return fmt::format("the needs head's, and --algo {} has none (only IV-A2C and IV-PPO do)", config.algo);
+  }
+  if (key == "ac.rmsprop_alpha" && config.ac.optimizer != "rmsprop") {
+    return fmt::format("RMSprop's, and ac.optimizer is {}", config.ac.optimizer);
+  }
+  if (is_any(key, {"ac.reward", "ac.fixed_weight", "dqn.reward", "dqn.fixed_weight"}) && innate) {
+    return fmt::format("the baselines' reward, and --algo {} weighs the utilities by its needs", config.algo);
+  }
+  if ((key == "ac.fixed_weight" && config.ac.reward == "native") ||
+      (key == "dqn.fixed_weight" && config.dqn.reward == "native")) {
+    return "the fixed weights', and the reward is the native one";
+  }
+  if (key == "checkpoint_replay" && !is_dqn_family(config.algo)) {
+    return fmt::format("the replay buffer's, and --algo {} has none", config.algo);
+  }
+  if (key == "eval_periodic_episodes" && config.eval_interval == 0) {
+    return "the periodic evaluations', and eval_interval is 0 (none)";
+  }
   if (is_any(key, {"ac.cnn", "dqn.cnn"}) && !pixels) {
     return fmt::format("a pixel encoder's, and {}'s observations are vectors", config.env.name);
   }

@@ -51,11 +51,24 @@ struct TrainFlags {
     apply_flag(schema, "num_envs", "--num-envs", num_envs);
     apply_flag(schema, "device", "--device", device);
     for (const std::string& assignment : sets) apply_override(schema, assignment);
+    check_algo_and_env_from_flags(schema);
     out.apply_algorithm();
     agents::check_settings_apply(out, schema);
   }
 
  private:
+  // Throws ConfigError when --config or --set chose the algorithm or the env: the preset was picked from
+  // --algo and --env, so another one would train with settings meant for something else.
+  static void check_algo_and_env_from_flags(const ConfigSchema& schema) {
+    for (const AssignedField& field : assigned_fields(schema)) {
+      const char* flag = field.key == "algo" ? "--algo" : field.key == "env.name" ? "--env" : nullptr;
+      if (flag == nullptr) continue;
+      throw ConfigError(
+          fmt::format("{}: {} is chosen by {}, which also picks the preset; remove it and pass {} instead",
+                      field.source, field.key, flag, flag));
+    }
+  }
+
   // Loads the preset for (algo, env): a named preset must exist; the default "tuned" may be absent.
   void apply_preset(ConfigSchema& schema) const {
     const std::vector<PresetLayer> layers = preset_layers(preset, algo, env);

@@ -117,6 +117,32 @@ TEST(TrainConfig, SettingsTheirOwnSectionIgnoresHereAreRefused) {
   EXPECT_EQ(settings_error("ppo", "env:\n  name: basic\nac:\n  cnn: light\n"), "");
 }
 
+// Needs settings without a needs head, RMSprop's smoothing under Adam, a baseline's reward under an IV agent,
+// fixed weights under the native reward, the replay's checkpoint without one, and periodic evaluations' size
+// with none scheduled: each does nothing, so each is refused.
+TEST(TrainConfig, SettingsOfAPartTheRunLacksAreRefused) {
+  EXPECT_EQ(settings_error("a2c", "ac:\n  needs_lr: 0.01\n"),
+            "user.yaml:2: ac.needs_lr is the needs head's, and --algo a2c has none (only IV-A2C and IV-PPO do); it "
+            "would be ignored, so remove it");
+  EXPECT_EQ(settings_error("iv-a2c", "ac:\n  needs_lr: 0.01\n  needs_coef: 2\n"), "");
+  EXPECT_NE(settings_error("ppo", "ac:\n  optimizer: adam\n  rmsprop_alpha: 0.5\n")
+                .find("RMSprop's, and ac.optimizer is adam"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("a2c", "ac:\n  optimizer: rmsprop\n  rmsprop_alpha: 0.5\n"), "");
+  EXPECT_NE(settings_error("iv-a2c", "ac:\n  reward: native\n").find("weighs the utilities by its needs"),
+            std::string::npos);
+  EXPECT_NE(settings_error("iv-dqn", "dqn:\n  fixed_weight: 3\n").find("weighs the utilities by its needs"),
+            std::string::npos);
+  EXPECT_NE(settings_error("dqn", "dqn:\n  reward: native\n  fixed_weight: 3\n").find("the reward is the native one"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("a2c", "ac:\n  fixed_weight: 3\n"), "");
+  EXPECT_NE(settings_error("ppo", "checkpoint_replay: false\n").find("--algo ppo has none"), std::string::npos);
+  EXPECT_EQ(settings_error("dqn", "checkpoint_replay: false\n"), "");
+  EXPECT_NE(settings_error("ppo", "eval_interval: 0\neval_periodic_episodes: 5\n").find("eval_interval is 0"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("ppo", "eval_periodic_episodes: 5\n"), "");
+}
+
 TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibatch) {
   EXPECT_EQ(settings_error("ppo", "ac:\n  gru: 64\n  trunk: separate\n"),
             "user.yaml:2: ac.gru is 64 but ac.trunk is separate; a recurrent policy needs one shared trunk, so set "

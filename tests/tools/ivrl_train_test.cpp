@@ -76,6 +76,13 @@ TEST_F(IvrlTrain, BadInputIsOneLineAndLeavesNoRunDirectory) {
   expect_bad_input("--algo dqn --env cartpole --set dqn.gama=0.9 --run-dir " + run, "did you mean 'gamma'?");
   expect_bad_input("--algo dqn --env cartpole --steps -5 --run-dir " + run, "--steps -5");
   expect_bad_input("--algo dqn --env cartpole --device tpu --run-dir " + run, "device = 'tpu'");
+  // The preset follows --algo and --env: a file or --set that chose another would train it on wrong settings.
+  expect_bad_input("--algo dqn --env cartpole --set algo=ppo --run-dir " + run,
+                   "--set algo=ppo: algo is chosen by --algo, which also picks the preset; remove it and pass --algo "
+                   "instead");
+  write_text(dir_.file("other-env.yaml"), "env:\n  name: lure\n");
+  expect_bad_input("--algo dqn --env cartpole --config " + dir_.file("other-env.yaml") + " --run-dir " + run,
+                   "other-env.yaml:2: env.name is chosen by --env");
   write_text(dir_.file("bad.yaml"), "dqn:\n  loss: l1\n");
   expect_bad_input("--algo dqn --env cartpole --config " + dir_.file("bad.yaml") + " --run-dir " + run,
                    "bad.yaml:2: dqn.loss = 'l1'");

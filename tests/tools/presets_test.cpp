@@ -81,6 +81,10 @@ TEST(Presets, LayersApplyInOrderAndGiveTheDocumentedValues) {
   EXPECT_EQ(ppo.ac.trunk, "shared");
   EXPECT_DOUBLE_EQ(ppo.ac.critic_lr, 0.0001);
   EXPECT_EQ(ppo.ac.epochs, iv_ppo.ac.epochs);
+  // The needs head's lr is the IV agents' own (a baseline has no needs head to set it for).
+  EXPECT_DOUBLE_EQ(iv_ppo.ac.needs_lr, 0.0001);
+  EXPECT_DOUBLE_EQ(resolve("paper", "iv-a2c", "arena").ac.needs_lr, 0.0001);
+  EXPECT_DOUBLE_EQ(resolve("paper", "a2c", "arena").ac.needs_lr, 0);
 
   const agents::TrainConfig paper_dqn = resolve("paper", "iv-dqn", "deadly_corridor");
   EXPECT_EQ(paper_dqn.env.game.width, 640);

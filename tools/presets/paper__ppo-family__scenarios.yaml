@@ -16,7 +16,6 @@ ac:
   optimizer: adam
   lr: 0.0001
   critic_lr: 0.0001
-  needs_lr: 0.0001
   ent_coef: 0.001
   vf_coef: 0.5
   max_grad_norm: 0.5
