@@ -60,7 +60,9 @@ FramePipelineEnv::FramePipelineEnv(std::unique_ptr<Env> inner, const FramePipeli
   const std::size_t in_plane = static_cast<std::size_t>(in_height_) * static_cast<std::size_t>(in_width_);
   raw_.resize(in.obs_bytes());
   if (in_channels_ == 3 && out_channels_ == 1 && !inner_gray_) gray_.resize(in_plane);
-  if (crop_w_ >= config.width && crop_h_ >= config.height) {
+  // The area kernel whenever an axis shrinks: cv::resize averages areas only when both do (with one axis
+  // enlarged it takes 2 of the shrinking axis's pixels, so a thin bar can vanish).
+  if (crop_w_ >= config.width || crop_h_ >= config.height) {
     shrink_ = std::make_unique<AreaResizer>(crop_w_, crop_h_, config.width, config.height);
   }
   stack_.resize(frame_bytes_ * static_cast<std::size_t>(config.stack));

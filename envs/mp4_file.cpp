@@ -23,8 +23,10 @@ void check_mp4_name(const std::string& path, const std::string& flag) {
 
 Mp4File::Mp4File(const std::string& path, double fps, int width, int height) : path_(path), file_(path) {
   // FFmpeg explicitly: no silent fall-through to other backends (and their warnings) on failure.
-  writer_ = std::make_unique<cv::VideoWriter>(file_.temp(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                                              fps, cv::Size(width, height), true);
+  // As a file: URL, so FFmpeg never reads a name like "run-10:00.mp4" or "pipe:1/v.mp4" as another protocol.
+  const std::string url = "file:" + std::filesystem::absolute(file_.temp()).string();
+  writer_ = std::make_unique<cv::VideoWriter>(url, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+                                              cv::Size(width, height), true);
   if (!writer_->isOpened()) {
     throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
   }

@@ -63,6 +63,9 @@ std::string inert_env_setting(const EnvConfig& config, const std::string& key) {
   if ((starts("game.") || starts("frames.")) && !is_scenario(config)) {
     return fmt::format("a setting of the first-person scenarios, and the env is {}", config.name);
   }
+  if (starts("frames.") && key != "frames.enabled" && !config.frames.enabled) {
+    return "a frame pipeline setting, and env.frames.enabled is false (raw frames, no crop, resize or stack)";
+  }
   if (starts("cartpole.") && config.name != "cartpole") {
     return fmt::format("a CartPole setting, and the env is {}", config.name);
   }

@@ -141,6 +141,10 @@ TEST(TrainConfig, SettingsOfAPartTheRunLacksAreRefused) {
   EXPECT_NE(settings_error("ppo", "eval_interval: 0\neval_periodic_episodes: 5\n").find("eval_interval is 0"),
             std::string::npos);
   EXPECT_EQ(settings_error("ppo", "eval_periodic_episodes: 5\n"), "");
+  EXPECT_NE(settings_error("ppo", "env:\n  name: basic\n  frames:\n    stack: 8\n")
+                .find("env.frames.stack is a frame pipeline setting, and env.frames.enabled is false"),
+            std::string::npos);
+  EXPECT_EQ(settings_error("ppo", "env:\n  name: basic\n  frames:\n    enabled: true\n    stack: 8\n"), "");
 }
 
 TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibatch) {

@@ -103,6 +103,41 @@ TEST(FramePipeline, EnlargingACropIsOpenCvsInterArea) {
   EXPECT_EQ(obs, std::vector<std::uint8_t>(expected.datastart, expected.dataend));
 }
 
+// One axis shrinking (64 → 8 columns) and the other enlarged (8 → 16 rows): the shrinking axis is still area
+// averaged, so a one-column bright bar at x = 3 is 255 / 8 ≈ 32 in output column 0 of every row (OpenCV's
+// INTER_AREA interpolates here and dropped it to 0).
+TEST(FramePipeline, AShrinkingAxisIsAreaAveragedWhenTheOtherEnlarges) {
+  class BarEnv final : public Env {
+   public:
+    BarEnv() {
+      spec_.name = "bar";
+      spec_.obs_type = ObsType::kPixels;
+      spec_.obs_shape = {1, 8, 64};
+      spec_.num_actions = 1;
+      spec_.utilities = {{"u", 1.F, ""}};
+    }
+    const EnvSpec& spec() const override { return spec_; }
+    void reset(std::uint64_t, ObsSlot obs) override { draw(obs); }
+    StepResult step(int, ObsSlot obs) override {
+      draw(obs);
+      return StepResult{};
+    }
+
+   private:
+    static void draw(ObsSlot obs) {
+      for (std::size_t i = 0; i < obs.size(); ++i) obs[i] = i % 64 == 3 ? 255 : 0;
+    }
+    EnvSpec spec_;
+  };
+  FramePipelineEnv env(std::make_unique<BarEnv>(), config(8, 16, 1));
+  std::vector<std::uint8_t> obs(env.spec().obs_bytes());
+  env.reset(0, ObsSlot(obs.data(), obs.size()));
+  for (int y = 0; y < 16; ++y) {
+    EXPECT_EQ(obs[static_cast<std::size_t>(y * 8)], 32) << "row " << y;
+    for (int x = 1; x < 8; ++x) EXPECT_EQ(obs[static_cast<std::size_t>(y * 8 + x)], 0) << y << ", " << x;
+  }
+}
+
 TEST(FramePipeline, StackStartsFilledWithTheFirstFrameAndShiftsOldestFirst) {
   FramePipelineEnv env(std::make_unique<BlockEnv>(1, 4, 4), config(2, 2, 4));
   EXPECT_EQ(env.spec().obs_shape, (std::vector<int>{4, 2, 2}));

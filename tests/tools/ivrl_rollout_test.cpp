@@ -80,6 +80,11 @@ TEST_F(IvrlRollout, WritesAVideo) {
     ASSERT_EQ(stacked.exit_code, 0) << frames << ": " << stacked.err;
     EXPECT_GT(std::filesystem::file_size(dir_.file("stacked.mp4")), 1000U) << frames;
   }
+  // A relative name with a colon (a time stamp) is a file, not an FFmpeg protocol ("a-1:" was one).
+  const CommandResult stamped = run_command(
+      "cd " + dir_.path().string() + " && " + binary_ + " --env basic --episodes 1 --video 'a-1:2.mp4'", dir_);
+  ASSERT_EQ(stamped.exit_code, 0) << stamped.err;
+  EXPECT_GT(std::filesystem::file_size(dir_.file("a-1:2.mp4")), 1000U);
   // CartPole has no pixels: one line before any work (it was a division by zero, SIGFPE).
   expect_bad_input("--env cartpole --episodes 1 --video " + dir_.file("c.mp4"),
                    "--video: env 'cartpole' has no pixel observation to record");
