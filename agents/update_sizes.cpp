@@ -47,7 +47,8 @@ void check_replay_sizes(const TrainConfig& config, const ConfigSchema& schema) {
   }
   // The first update follows the first vector step at or past learning_starts (at least one): each env has
   // then stepped that many times, and needs n_step steps for one whole n-step window.
-  const std::int64_t vector_steps = std::max<std::int64_t>(1, (dqn.learning_starts + envs - 1) / envs);
+  const std::int64_t vector_steps =  // ceil(learning_starts / envs), without overflowing near INT64_MAX
+      std::max<std::int64_t>(1, dqn.learning_starts / envs + (dqn.learning_starts % envs != 0 ? 1 : 0));
   if (vector_steps < dqn.n_step) {
     const std::int64_t least = (static_cast<std::int64_t>(dqn.n_step) - 1) * envs + 1;
     throw ConfigError(fmt::format(

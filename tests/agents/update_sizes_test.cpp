@@ -46,6 +46,8 @@ TEST(UpdateSizes, ABatchNoLargerThanTheBufferAndLearningOnlyOnceAnNStepWindowExi
   EXPECT_EQ(sizes_error("iv-dqn", "num_envs: 4\ndqn:\n  n_step: 3\n  learning_starts: 9\n"), "");
   // 1-step returns can start at once (the first update follows the first step).
   EXPECT_EQ(sizes_error("dqn", "dqn:\n  learning_starts: 0\n"), "");
+  // The largest learning_starts is far past any window (its rounding up overflowed to a negative count).
+  EXPECT_EQ(sizes_error("dqn", "num_envs: 2\ndqn:\n  n_step: 3\n  learning_starts: 9223372036854775807\n"), "");
 }
 
 TEST(UpdateSizes, MinibatchesAndUpdateChunksAreNoMoreThanTheSamplesOrSequencesTheySplit) {
