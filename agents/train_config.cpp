@@ -159,20 +159,42 @@ void check_settings_apply(const TrainConfig& config, const ConfigSchema& schema)
 
 namespace {
 
-// A config's settings as plain YAML lines (values only: no doc comments, so rewording a doc line changes
-// nothing), without the top-level keys in `ignored`.
+// A config's settings as "dotted.key: value" lines in schema order (values only: no doc comments, so rewording
+// a doc line changes nothing), without the top-level keys in `ignored` and without the settings this config
+// does not use (the other algorithm family's section, env settings of another kind of env), so a default that
+// changed there since the run started does not block its resume.
 std::vector<std::string> comparable_lines(const std::string& yaml, const std::string& source,
                                           const std::vector<std::string>& ignored) {
   TrainConfig config;
   ConfigSchema schema;
   config.describe(schema);
   load_yaml_string(yaml, source, schema);
+  std::vector<std::string> present;  // keys the text sets: one it lacks (an older version's file) is no default
+  for (const AssignedField& field : assigned_fields(schema)) present.push_back(field.key);
+  const bool dqn = is_dqn_family(config.algo);
   std::vector<std::string> lines;
+  std::vector<std::pair<std::size_t, std::string>> sections;  // (indent, name) of the open mappings
   std::istringstream in(to_plain_yaml(schema));
   for (std::string line; std::getline(in, line);) {
-    const bool skip = std::any_of(ignored.begin(), ignored.end(),
-                                  [&](const std::string& key) { return line.rfind(key + ":", 0) == 0; });
-    if (!skip) lines.push_back(line);
+    const std::size_t indent = line.find_first_not_of(' ');
+    if (indent == std::string::npos) continue;
+    while (!sections.empty() && sections.back().first >= indent) sections.pop_back();
+    const std::string text = line.substr(indent);
+    const std::size_t colon = text.find(':');
+    std::string key;
+    for (const auto& [depth, name] : sections) key += name + ".";
+    key += text.substr(0, colon);
+    if (colon + 1 == text.size()) {  // a mapping opens
+      sections.emplace_back(indent, text.substr(0, colon));
+      continue;
+    }
+    const auto starts = [&](const char* prefix) { return key.rfind(prefix, 0) == 0; };
+    const bool top_ignored = std::find(ignored.begin(), ignored.end(), key) != ignored.end();
+    const bool unused = (starts("ac.") && dqn) || (starts("dqn.") && !dqn) ||
+                        (starts("env.") && !envs::inert_env_setting(config.env, key.substr(4)).empty());
+    if (top_ignored || unused) continue;
+    const bool missing = std::find(present.begin(), present.end(), key) == present.end();
+    lines.push_back(missing ? key + ": (not in " + source + ")" : key + text.substr(colon));
   }
   return lines;
 }

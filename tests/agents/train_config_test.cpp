@@ -147,6 +147,41 @@ TEST(TrainConfig, SettingsOfAPartTheRunLacksAreRefused) {
   EXPECT_EQ(settings_error("ppo", "env:\n  name: basic\n  frames:\n    enabled: true\n    stack: 8\n"), "");
 }
 
+// A resume compares what the run uses: a default that changed in the other family's section (or in settings
+// of another kind of env) since the run started is no difference; one it uses is named by its dotted key.
+TEST(TrainConfig, AConfigDifferenceIsNamedByItsKeyAndLeavesOutWhatTheRunDoesNotUse) {
+  const auto yaml_of = [](double ac_lr, double dqn_lr, int cartpole_steps) {
+    TrainConfig c;
+    ConfigSchema schema;
+    c.describe(schema);
+    c.algo = "dqn";
+    c.ac.lr = ac_lr;
+    c.dqn.lr = dqn_lr;
+    c.env.cartpole.max_steps = cartpole_steps;
+    c.env.game.frame_skip = 7;  // a scenario's setting, on CartPole
+    return to_yaml(schema);
+  };
+  const std::string stored = yaml_of(0.0005, 0.0001, 500);
+  EXPECT_FALSE(config_difference(stored, "stored", yaml_of(0.0007, 0.0001, 500), "now", {}).has_value());
+  const std::optional<ConfigDifference> d =
+      config_difference(stored, "stored", yaml_of(0.0005, 0.0002, 500), "now", {});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->stored, "dqn.lr: 0.0001");
+  EXPECT_EQ(d->now, "dqn.lr: 0.0002");
+  const std::optional<ConfigDifference> env =
+      config_difference(stored, "stored", yaml_of(0.0005, 0.0001, 200), "now", {});
+  ASSERT_TRUE(env.has_value());
+  EXPECT_EQ(env->stored, "env.cartpole.max_steps: 500");
+  // A key the stored file lacks (written before the key existed) is not taken to be today's default.
+  std::string older = stored;
+  const std::size_t line = older.find("  n_step:");
+  ASSERT_NE(line, std::string::npos);
+  older.erase(line, older.find('\n', line) + 1 - line);
+  const std::optional<ConfigDifference> gone = config_difference(older, "config.yaml", stored, "now", {});
+  ASSERT_TRUE(gone.has_value());
+  EXPECT_EQ(gone->stored, "dqn.n_step: (not in config.yaml)");
+}
+
 TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibatch) {
   EXPECT_EQ(settings_error("ppo", "ac:\n  gru: 64\n  trunk: separate\n"),
             "user.yaml:2: ac.gru is 64 but ac.trunk is separate; a recurrent policy needs one shared trunk, so set "
