@@ -169,8 +169,6 @@ std::vector<std::string> comparable_lines(const std::string& yaml, const std::st
   ConfigSchema schema;
   config.describe(schema);
   load_yaml_string(yaml, source, schema);
-  std::vector<std::string> present;  // keys the text sets: one it lacks (an older version's file) is no default
-  for (const AssignedField& field : assigned_fields(schema)) present.push_back(field.key);
   const bool dqn = is_dqn_family(config.algo);
   std::vector<std::string> lines;
   std::vector<std::pair<std::size_t, std::string>> sections;  // (indent, name) of the open mappings
@@ -192,9 +190,9 @@ std::vector<std::string> comparable_lines(const std::string& yaml, const std::st
     const bool top_ignored = std::find(ignored.begin(), ignored.end(), key) != ignored.end();
     const bool unused = (starts("ac.") && dqn) || (starts("dqn.") && !dqn) ||
                         (starts("env.") && !envs::inert_env_setting(config.env, key.substr(4)).empty());
-    if (top_ignored || unused) continue;
-    const bool missing = std::find(present.begin(), present.end(), key) == present.end();
-    lines.push_back(missing ? key + ": (not in " + source + ")" : key + text.substr(colon));
+    // A key the text lacks (a file of a version before the key existed) takes its default, which new keys
+    // keep at the behaviour before them: committed runs of earlier builds still match their grids.
+    if (!top_ignored && !unused) lines.push_back(key + text.substr(colon));
   }
   return lines;
 }

@@ -172,14 +172,13 @@ TEST(TrainConfig, AConfigDifferenceIsNamedByItsKeyAndLeavesOutWhatTheRunDoesNotU
       config_difference(stored, "stored", yaml_of(0.0005, 0.0001, 200), "now", {});
   ASSERT_TRUE(env.has_value());
   EXPECT_EQ(env->stored, "env.cartpole.max_steps: 500");
-  // A key the stored file lacks (written before the key existed) is not taken to be today's default.
+  // A key the stored file lacks (a file written before the key existed) takes its default, which keeps the
+  // behaviour from before the key: runs of earlier builds still resume and match their grids.
   std::string older = stored;
   const std::size_t line = older.find("  n_step:");
   ASSERT_NE(line, std::string::npos);
   older.erase(line, older.find('\n', line) + 1 - line);
-  const std::optional<ConfigDifference> gone = config_difference(older, "config.yaml", stored, "now", {});
-  ASSERT_TRUE(gone.has_value());
-  EXPECT_EQ(gone->stored, "dqn.n_step: (not in config.yaml)");
+  EXPECT_FALSE(config_difference(older, "config.yaml", stored, "now", {}).has_value());
 }
 
 TEST(TrainConfig, ARecurrentPolicyNeedsOneSharedTrunkAndWholeSequencesPerMinibatch) {
