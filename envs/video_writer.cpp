@@ -26,15 +26,28 @@ int scale_for(const EnvSpec& spec, int target_width) {
   return std::max(1, target_width / checked(spec).obs_shape[2]);
 }
 
-// The video frame's side along `axis` (1 rows, 2 columns), each pixel drawn scale_for times larger.
+// The largest side an MPEG-4 (mp4v) frame may have.
+constexpr int kMaxVideoSide = 8192;
+
+// The video frame's side along `axis` (1 rows, 2 columns): each pixel drawn scale_for times larger, rounded up
+// to even for the encoder (the extra row or column is black). Throws EnvError past kMaxVideoSide.
 int scaled_side(const EnvSpec& spec, std::size_t axis, int target_width) {
-  return checked(spec).obs_shape[axis] * scale_for(spec, target_width);
+  const auto side = static_cast<long long>(checked(spec).obs_shape[axis]) * scale_for(spec, target_width);
+  if (side > kMaxVideoSide) {
+    throw EnvError(
+        fmt::format("--video: a frame of {} x {} pixels drawn {}x is larger than the {} pixels a side an "
+                    "MPEG-4 video holds; record a smaller observation (env.frames.width, height)",
+                    spec.obs_shape[2], spec.obs_shape[1], scale_for(spec, target_width), kMaxVideoSide));
+  }
+  return static_cast<int>(side + side % 2);
 }
 
 }  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, const EnvSpec& spec, double fps, int target_width)
-    : file_(path, fps, scaled_side(spec, 2, target_width), scaled_side(spec, 1, target_width)),
+    : video_width_(scaled_side(spec, 2, target_width)),
+      video_height_(scaled_side(spec, 1, target_width)),
+      file_(path, fps, video_width_, video_height_),
       scale_(scale_for(spec, target_width)) {
   channels_ = spec.frame_channels();
   newest_ = spec.obs_shape[0] - channels_;
@@ -64,6 +77,10 @@ void VideoWriter::write(const std::uint8_t* observation) {
   }
   cv::Mat big;
   cv::resize(bgr, big, cv::Size(width_ * scale_, height_ * scale_), 0, 0, cv::INTER_NEAREST);
+  if (big.cols != video_width_ || big.rows != video_height_) {  // an odd side: one black row or column more
+    cv::copyMakeBorder(big, big, 0, video_height_ - big.rows, 0, video_width_ - big.cols, cv::BORDER_CONSTANT,
+                       cv::Scalar::all(0));
+  }
   file_.write(big);
 }
 

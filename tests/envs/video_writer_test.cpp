@@ -1,0 +1,55 @@
+// Observation videos: sizes the encoder takes (even sides, within MPEG-4's), and a file only once finished.
+
+#include "envs/video_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "core/error.h"
+#include "tests/test_support.h"
+
+namespace ivrl::envs {
+namespace {
+
+EnvSpec gray_pixels(int height, int width) {
+  EnvSpec spec;
+  spec.name = "pixels";
+  spec.obs_type = ObsType::kPixels;
+  spec.obs_shape = {1, height, width};
+  spec.num_actions = 1;
+  return spec;
+}
+
+// An odd side gains one black row or column (it lost one: the encoder takes even sides only).
+TEST(VideoWriter, OddSidesAreRoundedUpToEven) {
+  ivrl::testing::ScratchDir dir;
+  const EnvSpec spec = gray_pixels(181, 241);
+  VideoWriter video(dir.file("v.mp4"), spec, 35, 480);  // 480 / 241: drawn 1x
+  EXPECT_EQ(video.width(), 242);
+  EXPECT_EQ(video.height(), 182);
+  const std::vector<std::uint8_t> frame(181 * 241, 200);
+  for (int i = 0; i < 3; ++i) video.write(frame.data());
+  video.finish();
+  EXPECT_GT(std::filesystem::file_size(dir.file("v.mp4")), 100U);
+  VideoWriter doubled(dir.file("w.mp4"), gray_pixels(85, 85), 35, 340);  // drawn 4x: 340, even already
+  EXPECT_EQ(doubled.width(), 340);
+}
+
+// A tall, narrow observation scaled by its width alone would ask for 480 x 245760: refused in one line.
+TEST(VideoWriter, AFrameLargerThanMpeg4TakesIsRefused) {
+  ivrl::testing::ScratchDir dir;
+  try {
+    VideoWriter video(dir.file("v.mp4"), gray_pixels(4096, 8), 35, 480);
+    FAIL() << "no error";
+  } catch (const EnvError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--video: a frame of 8 x 4096 pixels drawn 60x is larger than the 8192 pixels a side an MPEG-4 video "
+              "holds; record a smaller observation (env.frames.width, height)");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("v.mp4")));
+}
+
+}  // namespace
+}  // namespace ivrl::envs
