@@ -12,7 +12,8 @@ namespace ivrl::envs {
 
 namespace {
 
-constexpr int kViewHeight = 336;  // the view is scaled up to at least this many rows
+constexpr int kViewHeight = 336;     // the view is scaled up to at least this many rows
+constexpr int kMaxVideoSide = 8192;  // the largest side of an MPEG-4 (mp4v) frame
 
 const cv::Scalar kText(235, 235, 235);
 const cv::Scalar kDim(150, 150, 150);
@@ -41,6 +42,12 @@ AgentVideoWriter::AgentVideoWriter(const std::string& path, const EnvSpec& spec,
   view_width_ = width_ * scale;
   view_height_ += view_height_ % 2;  // even sizes for the encoder
   view_width_ += view_width_ % 2;
+  if (static_cast<long long>(width_) * scale + kPanelWidth > kMaxVideoSide) {  // a wide, flat observation
+    throw EnvError(
+        fmt::format("--video: a frame of {} x {} pixels drawn {}x beside the panel is wider than the {} "
+                    "pixels an MPEG-4 video holds; record a smaller observation (env.frames.width, height)",
+                    width_, height_, scale, kMaxVideoSide));
+  }
   file_ = std::make_unique<Mp4File>(path, fps, width(), height());
 }
 

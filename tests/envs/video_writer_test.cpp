@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "envs/agent_video.h"
 #include "tests/test_support.h"
 
 namespace ivrl::envs {
@@ -49,6 +50,23 @@ TEST(VideoWriter, AFrameLargerThanMpeg4TakesIsRefused) {
               "holds; record a smaller observation (env.frames.width, height)");
   }
   EXPECT_FALSE(std::filesystem::exists(dir.file("v.mp4")));
+}
+
+// The evaluation video scales its view to at least 336 rows: an observation 4096 wide and 8 tall would be
+// 172,032 pixels wide, past what MPEG-4 holds: refused in one line, nothing written.
+TEST(AgentVideoWriter, AViewWiderThanMpeg4TakesIsRefused) {
+  ivrl::testing::ScratchDir dir;
+  try {
+    AgentVideoWriter video(dir.file("v.mp4"), gray_pixels(8, 4096), 1, 35);
+    FAIL() << "no error";
+  } catch (const EnvError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--video: a frame of 4096 x 8 pixels drawn 42x beside the panel is wider than the 8192 pixels an MPEG-4 "
+              "video holds; record a smaller observation (env.frames.width, height)");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("v.mp4")));
+  const AgentVideoWriter fine(dir.file("w.mp4"), gray_pixels(84, 84), 1, 35);
+  EXPECT_EQ(fine.height(), 336);
 }
 
 }  // namespace
