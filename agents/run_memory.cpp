@@ -21,7 +21,7 @@ std::uint64_t bytes_per_env(const TrainConfig& config, const envs::EnvSpec& spec
   const auto& game = config.env.game;
   const std::uint64_t pixels = static_cast<std::uint64_t>(game.width) * static_cast<std::uint64_t>(game.height);
   const std::uint64_t render = pixels * (game.format == "rgb" ? 3 : 1);
-  const std::uint64_t planes = pixels * ((game.depth ? 4 : 0) + (game.labels ? 1 : 0));
+  const std::uint64_t planes = pixels * ((game.depth ? 4 : 0) + (game.labels ? 2 : 0));  // float depth, uint16 labels
   return 3 * render + planes + 4 * obs_bytes + (256 << 10);
 }
 

@@ -28,7 +28,11 @@ Mp4File::Mp4File(const std::string& path, double fps, int width, int height) : p
   writer_ = std::make_unique<cv::VideoWriter>(url, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
                                               cv::Size(width, height), true);
   if (!writer_->isOpened()) {
-    throw IoError(fmt::format("{}: cannot open for writing an MP4 video; give a name ending in .mp4", path));
+    // The name ends in .mp4 already (check_mp4_name): FFmpeg's own reason, if any, is on stderr above.
+    throw IoError(
+        fmt::format("{}: FFmpeg cannot open it for writing an MP4 video ({} x {} frames); check the "
+                    "folder, and that FFmpeg's MPEG-4 encoder is installed (libavcodec)",
+                    printable(path), width, height));
   }
 }
 
