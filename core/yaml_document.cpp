@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace ivrl {
 
@@ -26,16 +27,20 @@ class StrictHandler : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
     fail(mark, "an alias ('*name'); anchors and aliases are not supported, write the value out");
   }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& text) override {
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& text) override {
+    check_tag(mark, tag);
     value(mark, anchor, &text);
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
+    check_tag(mark, tag);
     open(mark, anchor, false);
   }
   void OnSequenceEnd() override { close(); }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
+    check_tag(mark, tag);
     open(mark, anchor, true);
   }
   void OnMapEnd() override { close(); }
@@ -49,6 +54,14 @@ class StrictHandler : public YAML::EventHandler {
     bool expecting_key = true;  ///< mappings: the next node is a key
     std::set<std::string> keys;
   };
+
+  // A node's tag: yaml-cpp reports "?" for a plain node and "!" for a quoted one; an explicit tag ("!!float",
+  // "!!str") would be ignored while it seems to say something, so it is refused.
+  void check_tag(const YAML::Mark& mark, const std::string& tag) const {
+    if (!tag.empty() && tag != "?" && tag != "!") {
+      fail(mark, fmt::format("a YAML tag ('{}'); tags are not supported, write the plain value", printable(tag)));
+    }
+  }
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
     throw ConfigError(fmt::format("{}:{}: {}", source_, mark.line + 1, message));

@@ -38,6 +38,12 @@ TEST(YamlDocument, HostileShapesAreRefusedWithTheirLine) {
             std::string(1, static_cast<char>(c - 1)) + "]\n";
   }
   EXPECT_NE(yaml_error(bomb).find("f.yaml:1: an anchor"), std::string::npos);
+  // Tags would be ignored while they seem to say something (batch_size: !!float 32).
+  EXPECT_EQ(yaml_error("a: 1\nb: !!float 32\n"),
+            "f.yaml:2: a YAML tag ('tag:yaml.org,2002:float'); tags are not supported, write the plain value");
+  EXPECT_NE(yaml_error("a: !!str 0.1\n").find("a YAML tag"), std::string::npos);
+  EXPECT_NE(yaml_error("a: !custom [1]\n").find("a YAML tag ('!custom')"), std::string::npos);
+  EXPECT_EQ(yaml_error("a: \"quoted\"\nb: 'single'\nc: [x]\n"), "");  // quoted and plain nodes are fine
 }
 
 }  // namespace
