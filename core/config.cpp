@@ -261,12 +261,42 @@ std::string join(const std::vector<std::string>& words) {
   return out;
 }
 
+// Every value's dotted key below `schema`, in schema order.
+void collect_leaves(const ConfigSchema& schema, std::vector<std::string>& out) {
+  for (const auto& entry : schema.entries()) {
+    if (entry.section) {
+      collect_leaves(*entry.section, out);
+    } else {
+      out.push_back(full_key(schema, entry.key));
+    }
+  }
+}
+
+// For a key unknown at the top level: the dotted keys of sections whose last part is `key` ("lr": "dqn.lr,
+// ac.lr"), or "".
+std::string leaves_named(const ConfigSchema& schema, const std::string& key) {
+  std::vector<std::string> leaves;
+  collect_leaves(schema, leaves);
+  std::vector<std::string> named;
+  for (const std::string& leaf : leaves) {
+    const std::size_t dot = leaf.rfind('.');
+    if (dot != std::string::npos && leaf.substr(dot + 1) == key) named.push_back("'" + leaf + "'");
+  }
+  if (named.size() > 4) named.resize(4);
+  std::string out;
+  for (std::size_t i = 0; i < named.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == named.size() ? " or " : ", ") + named[i];
+  return out;
+}
+
 [[noreturn]] void fail_unknown_key(const std::string& where, const ConfigSchema& schema, const std::string& key) {
   const std::vector<std::string> keys = keys_of(schema);
-  const std::string hint = closest_match(key, keys);
+  const std::string close = closest_match(key, keys);
+  std::string hint = close.empty() ? "" : "'" + full_key(schema, close) + "'";
+  if (hint.empty() && schema.path().empty()) hint = leaves_named(schema, key);  // a section's key, unprefixed
   const std::string scope = schema.path().empty() ? "at the top level" : "in '" + schema.path() + "'";
   throw ConfigError(fmt::format("{}: unknown key '{}'{}; allowed {}: {}", where, full_key(schema, key),
-                                hint.empty() ? "" : "; did you mean '" + hint + "'?", scope, join(keys)));
+                                hint.empty() ? "" : "; did you mean " + hint + "?", scope, join(keys)));
 }
 
 std::string location(const std::string& source, const YAML::Node& node) {

@@ -93,8 +93,9 @@ TEST_F(ConfigTest, LoadsEveryTypeAndNestedSections) {
 }
 
 TEST_F(ConfigTest, UnknownKeyNamesFileLineKeyAndSuggestion) {
-  EXPECT_EQ(load_error("threads: 2\noptimizer:\n  lr: 0.1\n  knd: adam\n"),
-            "run.yaml:4: unknown key 'optimizer.knd'; did you mean 'kind'?; allowed in 'optimizer': lr, kind");
+  EXPECT_EQ(
+      load_error("threads: 2\noptimizer:\n  lr: 0.1\n  knd: adam\n"),
+      "run.yaml:4: unknown key 'optimizer.knd'; did you mean 'optimizer.kind'?; allowed in 'optimizer': lr, kind");
   EXPECT_EQ(load_error("zzzzzz: 1\n"),
             "run.yaml:1: unknown key 'zzzzzz'; allowed at the top level: threads, steps, seed, gamma, verbose, "
             "buttons, weights, optimizer");
@@ -152,12 +153,16 @@ TEST_F(ConfigTest, OverridesSetNestedKeys) {
 
 TEST_F(ConfigTest, BadOverridesNameTheOverride) {
   EXPECT_EQ(override_error("threads"), "--set threads: expected key=value, e.g. --set seed=3");
-  EXPECT_EQ(override_error("optimizer.lrr=1"),
-            "--set optimizer.lrr=1: unknown key 'optimizer.lrr'; did you mean 'lr'?; allowed in 'optimizer': lr, "
-            "kind");
+  EXPECT_EQ(
+      override_error("optimizer.lrr=1"),
+      "--set optimizer.lrr=1: unknown key 'optimizer.lrr'; did you mean 'optimizer.lr'?; allowed in 'optimizer': lr, "
+      "kind");
   EXPECT_EQ(override_error("optimizer=1"),
             "--set optimizer=1: 'optimizer' is a section; set one of its keys: lr, kind");
   EXPECT_EQ(override_error("threads.x=1"), "--set threads.x=1: 'threads' is a value, not a section");
+  // A section's key given without its section: the hint names where it lives.
+  EXPECT_NE(override_error("kind=adam").find("unknown key 'kind'; did you mean 'optimizer.kind'?"), std::string::npos)
+      << override_error("kind=adam");
   EXPECT_EQ(override_error("threads=0"), "--set threads=0: threads = 0: expected an integer ≥ 1 (worker threads)");
 }
 

@@ -142,7 +142,7 @@ TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
   }
   // Bad input is one line and exit 2, as everywhere.
   expect_bad_input("train --algo ppo", "--algo needs --env");
-  expect_bad_input("train --algo ppo --env cartpole --set ac.gama=1", "did you mean 'gamma'");
+  expect_bad_input("train --algo ppo --env cartpole --set ac.gama=1", "did you mean 'ac.gamma'");
   expect_bad_input("train --algo ppo --env cartpole --preset paper", "--preset paper: none shipped");
   expect_bad_input("train --algo sac --env cartpole", "sac");
   expect_bad_input("train --algo ppo --env cartpole --loop-steps 0", "--loop-steps");

@@ -73,7 +73,7 @@ TEST_F(IvrlTrain, BadInputIsOneLineAndLeavesNoRunDirectory) {
   expect_bad_input("--algo iv-a2c --env cartpole --preset papr --run-dir " + run, "--preset papr: none shipped");
   expect_bad_input("--algo dqn --env cartpol --run-dir " + run, "env 'cartpol' is unknown");
   expect_bad_input("--algo dqn --env cartpole --preset paper --run-dir " + run, "--preset paper: none shipped");
-  expect_bad_input("--algo dqn --env cartpole --set dqn.gama=0.9 --run-dir " + run, "did you mean 'gamma'?");
+  expect_bad_input("--algo dqn --env cartpole --set dqn.gama=0.9 --run-dir " + run, "did you mean 'dqn.gamma'?");
   expect_bad_input("--algo dqn --env cartpole --steps -5 --run-dir " + run, "--steps -5");
   expect_bad_input("--algo dqn --env cartpole --device tpu --run-dir " + run, "device = 'tpu'");
   // The preset follows --algo and --env: a file or --set that chose another would train it on wrong settings.
