@@ -42,6 +42,9 @@ AgentVideoWriter::AgentVideoWriter(const std::string& path, const EnvSpec& spec,
   view_width_ = width_ * scale;
   view_height_ += view_height_ % 2;  // even sizes for the encoder
   view_width_ += view_width_ % 2;
+  // The panel's last line (the action) is 152 + 38 K rows down for K utilities: the frame grows to hold it.
+  const int panel_height = 162 + 38 * static_cast<int>(utility_names_.size());
+  frame_height_ = std::max(view_height_, panel_height + panel_height % 2);
   if (static_cast<long long>(width_) * scale + kPanelWidth > kMaxVideoSide) {  // a wide, flat observation
     throw EnvError(
         fmt::format("--video: a frame of {} x {} pixels drawn {}x beside the panel is wider than the {} "

@@ -41,7 +41,7 @@ class AgentVideoWriter {
   void finish();
   /// The size of each video frame.
   int width() const { return view_width_ + kPanelWidth; }
-  int height() const { return view_height_; }
+  int height() const { return frame_height_; }
 
   static constexpr int kPanelWidth = 320;
 
@@ -50,6 +50,7 @@ class AgentVideoWriter {
   std::vector<std::string> utility_names_;
   int channels_, height_, width_, frame_channels_;
   int view_width_, view_height_;
+  int frame_height_;  ///< the view's, or taller when the panel's K utilities need it (even)
 };
 
 }  // namespace ivrl::envs

@@ -69,5 +69,24 @@ TEST(AgentVideoWriter, AViewWiderThanMpeg4TakesIsRefused) {
   EXPECT_EQ(fine.height(), 336);
 }
 
+// A scenario may have up to 8 utilities: the panel's bars, values and action line fit in the frame (its last
+// line is 152 + 38 K rows down), which grows below the view to hold them.
+TEST(AgentVideoWriter, ThePanelOfEightUtilitiesFitsTheFrame) {
+  ivrl::testing::ScratchDir dir;
+  EnvSpec spec = gray_pixels(84, 84);
+  for (int k = 0; k < 8; ++k) spec.utilities.push_back({"u" + std::to_string(k), 1.F, ""});
+  AgentVideoWriter video(dir.file("v.mp4"), spec, 1, 35);
+  EXPECT_EQ(video.height(), 466);  // 162 + 38 x 8, past the view's 336
+  EXPECT_EQ(video.width(), 336 + AgentVideoWriter::kPanelWidth);
+  const std::vector<std::uint8_t> frame(84 * 84, 100);
+  AgentPanel panel;
+  panel.weights.assign(8, 0.125F);
+  panel.utilities.assign(8, 0.F);
+  panel.action = "ATTACK";
+  video.write(frame.data(), panel);
+  video.finish();
+  EXPECT_GT(std::filesystem::file_size(dir.file("v.mp4")), 100U);
+}
+
 }  // namespace
 }  // namespace ivrl::envs
