@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <stdio.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -79,6 +80,23 @@ OpenDirectory::~OpenDirectory() {
 
 OpenDirectory::OpenDirectory(OpenDirectory&& other) noexcept : path_(std::move(other.path_)), fd_(other.fd_) {
   other.fd_ = -1;
+}
+
+void OpenDirectory::lock_exclusive() const {
+  while (::flock(fd_, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    const int error = errno;
+    throw IoError(fmt::format("{}: cannot lock the directory: {}", printable(path_), std::strerror(error)),
+                  exit_code_for_errno(error));
+  }
+}
+
+bool OpenDirectory::try_lock_exclusive() const {
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return true;
+  if (errno == EWOULDBLOCK) return false;
+  const int error = errno;
+  throw IoError(fmt::format("{}: cannot lock the directory: {}", printable(path_), std::strerror(error)),
+                exit_code_for_errno(error));
 }
 
 OpenDirectory OpenDirectory::create_child(const std::string& name) const {

@@ -25,6 +25,12 @@ class OpenDirectory {
   /// The path it was opened as (for messages).
   const std::string& path() const { return path_; }
 
+  /// Takes an exclusive flock on the directory itself (no lock file is left in it), waiting for another
+  /// process that holds it; released when this object is destroyed. Throws IoError.
+  void lock_exclusive() const;
+  /// The same without waiting: false when another open of the directory holds it.
+  bool try_lock_exclusive() const;
+
   /// The new directory `name` inside this one, made here (mode 0755) and opened without following a link.
   /// Throws IoError when `name` exists already (another process is writing here) or cannot be made.
   OpenDirectory create_child(const std::string& name) const;

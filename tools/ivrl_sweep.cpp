@@ -416,13 +416,15 @@ class StatusBoard {
 std::string export_cell(const Cell& cell, const std::string& export_root, std::int64_t steps) {
   try {
     const fs::path to = fs::path(export_root) / cell.cell.dir;
+    // Reached without following links, whatever was put below the export root since the plan, and locked:
+    // another sweep exporting this cell now finishes first, and what it wrote is checked below.
+    const OpenDirectory target(export_root, cell.cell.dir, /*create=*/true);
+    target.lock_exclusive();
     if (fs::exists(to / "config.yaml")) {
       check_same_settings(cell.settings, to.string(), "choose another --export");
       const std::optional<double> finished = finished_steps(to.string());
       if (finished && *finished >= static_cast<double>(steps)) return "";
     }
-    // Reached without following links, whatever was put below the export root since the plan.
-    const OpenDirectory target(export_root, cell.cell.dir, /*create=*/true);
     for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
       target.write_file_atomic(name, read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
     }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
@@ -119,6 +120,18 @@ TEST(OpenDirectory, AStagedChildReplacesTheOldOneInOneStep) {
   EXPECT_EQ(
       io_error_of([&] { folder.create_child("latest.tmp-1"); }),
       dir.file("run/checkpoints/latest.tmp-1") + ": appeared while it was being made; another process is writing here");
+}
+
+// Two sweeps exporting one cell take turns: the directory itself is locked (no lock file is left in it).
+TEST(OpenDirectory, AnExclusiveLockIsHeldUntilTheHolderCloses) {
+  ScratchDir dir;
+  std::optional<OpenDirectory> first(std::in_place, dir.file("cell"), "", true);
+  const OpenDirectory second(dir.file("cell"), "", false);
+  first->lock_exclusive();
+  EXPECT_FALSE(second.try_lock_exclusive());
+  first.reset();
+  EXPECT_TRUE(second.try_lock_exclusive());
+  EXPECT_TRUE(fs::is_empty(dir.file("cell")));
 }
 
 TEST(OpenDirectory, RemovingATreeNeverFollowsALink) {
