@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -57,8 +58,12 @@ VectorEnv::VectorEnv(const EnvFactory& factory, const VectorEnvOptions& options)
   final_obs_.assign(batch_bytes(), 0);
   episode_counts_.assign(idx(num_envs_), 0);
   if (record_actions_) {
+    // Room for a whole episode where the env's timeout bounds it (at most one action a tic, capped at 2^16 a
+    // env), so recording allocates nothing mid-episode; untimed episodes past 4096 actions still grow.
+    const auto tics = static_cast<std::size_t>(std::max(spec_.max_episode_tics, 0));
+    const std::size_t room = std::clamp<std::size_t>(tics + 1, 4096, 65536);
     actions_.resize(idx(num_envs_));
-    for (auto& actions : actions_) actions.reserve(4096);
+    for (auto& actions : actions_) actions.reserve(room);
   }
 }
 

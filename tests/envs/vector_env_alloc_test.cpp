@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <string>
 #include <vector>
 
 #include "envs/cartpole.h"
@@ -72,6 +74,40 @@ TEST(VectorEnvAllocations, GameStepsAllocateNothing) {
     EXPECT_EQ(g_allocations.load() - before, 0) << name;
     EXPECT_GT(episodes, 0) << name;  // respawns, deaths and auto-resets happened inside the window
   }
+}
+
+// Recording actions (what a run's checkpoints replay) has room for a whole timed episode: a scenario of
+// 5,000 tics at frame skip 1 records past 4,096 actions without growing mid-episode.
+TEST(VectorEnvAllocations, RecordingAWholeTimedEpisodeAllocatesNothing) {
+  const std::string path = ::testing::TempDir() + "long_room.yaml";
+  {
+    std::FILE* file = std::fopen(path.c_str(), "w");
+    ASSERT_NE(file, nullptr);
+    std::fputs(
+        "name: long_room\nbuttons: [TURN_LEFT, TURN_RIGHT]\nepisode_timeout: 5000\nmap:\n  walls:\n    - loop: "
+        "[[-512, -512], [512, -512], [512, 512], [-512, 512]]\nplayer: {position: [0, 0]}\nmonsters: []\n"
+        "utilities:\n  - {name: env_reward, quantity: reward, scale: 1}\n",
+        file);
+    std::fclose(file);
+  }
+  EnvConfig config;
+  config.name = path;
+  config.game.frame_skip = 1;
+  VectorEnvOptions options{1, 1, 1};
+  options.record_actions = true;
+  VectorEnv env(make_env_factory(config), options);
+  std::vector<std::uint8_t> batch(env.batch_bytes());
+  std::vector<int> actions(1, 0);
+  env.reset(batch);
+  env.step(actions, batch);
+  const long before = g_allocations.load();
+  for (int t = 0; t < 4500; ++t) {
+    actions[0] = t % 2;
+    env.step(actions, batch);
+    ASSERT_FALSE(env.done(0)) << "step " << t;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  std::remove(path.c_str());
 }
 
 }  // namespace
