@@ -363,11 +363,7 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped, double ent_co
     }
     return part.loss;
   });
-  bool world_finite = true;  // in a world: no rank's loss was NaN (the averaged gradients would carry it)
-  if (reducer_ != nullptr) {
-    reducer_->average_gradients(params);
-    world_finite = gradients_finite(params);
-  }
+  const bool world_finite = average_gradients_finite(reducer_, params);
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(params, config_.max_grad_norm);
   optimizer_->step();
 

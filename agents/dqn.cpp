@@ -137,11 +137,7 @@ DqnMetrics DqnAgent::update(const ReplayBatch& sampled) {
   const torch::Tensor loss = huber_ ? torch::smooth_l1_loss(q, target) : torch::mse_loss(q, target);
   optimizer_->zero_grad();
   loss.backward();
-  bool world_finite = true;  // in a world: no rank's loss was NaN (the averaged gradients would carry it)
-  if (reducer_ != nullptr) {
-    reducer_->average_gradients(network().parameters());
-    world_finite = gradients_finite(network().parameters());
-  }
+  const bool world_finite = average_gradients_finite(reducer_, network().parameters());
   if (config_.max_grad_norm > 0) {
     torch::nn::utils::clip_grad_norm_(network().parameters(), config_.max_grad_norm);
   }

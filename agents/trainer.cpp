@@ -49,18 +49,19 @@ void check_same_config(const RunDir& run, const std::string& now) {
   }
 }
 
-// Keeps progress.csv's header and the rows up to `steps` (those after the checkpoint come again). A last
-// line without its newline is a row cut short (a full disk, the file size limit) and is dropped with them;
-// a file without a complete header is emptied, and the log writes the header again.
 // progress.csv's complete lines: up to its last newline (a last line without one was cut short); "" when
 // there is no file or no complete line.
 std::string complete_lines(const std::string& path) {
   if (!fs::exists(path)) return "";
   std::string text = read_file(path);
-  text.resize(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  const std::size_t last_newline = text.rfind('\n');
+  text.resize(last_newline == std::string::npos ? 0 : last_newline + 1);
   return text;
 }
 
+// Keeps progress.csv's header and the rows up to `steps` (those after the checkpoint come again). A last
+// line without its newline is a row cut short (a full disk, the file size limit) and is dropped with them;
+// a file without a complete header is emptied, and the log writes the header again.
 void truncate_progress(const std::string& path, std::int64_t steps) {
   if (!fs::exists(path)) return;
   const std::string text = complete_lines(path);

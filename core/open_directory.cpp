@@ -82,21 +82,35 @@ OpenDirectory::OpenDirectory(OpenDirectory&& other) noexcept : path_(std::move(o
   other.fd_ = -1;
 }
 
-void OpenDirectory::lock_exclusive() const {
-  while (::flock(fd_, LOCK_EX) != 0) {
+namespace {
+
+// flock(fd, operation), retried on EINTR: true once held, false when LOCK_NB found it held elsewhere.
+bool flock_directory(int fd, int operation, const std::string& path) {
+  while (::flock(fd, operation) != 0) {
     if (errno == EINTR) continue;
+    if (errno == EWOULDBLOCK && (operation & LOCK_NB) != 0) return false;
     const int error = errno;
-    throw IoError(fmt::format("{}: cannot lock the directory: {}", printable(path_), std::strerror(error)),
+    throw IoError(fmt::format("{}: cannot lock the directory: {}", printable(path), std::strerror(error)),
                   exit_code_for_errno(error));
   }
+  return true;
+}
+
+}  // namespace
+
+void OpenDirectory::lock_exclusive() const {
+  flock_directory(fd_, LOCK_EX, path_);
 }
 
 bool OpenDirectory::try_lock_exclusive() const {
-  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return true;
-  if (errno == EWOULDBLOCK) return false;
-  const int error = errno;
-  throw IoError(fmt::format("{}: cannot lock the directory: {}", printable(path_), std::strerror(error)),
-                exit_code_for_errno(error));
+  return flock_directory(fd_, LOCK_EX | LOCK_NB, path_);
+}
+
+std::string OpenDirectory::file_path(const std::string& name) const {
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
+    throw IoError(fmt::format("{}: '{}' is not a file name", printable(path_), printable(name)));
+  }
+  return (std::filesystem::path(path_) / name).string();
 }
 
 OpenDirectory OpenDirectory::create_child(const std::string& name) const {
@@ -113,7 +127,7 @@ OpenDirectory OpenDirectory::create_child(const std::string& name) const {
 }
 
 void OpenDirectory::write_new_file(const std::string& name, std::string_view content) const {
-  write_file_synced_at(fd_, name, (std::filesystem::path(path_) / name).string(), content);
+  write_file_synced_at(fd_, name, file_path(name), content);
 }
 
 void OpenDirectory::replace_child(const std::string& staged, const std::string& name) const {
@@ -161,10 +175,7 @@ void OpenDirectory::remove_tree(const std::string& name) const {
 }
 
 void OpenDirectory::write_file_atomic(const std::string& name, std::string_view content) const {
-  if (name.empty() || name.find('/') != std::string::npos) {
-    throw IoError(fmt::format("{}: '{}' is not a file name", printable(path_), printable(name)));
-  }
-  write_file_atomic_at(fd_, name, (std::filesystem::path(path_) / name).string(), content);
+  write_file_atomic_at(fd_, name, file_path(name), content);
   ::fsync(fd_);  // the rename is durable
 }
 

@@ -56,6 +56,8 @@ class OpenDirectory {
 
  private:
   OpenDirectory(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+  /// The path of file `name` in this directory, for messages; throws IoError unless `name` is one file name.
+  std::string file_path(const std::string& name) const;
 
   std::string path_;
   int fd_ = -1;

@@ -12,8 +12,7 @@ namespace ivrl::envs {
 
 namespace {
 
-constexpr int kViewHeight = 336;     // the view is scaled up to at least this many rows
-constexpr int kMaxVideoSide = 8192;  // the largest side of an MPEG-4 (mp4v) frame
+constexpr int kViewHeight = 336;  // the view is scaled up to at least this many rows
 
 const cv::Scalar kText(235, 235, 235);
 const cv::Scalar kDim(150, 150, 150);
@@ -45,11 +44,11 @@ AgentVideoWriter::AgentVideoWriter(const std::string& path, const EnvSpec& spec,
   // The panel's last line (the action) is 152 + 38 K rows down for K utilities: the frame grows to hold it.
   const int panel_height = 162 + 38 * static_cast<int>(utility_names_.size());
   frame_height_ = std::max(view_height_, panel_height + panel_height % 2);
-  if (static_cast<long long>(width_) * scale + kPanelWidth > kMaxVideoSide) {  // a wide, flat observation
+  if (static_cast<long long>(width_) * scale + kPanelWidth > kMaxMp4Side) {  // a wide, flat observation
     throw EnvError(
         fmt::format("--video: a frame of {} x {} pixels drawn {}x beside the panel is wider than the {} "
                     "pixels an MPEG-4 video holds; record a smaller observation (env.frames.width, height)",
-                    width_, height_, scale, kMaxVideoSide));
+                    width_, height_, scale, kMaxMp4Side));
   }
   file_ = std::make_unique<Mp4File>(path, fps, width(), height());
 }

@@ -20,6 +20,9 @@ namespace ivrl::envs {
 /// fail the MP4 read-back, as if the disk were full).
 void check_mp4_name(const std::string& path, const std::string& flag);
 
+/// The largest side, in pixels, of a frame the MPEG-4 (mp4v) encoder takes.
+inline constexpr int kMaxMp4Side = 8192;
+
 class Mp4File {
  public:
   /// Opens a temporary beside `path` for `width` x `height` colour frames at `fps`. Throws IoError naming the

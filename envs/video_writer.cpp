@@ -26,18 +26,15 @@ int scale_for(const EnvSpec& spec, int target_width) {
   return std::max(1, target_width / checked(spec).obs_shape[2]);
 }
 
-// The largest side an MPEG-4 (mp4v) frame may have.
-constexpr int kMaxVideoSide = 8192;
-
 // The video frame's side along `axis` (1 rows, 2 columns): each pixel drawn scale_for times larger, rounded up
-// to even for the encoder (the extra row or column is black). Throws EnvError past kMaxVideoSide.
+// to even for the encoder (the extra row or column is black). Throws EnvError past kMaxMp4Side.
 int scaled_side(const EnvSpec& spec, std::size_t axis, int target_width) {
   const auto side = static_cast<long long>(checked(spec).obs_shape[axis]) * scale_for(spec, target_width);
-  if (side > kMaxVideoSide) {
+  if (side > kMaxMp4Side) {
     throw EnvError(
         fmt::format("--video: a frame of {} x {} pixels drawn {}x is larger than the {} pixels a side an "
                     "MPEG-4 video holds; record a smaller observation (env.frames.width, height)",
-                    spec.obs_shape[2], spec.obs_shape[1], scale_for(spec, target_width), kMaxVideoSide));
+                    spec.obs_shape[2], spec.obs_shape[1], scale_for(spec, target_width), kMaxMp4Side));
   }
   return static_cast<int>(side + side % 2);
 }

@@ -23,6 +23,17 @@ EnvSpec gray_pixels(int height, int width) {
   return spec;
 }
 
+// The message of the EnvError that `make` throws ("no error" if none).
+template <class Make>
+std::string env_error_of(Make&& make) {
+  try {
+    make();
+  } catch (const EnvError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 // An odd side gains one black row or column (it lost one: the encoder takes even sides only).
 TEST(VideoWriter, OddSidesAreRoundedUpToEven) {
   ivrl::testing::ScratchDir dir;
@@ -41,14 +52,9 @@ TEST(VideoWriter, OddSidesAreRoundedUpToEven) {
 // A tall, narrow observation scaled by its width alone would ask for 480 x 245760: refused in one line.
 TEST(VideoWriter, AFrameLargerThanMpeg4TakesIsRefused) {
   ivrl::testing::ScratchDir dir;
-  try {
-    VideoWriter video(dir.file("v.mp4"), gray_pixels(4096, 8), 35, 480);
-    FAIL() << "no error";
-  } catch (const EnvError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "--video: a frame of 8 x 4096 pixels drawn 60x is larger than the 8192 pixels a side an MPEG-4 video "
-              "holds; record a smaller observation (env.frames.width, height)");
-  }
+  EXPECT_EQ(env_error_of([&] { VideoWriter(dir.file("v.mp4"), gray_pixels(4096, 8), 35, 480); }),
+            "--video: a frame of 8 x 4096 pixels drawn 60x is larger than the 8192 pixels a side an MPEG-4 video "
+            "holds; record a smaller observation (env.frames.width, height)");
   EXPECT_FALSE(std::filesystem::exists(dir.file("v.mp4")));
 }
 
@@ -56,14 +62,9 @@ TEST(VideoWriter, AFrameLargerThanMpeg4TakesIsRefused) {
 // 172,032 pixels wide, past what MPEG-4 holds: refused in one line, nothing written.
 TEST(AgentVideoWriter, AViewWiderThanMpeg4TakesIsRefused) {
   ivrl::testing::ScratchDir dir;
-  try {
-    AgentVideoWriter video(dir.file("v.mp4"), gray_pixels(8, 4096), 1, 35);
-    FAIL() << "no error";
-  } catch (const EnvError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "--video: a frame of 4096 x 8 pixels drawn 42x beside the panel is wider than the 8192 pixels an MPEG-4 "
-              "video holds; record a smaller observation (env.frames.width, height)");
-  }
+  EXPECT_EQ(env_error_of([&] { AgentVideoWriter(dir.file("v.mp4"), gray_pixels(8, 4096), 1, 35); }),
+            "--video: a frame of 4096 x 8 pixels drawn 42x beside the panel is wider than the 8192 pixels an MPEG-4 "
+            "video holds; record a smaller observation (env.frames.width, height)");
   EXPECT_FALSE(std::filesystem::exists(dir.file("v.mp4")));
   const AgentVideoWriter fine(dir.file("w.mp4"), gray_pixels(84, 84), 1, 35);
   EXPECT_EQ(fine.height(), 336);
