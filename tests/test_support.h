@@ -47,4 +47,15 @@ inline void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
+/// The message of the `E` that `make` throws, or `none` when it throws nothing.
+template <class E, class Make>
+std::string error_of(Make&& make, const std::string& none = "") {
+  try {
+    make();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return none;
+}
+
 }  // namespace ivrl::testing

@@ -21,12 +21,7 @@ using ivrl::testing::ScratchDir;
 // The message of the IoError that `make` throws ("" if none).
 template <class Make>
 std::string io_error_of(Make&& make) {
-  try {
-    make();
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
+  return ivrl::testing::error_of<IoError>(make);
 }
 
 TEST(OpenDirectory, CreatesTheComponentsAndReplacesFilesAtomically) {

@@ -26,12 +26,7 @@ EnvSpec gray_pixels(int height, int width) {
 // The message of the EnvError that `make` throws ("no error" if none).
 template <class Make>
 std::string env_error_of(Make&& make) {
-  try {
-    make();
-  } catch (const EnvError& e) {
-    return e.what();
-  }
-  return "no error";
+  return ivrl::testing::error_of<EnvError>(make, "no error");
 }
 
 // An odd side gains one black row or column (it lost one: the encoder takes even sides only).
