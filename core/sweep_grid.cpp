@@ -95,6 +95,12 @@ std::vector<SweepVariant> parse_variants(const YAML::Node& node, const std::stri
   return variants;
 }
 
+// `variants` is read by parse_variants before the schema loads the rest; an empty section names it among the
+// allowed keys of an unknown-key message.
+struct VariantsKey {
+  void describe(ConfigSchema& /*schema*/) {}
+};
+
 }  // namespace
 
 void SweepGrid::describe(ConfigSchema& schema) {
@@ -104,6 +110,8 @@ void SweepGrid::describe(ConfigSchema& schema) {
   schema.add("steps", &steps, "agent steps of every run").min(1);
   schema.add("preset", &preset, "ivrl-train --preset for every run (empty: tuned)");
   schema.add("set", &sets, "key=value overrides for every run, applied last").max_items(kMaxOverrides);
+  VariantsKey variants_key;
+  schema.section("variants", &variants_key, "named override sets, one run each per algo, env and seed");
 }
 
 std::string sweep_env_dir_name(const std::string& env) {

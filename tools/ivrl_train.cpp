@@ -163,7 +163,8 @@ int main(int argc, char** argv) {
     RunFlags run;
     flags.add_to(app, "total agent steps of the run (a rerun may raise it)");
     app.add_option("--run-dir", run.run_dir, "run directory (default runs/ALGO-ENV-seedS); an existing one resumes");
-    app.add_option("--stop-at", run.stop_at, "stop this session after N agent steps, writing latest (rerun to go on)");
+    app.add_option("--stop-at", run.stop_at,
+                   "stop this session once the run has N agent steps in all, writing latest (rerun to go on)");
     app.add_option("--nproc", run.nproc, "start N data-parallel ranks on this machine (as torchrun; see README)");
     app.add_option("--dist-backend", run.dist_backend, "ranks' collectives: gloo, nccl or auto (default)");
     app.add_option("--dist-timeout", run.dist_timeout, "seconds a rank waits for the others (default 300)");

@@ -111,6 +111,10 @@ TEST(SweepGrid, MalformedVariantsAreRefusedNamingTheLine) {
   const std::string head = "algos: [ppo]\nenvs: [cartpole]\nseeds: [1]\nsteps: 10\n";
   EXPECT_NE(error_of(head + "variants: [a, b]\n").find("grid.yaml:5: 'variants' must map names"), std::string::npos);
   EXPECT_NE(error_of(head + "variants: {}\n").find("'variants' must map names"), std::string::npos);
+  EXPECT_NE(error_of(head + "varients: {}\n")
+                .find("unknown key 'varients'; did you mean 'variants'?; allowed at the top level: algos, envs, "
+                      "seeds, steps, preset, set, variants"),
+            std::string::npos);
   EXPECT_NE(error_of(head + "variants:\n  \"../x\": []\n").find("grid.yaml:6: variants: '../x' is not a plain name"),
             std::string::npos);
   EXPECT_NE(error_of(head + "variants:\n  \"a@b\": []\n").find("not a plain name"), std::string::npos);

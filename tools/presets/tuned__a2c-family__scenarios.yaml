@@ -5,8 +5,8 @@
 # Reached by A2C at 1M agent steps, greedy over 50 episodes, mean over seeds (docs/results.md; the tuned
 # grid's cells, docs/experiments/paper-rerun/run.sh tuned): Defend the Center 27.16 over 3 seeds (target >= 18,
 # random 0.61), Defend the Line 31.53 over 3 (target >= 22, random 13.05), Deadly Corridor 1729 with the vest
-# in 67% of episodes over 3 (88, 88, 26; target >= 50%, random 105 and 0%), Arena 4.32 over 2 (target
-# >= 19.2, 5x random 3.84: missed by 4.4x). IV-A2C: 26.11, 18.41, 517 (vest 5%), 5.50. On the Arena the
+# in 67% of episodes over 3 (88, 88, 26; target >= 50%, random 105 and 0%), Arena 3.75 over 3 (target
+# >= 19.2, 5x random 3.84: missed by 5.1x). IV-A2C: 26.11, 18.41, 517 (vest 5%), 4.91. On the Arena the
 # policy stays uniform over the 128 actions (entropy ln 128 throughout); ent_coef 0.001 reached 3.48 and
 # n_steps 20 6.48 (docs/experiments/arena-tuning/). For scale: a scripted turret that reads the game state
 # scores 9.67 there (ivrl-rollout --env arena --policy turret; docs/results.md).

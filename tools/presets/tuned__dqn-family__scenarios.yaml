@@ -10,6 +10,9 @@
 # (docs/experiments/dqn-vector-envs/nstep3-report/report.md): DQN 16.07 (3 seeds), Double 16.16 (3),
 # Dueling 14.85 (3), IV-DQN 15.39 (3). With 1-step returns and a copy every 2,000 steps DQN reached 11.94
 # and 5.06 (the training score sagged after 200k).
+# At 1M steps (the tuned grid's cells, pinned build cba4053; docs/results.md): Defend the Center DQN 21.77,
+# Double 19.55, Dueling 21.30, IV-DQN 20.99 (3 seeds each; target >= 18, random 0.61); the other scenarios'
+# cells as they finish (docs/results/tuned/report.md).
 # (Before: 1 env, Nature CNN, 512-unit heads, an update every 4 steps: 82 agent steps/s.)
 steps: 500000
 num_envs: 8

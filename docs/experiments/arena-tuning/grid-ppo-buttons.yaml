@@ -10,7 +10,9 @@
 # those of holding it (the A2C gamma-0.995 cell's argmax gives the very same 2.56 / 1.18 / 683);
 # turn-forward-attack 4.34 +- 5.57 (2.02 kills; entropy 2.77 -> 0.05 -> 2.72, training score 3.6-4.8),
 # against the 7-button PPO's 6.48 and random play's 3.84.
-#   build/release/tools/ivrl-sweep docs/experiments/arena-tuning/grid-ppo-buttons.yaml \
+# Its cells run on the pinned build (HEAD's sweep refuses them: its actor-critic presets differ):
+#   docs/experiments/pinned-tools.sh cba4053 bin-cba4053
+#   bin-cba4053/ivrl-sweep docs/experiments/arena-tuning/grid-ppo-buttons.yaml \
 #     --root runs/arena-tuning-ppo-buttons --export docs/experiments/arena-tuning/runs
 #   build/release/tools/ivrl-report docs/experiments/arena-tuning/runs --out docs/experiments/arena-tuning/report
 algos: [ppo]

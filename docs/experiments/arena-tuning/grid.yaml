@@ -5,7 +5,9 @@
 # Results (pinned build cba4053, greedy over 50 episodes; random play 3.84): base 4.34, ent_coef 0.001 3.48,
 # n_steps 20 6.48 (the argmax of a still-uniform policy), gamma 0.995 2.56 (2026-12-21). In every one the
 # policy's entropy stays at ln 128 = 4.85: none learns.
-#   build/release/tools/ivrl-sweep docs/experiments/arena-tuning/grid.yaml --root runs/arena-tuning \
+# Its cells run on the pinned build (HEAD's sweep refuses them: its actor-critic presets differ):
+#   docs/experiments/pinned-tools.sh cba4053 bin-cba4053
+#   bin-cba4053/ivrl-sweep docs/experiments/arena-tuning/grid.yaml --root runs/arena-tuning \
 #     --export docs/experiments/arena-tuning/runs
 #   build/release/tools/ivrl-report docs/experiments/arena-tuning/runs --out docs/experiments/arena-tuning/report
 algos: [a2c]

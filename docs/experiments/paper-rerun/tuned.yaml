@@ -1,5 +1,5 @@
 # The paper re-run at the tuned settings (issue 14): every algorithm on the paper's four scenarios, 3 seeds,
-# the default budget of 1M agent steps per run, greedy evaluation over 50 episodes. Budget on this 2-core
+# the grid's budget of 1M agent steps per run (the presets' default is 500k), greedy evaluation over 50 episodes. Budget on this 2-core
 # machine (one run at a time, 2 threads): A2C family ~5.5 min per run, PPO family
 # ~27 min (Defend the Center PPO seed 1: 1,747 s, ~2 min of it paused), DQN family ~15 min: ~25 hours for
 # the 96 runs. docs/experiments/paper-rerun/run.sh runs what is missing and
