@@ -39,9 +39,11 @@ struct ExecPlan {
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
   ::signal(SIGPIPE, SIG_DFL);
   ::signal(SIGXFSZ, SIG_DFL);  // the program starts with the default action, whatever this process ignores
-  const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);  // dup2 below clears close-on-exec on fd 0
+  // dup2 below clears close-on-exec on fd 0; when 0 was closed, /dev/null opens there and keeps the flag.
+  const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   const int log_fd = plan.log_fd;
   if (null_fd < 0 || ::dup2(null_fd, STDIN_FILENO) < 0 ||
+      (null_fd == STDIN_FILENO && ::fcntl(STDIN_FILENO, F_SETFD, 0) < 0) ||
       (log_fd >= 0 && (::dup2(log_fd, STDOUT_FILENO) < 0 || ::dup2(log_fd, STDERR_FILENO) < 0))) {
     const int e = errno;
     [[maybe_unused]] const ssize_t n = ::write(report, &e, sizeof(e));
@@ -101,6 +103,7 @@ ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const std
 
 ChildProcess ChildProcess::start(const std::vector<std::string>& argv, const ChildOptions& options) {
   if (argv.empty()) throw IoError("ChildProcess: no program", kExitFailure);
+  keep_children_waitable();
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -168,6 +171,10 @@ std::optional<ExitStatus> ChildProcess::poll() {
   pid_t got;
   while ((got = ::waitpid(pid_, &status, WNOHANG)) < 0 && errno == EINTR) {
   }
+  if (got < 0 && errno == ECHILD) {
+    pid_ = -1;
+    return lost_exit_status();
+  }
   if (got != pid_) return std::nullopt;
   pid_ = -1;
   return exit_status_of(status);
@@ -176,10 +183,11 @@ std::optional<ExitStatus> ChildProcess::poll() {
 ExitStatus ChildProcess::wait() {
   if (pid_ <= 0) return ExitStatus{};
   int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  pid_t got;
+  while ((got = ::waitpid(pid_, &status, 0)) < 0 && errno == EINTR) {
   }
   pid_ = -1;
-  return exit_status_of(status);
+  return got < 0 ? lost_exit_status() : exit_status_of(status);
 }
 
 void ChildProcess::signal(int sig) const {

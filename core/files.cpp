@@ -19,6 +19,34 @@
 
 namespace ivrl {
 
+namespace {
+
+// Reads `fd` (named `path` in errors) into `text` until end of file or `limit` bytes. With `grow`, `text` grows
+// as needed and one byte past `limit` is tried: returns false when it was there. Without, reads at most
+// text.size() bytes (a file that grows meanwhile is cut there) and returns true.
+bool read_up_to(int fd, const std::string& path, std::size_t limit, bool grow, std::string& text) {
+  std::size_t got = 0;
+  for (;;) {
+    if (got == text.size()) {
+      if (!grow || text.size() > limit) break;
+      text.resize(std::min(limit + 1, std::max<std::size_t>(got * 2, 4096)));
+    }
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw IoError(fmt::format("{}: read failed: {}", path, std::strerror(error)), exit_code_for_errno(error));
+    }
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  text.resize(std::min(got, limit));
+  return got <= limit;
+}
+
+}  // namespace
+
 std::string read_file(const std::string& path, std::size_t max_bytes) {
   // Opened without blocking (a FIFO would wait for a writer) and checked with fstat before any read.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
@@ -38,21 +66,12 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
     throw IoError(
         fmt::format("{}: is {} bytes, more than the {} allowed for this file", path, info.st_size, max_bytes));
   }
+  // A file of size 0 may be a kernel one (/proc, /sys, cgroupfs report no size): read it to its end, up to
+  // the limit. Any other file is read up to the size fstat gave (one that grows meanwhile is cut there).
   std::string text(static_cast<std::size_t>(info.st_size), '\0');
-  std::size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int error = errno;
-      ::close(fd);
-      throw IoError(fmt::format("{}: read failed: {}", path, std::strerror(error)), exit_code_for_errno(error));
-    }
-    if (n == 0) break;  // the file shrank while being read
-    got += static_cast<std::size_t>(n);
-  }
+  const bool whole = read_up_to(fd, path, max_bytes, /*grow=*/info.st_size == 0, text);
   ::close(fd);
-  text.resize(got);
+  if (!whole) throw IoError(fmt::format("{}: holds more than the {} bytes allowed for this file", path, max_bytes));
   return text;
 }
 

@@ -25,7 +25,7 @@ std::vector<JobEnd> JobPool::step(double seconds) {
       options.log_path = jobs_[index].log_path;
       options.env = jobs_[index].env;
       running_.push_back(Running{index, ChildProcess::start(jobs_[index].argv, options)});
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {  // any: a job that cannot start is reported, never lost
       JobEnd end;
       end.index = index;
       end.start_error = e.what();

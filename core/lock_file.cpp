@@ -41,10 +41,18 @@ bool is_regular(int fd) {
   return ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
 }
 
-}  // namespace
+// True when `fd` is the file that `path` names now (not removed, not replaced).
+bool names_file(int fd, const std::string& path) {
+  struct stat held {
+  }, now{};
+  return ::fstat(fd, &held) == 0 && held.st_nlink > 0 && ::lstat(path.c_str(), &now) == 0 &&
+         held.st_dev == now.st_dev && held.st_ino == now.st_ino;
+}
 
-std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::string& title, const std::string& what,
-                                           std::string* holder) {
+// One try of LockFile::try_lock: the locked descriptor, nothing when another holds the lock, or -1 when the
+// file was removed or replaced between our open and our lock.
+std::optional<int> lock_path_once(const std::string& path, const std::string& title, const std::string& what,
+                                  std::string* holder) {
   // Non-blocking, so a FIFO planted at `path` is refused instead of hanging the open.
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd < 0) {
@@ -68,8 +76,29 @@ std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::s
     if (e == EWOULDBLOCK) return std::nullopt;
     throw IoError(fmt::format("{}: cannot lock the {}: {}", path, what, std::strerror(e)), kExitFailure);
   }
+  // The holder before us may have removed the file while we opened it (a run's claim is removed on release):
+  // a lock on that inode guards nothing.
+  if (!names_file(fd, path)) {
+    ::close(fd);
+    return -1;
+  }
   write_holder(fd, title);
-  return LockFile(fd);
+  return fd;
+}
+
+}  // namespace
+
+std::optional<LockFile> LockFile::try_lock(const std::string& path, const std::string& title, const std::string& what,
+                                           std::string* holder) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const std::optional<int> fd = lock_path_once(path, title, what, holder);
+    if (!fd) return std::nullopt;
+    if (*fd >= 0) return LockFile(*fd);
+  }
+  throw IoError(fmt::format("{}: the {} was removed or replaced 8 times while being locked; is another process "
+                            "deleting it? Rerun once it stops",
+                            path, what),
+                kExitFailure);
 }
 
 bool LockFile::held_by_another(const std::string& path) {
@@ -85,10 +114,7 @@ bool LockFile::held_by_another(const std::string& path) {
 }
 
 bool LockFile::is_at(const std::string& path) const {
-  struct stat held {
-  }, now{};
-  return ::fstat(fd_, &held) == 0 && held.st_nlink > 0 && ::lstat(path.c_str(), &now) == 0 &&
-         held.st_dev == now.st_dev && held.st_ino == now.st_ino;
+  return names_file(fd_, path);
 }
 
 LockFile::LockFile(LockFile&& other) noexcept : fd_(other.fd_) {

@@ -76,14 +76,15 @@ int launch_ranks(const RankLaunch& launch) {
   }
 
   int first_failure = -1;
+  bool forwarded = false;     // a stop signal was passed on to the ranks
   bool kill_pending = false;  // SIGKILL for the ranks still running at kill_at
   Clock::time_point kill_at;
   std::size_t running = ranks.size();
   while (running > 0) {
-    if (StopSignals::requested()) {
-      const int sig = StopSignals::signal();
-      StopSignals::clear();  // every signal is forwarded; a rank's second, 2 s or more after its first, kills it
+    // Every signal is forwarded; a rank's second, 2 s or more after its first, kills it.
+    if (const int sig = StopSignals::take(); sig != 0) {
       for (Rank& r : ranks) r.process.signal(sig);
+      forwarded = true;
     }
     for (std::size_t i = 0; i < ranks.size(); ++i) {
       Rank& r = ranks[i];
@@ -92,8 +93,11 @@ int launch_ranks(const RankLaunch& launch) {
       if (!r.ended) continue;
       --running;
       // 130: the rank stopped at a signal (forwarded by us, or sent to one rank, which the world agrees on:
-      // every rank writes its part of latest and exits 130). Not a failure that must end the others.
-      const bool stopped = r.ended->exited && r.ended->status == kExitInterrupted;
+      // every rank writes its part of latest and exits 130). Not a failure that must end the others; nor is a
+      // rank killed by a stop signal we forwarded (one still starting has no handler yet).
+      const bool stopped = (r.ended->exited && r.ended->status == kExitInterrupted) ||
+                           (forwarded && !r.ended->exited &&
+                            (r.ended->signal == SIGINT || r.ended->signal == SIGTERM || r.ended->signal == SIGHUP));
       if (r.ended->ok() || stopped || first_failure >= 0) continue;
       first_failure = static_cast<int>(i);
       fmt::print(stderr, "{}: rank {} of {} ended ({}); stopping the other ranks\n", launch.name, i, launch.nproc,

@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdint>
 #include <initializer_list>
@@ -10,9 +11,12 @@ namespace ivrl {
 
 namespace {
 
-// The process-wide state a signal handler can touch: the stop signal that arrived, and when (monotonic ms).
-volatile std::sig_atomic_t g_signal = 0;
-std::int64_t g_first_ms = 0;  // written only by the handler (the stop signals are blocked while it runs) and clear()
+// The process-wide state a signal handler can touch: the first stop signal that arrived, and when (monotonic
+// ms; stored before the signal, so whoever sees the signal sees its time). Lock-free atomics: any thread may
+// run the handler.
+std::atomic<int> g_signal{0};
+std::atomic<std::int64_t> g_first_ms{0};
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<std::int64_t>::is_always_lock_free);
 
 std::int64_t monotonic_ms() {  // clock_gettime is async-signal-safe
   timespec now{};
@@ -21,15 +25,16 @@ std::int64_t monotonic_ms() {  // clock_gettime is async-signal-safe
 }
 
 extern "C" void on_stop_signal(int sig) {
-  if (g_signal != sig) {
-    g_signal = sig;
-    g_first_ms = monotonic_ms();
-    return;
+  if (g_signal.load() == 0) {
+    g_first_ms.store(monotonic_ms());
+    int none = 0;
+    if (g_signal.compare_exchange_strong(none, sig)) return;  // the first (another thread may race: it lost)
   }
-  // The same kind again. Within the window it is the same request delivered twice (a signal to a process
-  // group that a parent, ivrl-sweep, also forwards to its runs): ignored. Later, it is the user insisting: the
-  // default action, now (a stuck process dies).
-  if (monotonic_ms() - g_first_ms < StopSignals::kDuplicateWindowMs) return;
+  // A later one, of any kind. Within the window it is the same request delivered twice (a signal to a
+  // process group that a parent, ivrl-sweep, also forwards to its runs, perhaps as SIGTERM): ignored. Later,
+  // SIGINT or SIGTERM is the user insisting: the default action, now (a stuck process dies). A hangup then
+  // (the terminal closed after a Ctrl-C) lets the stop finish.
+  if (sig == SIGHUP || monotonic_ms() - g_first_ms.load() < StopSignals::kDuplicateWindowMs) return;
   std::signal(sig, SIG_DFL);
   std::raise(sig);  // blocked while this handler runs; delivered, and fatal, as it returns
 }
@@ -51,16 +56,19 @@ void StopSignals::install() {
 }
 
 bool StopSignals::requested() {
-  return g_signal != 0;
+  return g_signal.load() != 0;
 }
 
 int StopSignals::signal() {
-  return static_cast<int>(g_signal);
+  return g_signal.load();
+}
+
+int StopSignals::take() {
+  return g_signal.exchange(0);
 }
 
 void StopSignals::clear() {
-  g_signal = 0;
-  g_first_ms = 0;
+  take();
 }
 
 }  // namespace ivrl

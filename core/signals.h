@@ -1,9 +1,10 @@
 #pragma once
 // Graceful stops: SIGINT, SIGTERM and SIGHUP (a terminal's hangup, unless started ignoring it: nohup) set a flag that
 // long-running loops poll at safe points (after an update), so they can write their state and exit 130 instead of dying
-// mid-write. A second signal of the same kind at least kDuplicateWindowMs after the first takes its default action at
-// once, so a repeated Ctrl-C still kills a stuck process; one sooner is the same request arriving twice (a process
-// group's signal that ivrl-sweep also forwards to its runs) and is ignored.
+// mid-write. A later SIGINT or SIGTERM, of either kind, at least kDuplicateWindowMs after the first stop signal takes
+// its default action at once, so a repeated Ctrl-C still kills a stuck process (also under ivrl-sweep, which forwards
+// the first as SIGTERM); one sooner is the same request arriving twice (a process group's signal that ivrl-sweep also
+// forwards to its runs) and is ignored, as is a later SIGHUP (a terminal closed after a Ctrl-C).
 
 namespace ivrl {
 
@@ -16,8 +17,11 @@ class StopSignals {
   static void install();
   /// True once one of them arrived.
   static bool requested();
-  /// The signal that arrived (0: none).
+  /// The first signal that arrived (0: none).
   static int signal();
+  /// The first signal that arrived (0: none), forgotten at once: the next one is a first again (a launcher
+  /// forwarding every signal; no signal is lost between reading and forgetting).
+  static int take();
   /// Forgets an arrived signal (tests).
   static void clear();
 };

@@ -85,6 +85,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::string_view
                           const std::string& not_found_hint) {
   if (argv.empty()) throw std::invalid_argument("run_process: no program");
   const std::string& program = argv[0];
+  keep_children_waitable();
   Pipe in, out, err;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -150,9 +151,10 @@ ProcessResult run_process(const std::vector<std::string>& argv, std::string_view
   }
   in.close_write();
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  pid_t got;
+  while ((got = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
-  result.exit = exit_status_of(status);
+  result.exit = got < 0 ? lost_exit_status() : exit_status_of(status);
   return result;
 }
 

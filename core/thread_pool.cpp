@@ -1,8 +1,12 @@
 #include "core/thread_pool.h"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
+#include "core/error.h"
 #include "core/usable_cores.h"
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -28,7 +32,22 @@ ThreadPool::ThreadPool(int num_threads) : num_threads_(num_threads) {
   // thread it waits for needs.
   spin_iterations_ = num_threads <= usable_cores() ? kSpinIterations : 0;
   threads_.reserve(static_cast<std::size_t>(num_threads - 1));
-  for (int worker = 1; worker < num_threads; ++worker) threads_.emplace_back([this, worker] { worker_loop(worker); });
+  try {
+    for (int worker = 1; worker < num_threads; ++worker) threads_.emplace_back([this, worker] { worker_loop(worker); });
+  } catch (const std::system_error& e) {
+    // The workers already started wait on wake_: stop and join them, or unwinding would destroy it under
+    // them (a hang) and then joinable threads (std::terminate).
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& thread : threads_) thread.join();
+    throw IoError(fmt::format("cannot start {} threads ({} started): {}; lower the thread count, or raise the "
+                              "process or memory limits",
+                              num_threads - 1, threads_.size(), e.what()),
+                  kExitFailure);
+  }
 }
 
 ThreadPool::~ThreadPool() {

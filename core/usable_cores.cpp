@@ -36,11 +36,12 @@ std::optional<double> tightest_v2_quota(std::filesystem::path dir, const std::fi
   return tightest;
 }
 
-// cgroup v1's quota at the cpu controller's mount (a container sees its own cgroup there).
-std::optional<double> v1_quota() {
-  for (const char* base : {"/sys/fs/cgroup/cpu", "/sys/fs/cgroup/cpu,cpuacct"}) {
-    const std::string quota = first_line(std::string(base) + "/cpu.cfs_quota_us");
-    const std::string period = first_line(std::string(base) + "/cpu.cfs_period_us");
+// cgroup v1's quota at the cpu controller's mount below `mount` (a container sees its own cgroup there).
+std::optional<double> v1_quota(const std::string& mount) {
+  for (const char* controller : {"/cpu", "/cpu,cpuacct"}) {
+    const std::string base = mount + controller;
+    const std::string quota = first_line(base + "/cpu.cfs_quota_us");
+    const std::string period = first_line(base + "/cpu.cfs_period_us");
     if (quota.empty() || period.empty()) continue;
     if (const std::optional<double> q = quota_cores(quota + " " + period)) return q;
   }
@@ -71,22 +72,30 @@ std::optional<std::string> cgroup_directory(const std::string& proc_self_cgroup,
   return std::nullopt;
 }
 
+std::optional<double> cgroup_cpu_quota(const CgroupFiles& files) {
+  std::string cgroups;
+  try {
+    cgroups = read_file(files.proc_self_cgroup, 1 << 16);
+  } catch (const std::exception&) {
+  }
+  std::optional<double> quota;
+  if (const std::optional<std::string> dir = cgroup_directory(cgroups, files.mount))
+    quota = tightest_v2_quota(*dir, files.mount);
+  return quota ? quota : v1_quota(files.mount);
+}
+
+int cores_within_quota(int cores, std::optional<double> quota) {
+  cores = std::max(1, cores);
+  if (!quota || !(*quota < cores)) return cores;  // compared before any cast: 1.8e10 cores fit no int
+  return std::max(1, static_cast<int>(std::ceil(*quota - 1e-9)));
+}
+
 int usable_cores() {
   int cores = std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
   cpu_set_t set;
   CPU_ZERO(&set);
   if (::sched_getaffinity(0, sizeof(set), &set) == 0) cores = std::max(1, CPU_COUNT(&set));
-  std::optional<double> quota;
-  std::string cgroups;
-  try {
-    cgroups = read_file("/proc/self/cgroup", 1 << 16);
-  } catch (const std::exception&) {
-  }
-  const std::string mount = "/sys/fs/cgroup";
-  if (const std::optional<std::string> dir = cgroup_directory(cgroups, mount)) quota = tightest_v2_quota(*dir, mount);
-  if (!quota) quota = v1_quota();
-  if (quota) cores = std::min(cores, std::max(1, static_cast<int>(std::ceil(*quota - 1e-9))));
-  return cores;
+  return cores_within_quota(cores, cgroup_cpu_quota(CgroupFiles{}));
 }
 
 }  // namespace ivrl

@@ -15,8 +15,20 @@ std::optional<double> quota_cores(const std::string& cpu_max);
 /// `mount` (e.g. /sys/fs/cgroup/PATH); nothing without such a line.
 std::optional<std::string> cgroup_directory(const std::string& proc_self_cgroup, const std::string& mount);
 
-/// Cores in this process's affinity mask, capped by the tightest CPU quota of its cgroup and the cgroups
-/// above it (cgroup v2, or v1's cpu.cfs_quota_us / cpu.cfs_period_us), rounded up; at least 1.
+/// Where the cgroup CPU quota is read from (the real places by default; tests give a fake tree).
+struct CgroupFiles {
+  std::string proc_self_cgroup = "/proc/self/cgroup";
+  std::string mount = "/sys/fs/cgroup";
+};
+
+/// The tightest CPU quota, in cores, of this process's cgroup and the cgroups above it (cgroup v2's cpu.max,
+/// else v1's cpu.cfs_quota_us / cpu.cfs_period_us under MOUNT/cpu or MOUNT/cpu,cpuacct); nothing when none.
+std::optional<double> cgroup_cpu_quota(const CgroupFiles& files);
+
+/// `cores` capped by `quota` rounded up, at least 1 (a quota above `cores`, however large, leaves them).
+int cores_within_quota(int cores, std::optional<double> quota);
+
+/// Cores in this process's affinity mask, capped by cgroup_cpu_quota(CgroupFiles{}); at least 1.
 int usable_cores();
 
 }  // namespace ivrl

@@ -717,6 +717,13 @@ int main(int argc, char** argv) {
     app.add_option("--stop-grace", flags.stop_grace_s,
                    "after SIGINT/SIGTERM, seconds the runs get to write checkpoints/latest before SIGKILL (default "
                    "300)")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+              // CLI::Range lets "nan" through (no comparison fails): it meant SIGKILL at once
+              const double value = std::strtod(text.c_str(), nullptr);
+              return std::isfinite(value) ? std::string() : "give a number of seconds, 0 to 86400";
+            },
+            "FINITE"))
         ->check(CLI::Range(0.0, 86400.0));
     app.add_flag("--dry-run", flags.dry_run, "list the runs, their state and commands; write nothing");
     if (const int code = ivrl::tools::parse_command_line(app, argc, argv); code >= 0) return code;

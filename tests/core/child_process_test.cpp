@@ -1,5 +1,6 @@
 #include "core/child_process.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -42,6 +43,47 @@ TEST(ChildProcess, RunsWithoutAShellAppendsItsOutputAndReportsItsExitStatus) {
   EXPECT_EQ(exit.describe(), "exit 3");
   EXPECT_EQ(slurp(log), "before\nout\nerr\nno-input\n");
   EXPECT_FALSE(child.poll().has_value());  // reported once
+}
+
+// A process started with SIGCHLD ignored has its children reaped by the kernel: waiting saw ECHILD and
+// reported "exit 0" for a child that exited 3 (and a sweep waited for ever).
+TEST(ChildProcess, AnIgnoredSigchldIsRestoredSoTheExitStatusIsSeen) {
+  ScratchDir scratch;
+  struct sigaction before {};
+  ASSERT_EQ(::sigaction(SIGCHLD, nullptr, &before), 0);
+  ::signal(SIGCHLD, SIG_IGN);
+  ChildProcess child = ChildProcess::start({"/bin/sh", "-c", "exit 3"}, scratch.file("log"));
+  const ExitStatus exit = wait_for(child);
+  ::sigaction(SIGCHLD, &before, nullptr);
+  EXPECT_TRUE(exit.exited);
+  EXPECT_EQ(exit.status, 3);
+}
+
+TEST(ChildProcess, AChildReapedElsewhereIsAnUnknownEndNotASuccess) {
+  ScratchDir scratch;
+  ChildProcess child = ChildProcess::start({"/bin/sh", "-c", "exit 0"}, scratch.file("log"));
+  ASSERT_EQ(::waitpid(child.pid(), nullptr, 0), child.pid());
+  const ExitStatus exit = wait_for(child);
+  EXPECT_TRUE(exit.lost);
+  EXPECT_FALSE(exit.ok());
+  EXPECT_EQ(exit.describe(), "an unknown end (reaped elsewhere)");
+  ChildProcess waited = ChildProcess::start({"/bin/sh", "-c", "exit 0"}, scratch.file("log"));
+  ASSERT_EQ(::waitpid(waited.pid(), nullptr, 0), waited.pid());
+  EXPECT_TRUE(waited.wait().lost);
+}
+
+// With this process's fd 0 closed, /dev/null opened there kept close-on-exec: the program ran without stdin.
+TEST(ChildProcess, StandardInputIsDevNullEvenWhenThisProcessHasNone) {
+  ScratchDir scratch;
+  const int saved = ::fcntl(STDIN_FILENO, F_DUPFD_CLOEXEC, 10);
+  ASSERT_GE(saved, 0);
+  ::close(STDIN_FILENO);
+  ChildProcess child = ChildProcess::start({"/bin/readlink", "/proc/self/fd/0"}, scratch.file("log"));
+  const ExitStatus exit = wait_for(child);
+  ::dup2(saved, STDIN_FILENO);
+  ::close(saved);
+  EXPECT_TRUE(exit.ok()) << exit.describe();
+  EXPECT_EQ(slurp(scratch.file("log")), "/dev/null\n");
 }
 
 TEST(ChildProcess, AProgramThatCannotBeExecutedIsAnErrorNamingIt) {

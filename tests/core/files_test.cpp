@@ -80,6 +80,22 @@ TEST(Files, ReadsRefuseWhatIsNotARegularFileOrTooBig) {
   EXPECT_THROW(read_file(dir.path().string()), IoError);
 }
 
+TEST(Files, KernelFilesThatReportNoSizeAreReadToTheirEnd) {
+  // /proc and cgroupfs files report st_size 0: read by size they came back empty (the cgroup CPU quota was
+  // never seen).
+  const std::string status = read_file("/proc/self/status");
+  EXPECT_EQ(status.rfind("Name:", 0), 0U);
+  EXPECT_NE(status.find("\nPid:"), std::string::npos);
+  EXPECT_FALSE(read_file("/proc/self/cgroup").empty());
+  try {
+    read_file("/proc/self/status", 16);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "/proc/self/status: holds more than the 16 bytes allowed for this file");
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+  }
+}
+
 TEST(Files, OutputPathsAreCheckedBeforeWork) {
   ScratchDir dir;
   EXPECT_NO_THROW(check_output_path(dir.file("out.json"), "--json"));

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,19 @@ TEST(JobPool, AJobsCheckRunsJustBeforeItStartsAndCanKeepItFromStarting) {
   EXPECT_EQ(ends[1].start_error, made + ": in the way");
   EXPECT_FALSE(std::filesystem::exists(scratch.file("ran-1")));
   EXPECT_TRUE(ends[2].ok());
+}
+
+// A check that throws something other than ivrl's errors (std::filesystem_error, bad_alloc) was not caught:
+// the job was lost unreported and the exception unwound the whole sweep.
+TEST(JobPool, AnyExceptionFromAJobsCheckIsItsStartErrorAndTheRestRun) {
+  ScratchDir scratch;
+  std::vector<JobSpec> jobs{shell("exit 0", scratch.file("log-0")), shell("exit 0", scratch.file("log-1"))};
+  jobs[0].before_start = []() -> std::string { throw std::runtime_error("status of x: Permission denied"); };
+  JobPool pool(std::move(jobs), 1);
+  const std::vector<JobEnd> ends = drain(pool, 1);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0].start_error, "status of x: Permission denied");
+  EXPECT_TRUE(ends[1].ok());
 }
 
 TEST(JobPool, AJobGetsTheVariablesItsSpecSets) {

@@ -95,6 +95,21 @@ TEST(RankLauncher, AForwardedSigintStopsEveryRankWith130) {
   EXPECT_EQ(slurp(dir.file("r1")), "stopped\n");
 }
 
+// A rank still starting (LibTorch loading, the rendezvous) has no handler yet and dies of the forwarded
+// signal itself: that is the stop the user asked for (130), not a failed rank (it was reported as exit 1).
+TEST(RankLauncher, ARankKilledByAForwardedStopSignalIsAStop) {
+  std::thread interrupter([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    ::kill(::getpid(), SIGINT);
+  });
+  const auto start = Clock::now();
+  const int code = launch_ranks(script("exec sleep 30", 2));
+  interrupter.join();
+  StopSignals::clear();
+  EXPECT_EQ(code, 130);
+  EXPECT_LT(seconds_since(start), 10.0);
+}
+
 // A signal sent to one rank (not through the launcher) stops the world too: the ranks agree, each exits 130,
 // and the launcher reports a stop (130), not a failure that needs the others killed.
 TEST(RankLauncher, ARankStoppedByItsOwnSignalIsAStopNotAFailure) {

@@ -69,5 +69,41 @@ TEST(StopSignals, ASecondSignalOfAKindLaterThanTheWindowKillsAtOnce) {
   EXPECT_EQ(WTERMSIG(status), SIGTERM);
 }
 
+// Under ivrl-sweep a run gets the terminal's SIGINT and the sweep's forwarded SIGTERM (one request), then the
+// user's second Ctrl-C: that one must kill, though it is not of the last kind seen (it re-armed instead, and
+// the stuck run outlived its sweep).
+TEST(StopSignals, ALaterStopSignalOfAnyKindKillsButAHangupLetsTheStopFinish) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    StopSignals::install();
+    std::raise(SIGINT);
+    std::raise(SIGTERM);  // at once: the same request
+    if (StopSignals::signal() != SIGINT) ::_exit(3);
+    std::this_thread::sleep_for(std::chrono::milliseconds(StopSignals::kDuplicateWindowMs + 200));
+    std::raise(SIGHUP);  // the terminal closed: the stop goes on
+    if (StopSignals::signal() != SIGINT) ::_exit(5);
+    std::raise(SIGINT);
+    ::_exit(4);  // not reached when that one kills
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+}
+
+// take() reads and forgets in one step (a launcher forwarding every signal loses none between the two).
+TEST(StopSignals, TakeReturnsTheSignalAndForgetsIt) {
+  StopSignals::install();
+  StopSignals::clear();
+  EXPECT_EQ(StopSignals::take(), 0);
+  std::raise(SIGTERM);
+  EXPECT_EQ(StopSignals::take(), SIGTERM);
+  EXPECT_FALSE(StopSignals::requested());
+  std::raise(SIGTERM);  // a first again, not a second within the window
+  EXPECT_EQ(StopSignals::take(), SIGTERM);
+  StopSignals::install();
+}
+
 }  // namespace
 }  // namespace ivrl

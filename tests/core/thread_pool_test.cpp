@@ -1,10 +1,18 @@
 #include "core/thread_pool.h"
 
+#include <pthread.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fstream>
 #include <stdexcept>
 #include <vector>
+
+#include "core/error.h"
 
 namespace ivrl {
 namespace {
@@ -20,6 +28,41 @@ TEST(ThreadPool, RunsEveryWorkerExactlyOncePerRun) {
     }
     for (auto& count : calls) EXPECT_EQ(count.load(), 2000);
   }
+}
+
+// Threads that cannot all start (a pids cgroup, an address-space limit) are an error, not a hang: unwinding
+// used to destroy the condition variable the started workers waited on (pthread_cond_destroy blocked).
+TEST(ThreadPool, ThreadsThatCannotStartAreAnErrorAndTheStartedOnesAreJoined) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan's shadow memory does not live with an address-space limit";
+#else
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::alarm(20);  // a hang ends as SIGALRM
+    long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    const rlim_t now = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+    pthread_attr_t attributes;
+    pthread_attr_init(&attributes);
+    pthread_attr_setstacksize(&attributes, std::size_t{1} << 30);  // 1 GiB stacks: about three fit below
+    pthread_setattr_default_np(&attributes);
+    const rlimit limit{now + (rlim_t{7} << 29), now + (rlim_t{7} << 29)};
+    ::setrlimit(RLIMIT_AS, &limit);
+    try {
+      ThreadPool pool(16);
+      ::_exit(3);
+    } catch (const IoError& e) {
+      ::_exit(std::string(e.what()).rfind("cannot start 15 threads (", 0) == 0 && e.exit_code() == 1 ? 0 : 4);
+    } catch (...) {
+      ::_exit(5);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+#endif
 }
 
 TEST(ThreadPool, WorkersSeeTheCallersWritesAndViceVersa) {

@@ -224,6 +224,7 @@ TEST_F(IvrlSweep, BadInputIsOneLineAndWritesNothing) {
   expect_bad_input(dir_.file("no-steps.yaml") + " --root " + root(), "'steps' is missing");
   expect_bad_input(dir_.file("absent.yaml"), "absent.yaml");
   expect_bad_input(grid(100) + " --jobs 0", "--jobs");
+  expect_bad_input(grid(100) + " --stop-grace nan", "--stop-grace");  // was accepted: SIGKILL at once
   write_text(dir_.file("a-file"), "x");
   expect_bad_input(grid(100) + " --root " + root() + " --export " + dir_.file("a-file"), "--export");
   // torchrun's variables would make every run wait for ranks that never come.
