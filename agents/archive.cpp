@@ -196,6 +196,7 @@ class ArchiveReader {
     std::vector<std::int64_t> sizes(rank);
     const std::uint64_t element = c10::elementSize(type);
     std::uint64_t numel = 1;
+    std::uint64_t nonzero = 1;  // the product of the sizes other than 0
     for (std::int64_t& size : sizes) {
       size = get<std::int64_t>("sizes");
       const std::uint64_t limit = (bytes_.size() - pos_) / element;  // what the rest of the input could hold
@@ -204,6 +205,13 @@ class ArchiveReader {
         fail(fmt::format("tensor '{}' larger than the file", key));
       }
       numel *= static_cast<std::uint64_t>(size);
+      // The sizes other than 0 too: with a size 0 the product stays 0 whatever the others are, and torch's
+      // strides of sizes like [0, 2^62, 2^62] overflow. An empty tensor's other sizes are a network's or a
+      // frame's (at most 2^40 in all).
+      if (size != 0 && nonzero > (std::uint64_t{1} << 40) / static_cast<std::uint64_t>(size)) {
+        fail(fmt::format("tensor '{}' with sizes beyond any network's", key));
+      }
+      if (size != 0) nonzero *= static_cast<std::uint64_t>(size);
     }
     const auto byte_count = get<std::uint64_t>("byte count");
     if (byte_count != numel * element) {

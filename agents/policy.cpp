@@ -91,6 +91,8 @@ LoadedPolicy load_policy(const std::string& dir, torch::Device device) {
     loaded.policy = is_dqn_family(loaded.config.algo)
                         ? load_into<DqnPolicy>(loaded.spec, loaded.config, device, agent)
                         : load_into<ActorCriticPolicy>(loaded.spec, loaded.config, device, agent);
+  } catch (const CheckpointError& e) {  // the archive's own ("checkpoint has no 'agent'"): say which file
+    throw CheckpointError(fmt::format("{}/state.pt: {}", dir, e.what()));
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {

@@ -295,7 +295,8 @@ std::string leaves_named(const ConfigSchema& schema, const std::string& key) {
   std::string hint = close.empty() ? "" : "'" + full_key(schema, close) + "'";
   if (hint.empty() && schema.path().empty()) hint = leaves_named(schema, key);  // a section's key, unprefixed
   const std::string scope = schema.path().empty() ? "at the top level" : "in '" + schema.path() + "'";
-  throw ConfigError(fmt::format("{}: unknown key '{}'{}; allowed {}: {}", where, full_key(schema, key),
+  const std::string shown = printable(std::string_view(key).substr(0, 100)) + (key.size() > 100 ? "..." : "");
+  throw ConfigError(fmt::format("{}: unknown key '{}'{}; allowed {}: {}", where, full_key(schema, shown),
                                 hint.empty() ? "" : "; did you mean " + hint + "?", scope, join(keys)));
 }
 
@@ -514,14 +515,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  const std::size_t tolerance = std::max<std::size_t>(1, word.size() / 3);
   for (const std::string& candidate : candidates) {
+    // The distance is at least the difference in length: a candidate too long or short is never within the
+    // tolerance, and skipping it keeps a megabyte key from costing a megabyte-square table.
+    const std::size_t gap =
+        word.size() > candidate.size() ? word.size() - candidate.size() : candidate.size() - word.size();
+    if (gap > tolerance) continue;
     const std::size_t distance = edit_distance(word, candidate);
     if (distance < best_distance) {
       best_distance = distance;
       best = candidate;
     }
   }
-  const std::size_t tolerance = std::max<std::size_t>(1, word.size() / 3);
   return best_distance <= tolerance ? best : std::string();
 }
 

@@ -27,15 +27,17 @@ const std::vector<double>* CsvTable::row_at_or_before(double key) const {
 
 namespace {
 
-std::vector<std::string_view> split_fields(std::string_view line) {
+// The fields of `line`, but at most `max_fields` + 1 (enough to tell that there are too many).
+std::vector<std::string_view> split_fields(std::string_view line, std::size_t max_fields) {
   std::vector<std::string_view> fields;
   std::size_t start = 0;
-  while (true) {
+  while (fields.size() <= max_fields) {
     const std::size_t comma = line.find(',', start);
     fields.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (comma == std::string_view::npos) return fields;
     start = comma + 1;
   }
+  return fields;
 }
 
 bool parse_number(std::string_view field, double* value) {
@@ -67,8 +69,13 @@ CsvTable parse_csv_numbers(std::string_view text, const std::string& source) {
     std::string_view line = text.substr(pos, end - pos);
     pos = newline == std::string_view::npos ? text.size() : newline + 1;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // Windows line endings
-    const std::vector<std::string_view> fields = split_fields(line);
+    const std::vector<std::string_view> fields =
+        split_fields(line, line_number == 1 ? kMaxCsvColumns : table.columns.size());
     if (line_number == 1) {
+      if (fields.size() > kMaxCsvColumns) {
+        throw Error(
+            fmt::format("{}:1: the header has more than {} columns; is it a progress.csv?", source, kMaxCsvColumns));
+      }
       std::set<std::string_view> seen;
       for (const std::string_view name : fields) {
         if (name.empty() || has_control_characters(name)) {
@@ -76,7 +83,8 @@ CsvTable parse_csv_numbers(std::string_view text, const std::string& source) {
               fmt::format("{}:1: the header has an empty or unprintable column name; is it a CSV file?", source));
         }
         if (!seen.insert(name).second) {
-          throw Error(fmt::format("{}:1: column '{}' appears twice in the header", source, printable(name)));
+          throw Error(
+              fmt::format("{}:1: column '{}' appears twice in the header", source, printable(name.substr(0, 64))));
         }
         table.columns.emplace_back(name);
       }
@@ -85,13 +93,15 @@ CsvTable parse_csv_numbers(std::string_view text, const std::string& source) {
     }
     if (line.empty() && pos == text.size()) break;  // a final empty line
     if (fields.size() != table.columns.size()) {
-      throw Error(fmt::format("{}:{}: {} fields where the header has {}", source, line_number, fields.size(),
+      throw Error(fmt::format("{}:{}: {} fields where the header has {}", source, line_number,
+                              fields.size() > table.columns.size() ? "more" : std::to_string(fields.size()),
                               table.columns.size()));
     }
     std::vector<double> row(fields.size());
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (!parse_number(fields[i], &row[i])) {
-        throw Error(fmt::format("{}:{}: {} = '{}' is not a number", source, line_number, table.columns[i],
+        throw Error(fmt::format("{}:{}: {} = '{}' is not a number", source, line_number,
+                                printable(std::string_view(table.columns[i]).substr(0, 64)),
                                 printable(fields[i].substr(0, 64))));
       }
     }
@@ -102,8 +112,8 @@ CsvTable parse_csv_numbers(std::string_view text, const std::string& source) {
   return table;
 }
 
-CsvTable read_csv_numbers(const std::string& path) {
-  return parse_csv_numbers(read_file(path), path);
+CsvTable read_csv_numbers(const std::string& path, std::size_t max_bytes) {
+  return parse_csv_numbers(read_file(path, max_bytes), path);
 }
 
 }  // namespace ivrl

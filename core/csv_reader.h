@@ -23,12 +23,16 @@ struct CsvTable {
   const std::vector<double>* row_at_or_before(double key) const;
 };
 
+/// The most columns a table may have (progress.csv has a few dozen).
+inline constexpr std::size_t kMaxCsvColumns = 1024;
+
 /// Parses `text` as a numeric CSV table; `source` names it in errors. Throws Error (exit 2)
-/// "source:line: problem" for an empty or duplicate column name, a row with another number of fields, or a
-/// field that is not a number.
+/// "source:line: problem" for an empty or duplicate column name, more than kMaxCsvColumns columns, a row with
+/// another number of fields, or a field that is not a number.
 CsvTable parse_csv_numbers(std::string_view text, const std::string& source);
 
-/// Reads and parses the CSV file at `path` (a regular file of at most read_file's limit).
-CsvTable read_csv_numbers(const std::string& path);
+/// Reads and parses the CSV file at `path` (a regular file of at most `max_bytes`, read_file's limit unless
+/// told).
+CsvTable read_csv_numbers(const std::string& path, std::size_t max_bytes = std::size_t{256} << 20);
 
 }  // namespace ivrl

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/files.h"
 #include "core/yaml_document.h"
@@ -15,7 +17,9 @@ std::map<std::string, double> read_json_numbers(const std::string& path, std::se
   for (const auto& item : json) {
     double value = 0;
     const bool quoted = item.second.Tag() == "!";  // "1" is a string in JSON, not a number
-    if (item.second.IsScalar() && !quoted && YAML::convert<double>::decode(item.second, value)) {
+    // JSON has no infinity or NaN (ivrl writes null): YAML's .inf and .nan are not numbers here.
+    if (item.second.IsScalar() && !quoted && YAML::convert<double>::decode(item.second, value) &&
+        std::isfinite(value)) {
       numbers[item.first.Scalar()] = value;
     } else if (others != nullptr) {
       others->insert(item.first.IsScalar() ? item.first.Scalar() : std::string("?"));

@@ -99,10 +99,17 @@ double probability_of_improvement(const TaskScores& x, const TaskScores& y) {
   check_table(y, "probability_of_improvement");
   if (x.size() != y.size()) throw std::invalid_argument("probability_of_improvement: different tasks");
   double sum = 0;
+  std::vector<double> sorted;
   for (std::size_t t = 0; t < x.size(); ++t) {
+    // Each a beats the b below it and ties the b equal to it: counted by binary search in y sorted
+    // (n log m; every pair compared was n m per bootstrap draw, minutes for thousands of seeds). The counts
+    // are whole and half numbers, so the sum is exactly the pairwise one.
+    sorted.assign(y[t].begin(), y[t].end());
+    std::sort(sorted.begin(), sorted.end());
     double wins = 0;
     for (const double a : x[t]) {
-      for (const double b : y[t]) wins += a > b ? 1.0 : a == b ? 0.5 : 0.0;
+      const auto [low, high] = std::equal_range(sorted.begin(), sorted.end(), a);
+      wins += static_cast<double>(low - sorted.begin()) + 0.5 * static_cast<double>(high - low);
     }
     sum += wins / static_cast<double>(x[t].size() * y[t].size());
   }

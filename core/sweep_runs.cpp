@@ -26,6 +26,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The longest reason a damaged run is skipped for, in bytes of its message.
+constexpr std::size_t kMaxReasonBytes = 300;
+
+/// Whether `name` is a directory name a sweep makes: ENV, or ALGO[@VARIANT] (letters, digits, '_', '.', '-';
+/// at most 100 characters each). Others (a newline, a 240-character name) would go raw into the report's
+/// Markdown and figure names.
+bool sweep_made_name(const std::string& name) {
+  const std::size_t at = name.find('@');
+  return is_safe_name(name.substr(0, at), 100) && (at == std::string::npos || is_safe_name(name.substr(at + 1), 100));
+}
+
+/// Refuses a run file that is a symbolic link: its target (anything this user can read) would end up in the
+/// report or an export.
+void check_not_a_link(const fs::path& file, const std::string& dir) {
+  std::error_code error;
+  if (fs::symlink_status(file, error).type() == fs::file_type::symlink) {
+    throw UsageError(
+        fmt::format("{}/{}: is a symbolic link; a run's files are its own", dir, file.filename().string()));
+  }
+}
+
 /// The eval.json members the report reads.
 constexpr const char* kEvalKeys[] = {
     "steps", "score_mean", "kills_mean", "episode_tics_mean", "final_health_mean", "final_ammo_mean", "goal_mean"};
@@ -41,7 +62,9 @@ class Findings {
   Findings(SweepRuns* sweep, const std::function<void(const std::string&)>& on_skipped)
       : sweep_(sweep), on_skipped_(on_skipped) {}
   void skip(const std::string& what, const std::string& why) {
-    sweep_->skipped.push_back(fmt::format("{}: {}", printable(what), printable(why.substr(0, why.find('\n')))));
+    // One line of at most kMaxReasonBytes: a damaged file's first line can be megabytes long.
+    const std::string line = why.substr(0, std::min(why.find('\n'), kMaxReasonBytes));
+    sweep_->skipped.push_back(fmt::format("{}: {}", printable(what), printable(line)));
     if (on_skipped_) on_skipped_(sweep_->skipped.back());
   }
 
@@ -85,6 +108,7 @@ struct RunIdentity {
 
 RunIdentity read_identity(const fs::path& path, const std::string& dir) {
   const std::string file = (path / "config.yaml").string();
+  check_not_a_link(file, dir);
   const YAML::Node yaml = parse_yaml_document(read_file(file, kMaxConfigFileBytes), file);
   RunIdentity id;
   try {
@@ -164,9 +188,11 @@ std::map<std::string, double> read_eval(const fs::path& file, const std::string&
 /// names it.
 std::optional<SweepRun> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
   const RunIdentity id = read_identity(path, dir);
-  SweepRun run{dir, read_csv_numbers((path / "progress.csv").string()), std::nan(""), {}};
+  check_not_a_link(path / "progress.csv", dir);
+  SweepRun run{dir, read_csv_numbers((path / "progress.csv").string(), kMaxRunProgressBytes), std::nan(""), {}};
   check_progress(run.progress, dir);
   const fs::path eval = path / "eval.json";
+  check_not_a_link(eval, dir);
   std::error_code error;
   if (fs::is_regular_file(eval, error)) run.eval = read_eval(eval, dir);
   const auto steps = run.eval.find("steps");
@@ -202,10 +228,19 @@ SweepRuns read_sweep_runs(const std::string& root, const std::function<void(cons
   if (fs::directory_iterator(root, unlisted); unlisted) {
     throw UsageError(fmt::format("{}: cannot be listed: {}", root, unlisted.message()));
   }
+  const std::string odd_name = "is not a directory name a sweep makes (letters, digits, '_', '.', '-')";
   for (const fs::path& env : subdirectories(root, root, "", &links, &findings)) {
     const std::string env_name = env.filename().string();
+    if (!sweep_made_name(env_name) || env_name.find('@') != std::string::npos) {
+      findings.skip(env_name.substr(0, 100), odd_name);
+      continue;
+    }
     for (const fs::path& algo : subdirectories(env, env_name, env_name + "/", &links, &findings)) {
       const std::string algo_name = env_name + "/" + algo.filename().string();
+      if (!sweep_made_name(algo.filename().string())) {
+        findings.skip(algo_name.substr(0, 200), odd_name);
+        continue;
+      }
       for (const fs::path& seed : subdirectories(algo, algo_name, algo_name + "/", &links, &findings)) {
         const std::string dir = algo_name + "/" + seed.filename().string();
         std::error_code error;

@@ -47,7 +47,7 @@ struct Curve {
 Curve read_curve(const std::string& run) {
   const std::string path = (fs::path(run) / "progress.csv").string();
   if (!fs::exists(path)) throw UsageError(fmt::format("{}: no progress.csv; is {} a run directory?", path, run));
-  Curve curve{read_csv_numbers(path)};
+  Curve curve{read_csv_numbers(path, kMaxRunProgressBytes)};  // what ivrl-report reads of one run
   check_progress(curve.table, run);  // env_steps increasing and within 1e15, scores of a sane magnitude
   if (curve.table.rows.empty()) throw UsageError(fmt::format("{}: holds no rows yet", path));
   return curve;

@@ -426,7 +426,11 @@ std::string export_cell(const Cell& cell, const std::string& export_root, std::i
       if (finished && *finished >= static_cast<double>(steps)) return "";
     }
     for (const char* name : {"config.yaml", "progress.csv", "eval.json"}) {
-      target.write_file_atomic(name, read_file((fs::path(cell.run_dir) / name).string(), 64 << 20));
+      const fs::path from = fs::path(cell.run_dir) / name;
+      // The export is committed: a link's target (any file this user reads) must not end up there.
+      if (fs::symlink_status(from).type() == fs::file_type::symlink)
+        throw UsageError(fmt::format("{}: is a symbolic link; a run's files are its own", from.string()));
+      target.write_file_atomic(name, read_file(from.string(), 64 << 20));
     }
     return "";
   } catch (const std::exception& e) {

@@ -143,6 +143,15 @@ TEST(Archive, MalformedInputsNameWhatIsWrong) {
       "larger than the file");
   expect_malformed(header() + le<std::uint32_t>(1) + tensor_entry("k", 1, {1000000}, one_float),
                    "larger than the file");
+  // An empty tensor's other sizes: torch's strides of [0, 2^62, 2^62] overflow (it was accepted).
+  expect_malformed(
+      header() + le<std::uint32_t>(1) + tensor_entry("k", 1, {0, std::int64_t{1} << 62, std::int64_t{1} << 62}, ""),
+      "sizes beyond any network's");
+  EXPECT_EQ(Archive::from_bytes(header() + le<std::uint32_t>(1) + tensor_entry("k", 1, {0, 4, 84, 84}, ""))
+                .tensor("k")
+                .sizes()
+                .vec(),
+            (std::vector<std::int64_t>{0, 4, 84, 84}));
   expect_malformed(header() + le<std::uint32_t>(1) + tensor_entry("k", 1, {2}, one_float + "\1\1\1"),
                    "has 7 bytes for 2 elements of 4 bytes");
   expect_malformed(header() + le<std::uint32_t>(1) + tensor_entry("k", 8, {1}, "\2"), "other than 0 and 1");

@@ -295,6 +295,16 @@ TEST(ClosestMatch, FindsNearbyWordsOnly) {
   EXPECT_EQ(closest_match("xyz", {"gamma", "lr"}), "");
 }
 
+// A megabyte key in a hostile config built a megabyte-by-key-length table per candidate (seconds, 400 MB)
+// and came back whole in the message.
+TEST_F(ConfigTest, AHugeUnknownKeyIsAnsweredAtOnceAndShortened) {
+  const std::string key(1 << 20, 'k');
+  EXPECT_EQ(closest_match(key, {"gamma", "lr"}), "");
+  EXPECT_EQ(load_error("? " + key + "\n: 1\n"), "run.yaml:1: unknown key '" + std::string(100, 'k') +
+                                                    "...'; allowed at the top level: threads, steps, seed, gamma, "
+                                                    "verbose, buttons, weights, optimizer");
+}
+
 TEST(ConfigSchema, DuplicateKeysAreAProgrammingError) {
   int a = 0;
   ConfigSchema schema;

@@ -68,5 +68,19 @@ TEST(CsvReader, MalformedFilesNameTheLineAndField) {
   EXPECT_EQ(parse_error("a,b\n1,5 \n"), "p.csv:2: b = '5 ' is not a number");
 }
 
+// A header of 64k columns made every column lookup a long scan (ivrl-report ran for minutes), and a row of
+// 32M commas built 32M fields before the count was compared (1.3 GB).
+TEST(CsvReader, TooManyColumnsOrFieldsAreRefusedBeforeTheyAreAllSplit) {
+  std::string header = "c0";
+  for (std::size_t i = 1; i < kMaxCsvColumns; ++i) header += ",c" + std::to_string(i);
+  EXPECT_EQ(parse_csv_numbers(header + "\n", "p.csv").columns.size(), kMaxCsvColumns);
+  EXPECT_EQ(parse_error(header + ",one-more\n"),
+            "p.csv:1: the header has more than 1024 columns; is it a progress.csv?");
+  EXPECT_EQ(parse_error("a,b\n" + std::string(1 << 20, ',') + "\n"), "p.csv:2: more fields where the header has 2");
+  const std::string long_name(5000, 'n');
+  const std::string message = parse_error(long_name + "\nx\n");
+  EXPECT_EQ(message, "p.csv:2: " + long_name.substr(0, 64) + " = 'x' is not a number");
+}
+
 }  // namespace
 }  // namespace ivrl

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 
 #include "core/error.h"
@@ -36,6 +37,18 @@ TEST(JsonReader, AQuotedNumberIsAStringAndNestedValuesAreLeftOut) {
   const std::map<std::string, double> numbers = read_json_numbers(path);
   ASSERT_EQ(numbers.size(), 1u);
   EXPECT_EQ(numbers.at("f"), 3.0);
+}
+
+// YAML's .inf and .nan are no JSON numbers: `"steps": .inf` made ivrl-sweep count a run done at any total.
+TEST(JsonReader, YamlsInfinityAndNanAreNotNumbers) {
+  testing::ScratchDir dir;
+  const std::string path = dir.file("eval.json");
+  testing::write_text(path, "{\"steps\": .inf, \"a\": -.Inf, \"b\": .nan, \"c\": 1e999, \"f\": 3}");
+  std::set<std::string> others;
+  const std::map<std::string, double> numbers = read_json_numbers(path, &others);
+  ASSERT_EQ(numbers.size(), 1u);
+  EXPECT_EQ(numbers.at("f"), 3.0);
+  EXPECT_EQ(others, (std::set<std::string>{"a", "b", "c", "steps"}));
 }
 
 TEST(JsonReader, DamagedMissingAndOversizedFilesAreRefusedNamingTheFile) {

@@ -73,6 +73,32 @@ TEST(ScoreStatistics, TheProbabilityOfImprovementIsTheMeanOverTasksOfMannWhitney
   EXPECT_THROW(probability_of_improvement(x, TaskScores{{1}}), std::invalid_argument);
 }
 
+// Counted by binary search (n log m per draw instead of every pair): exactly the pairwise count, ties
+// included, on tables of many ties and sizes.
+TEST(ScoreStatistics, TheProbabilityOfImprovementEqualsThePairwiseCountExactly) {
+  std::uint64_t state = 12345;
+  const auto next = [&state](int range) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((state >> 33) % static_cast<std::uint64_t>(range));
+  };
+  for (int trial = 0; trial < 50; ++trial) {
+    TaskScores x(3), y(3);
+    for (std::size_t t = 0; t < 3; ++t) {
+      for (int i = 0, n = 1 + next(40); i < n; ++i) x[t].push_back(0.5 * next(12));
+      for (int i = 0, n = 1 + next(40); i < n; ++i) y[t].push_back(0.5 * next(12));
+    }
+    double sum = 0;
+    for (std::size_t t = 0; t < 3; ++t) {
+      double wins = 0;
+      for (const double a : x[t]) {
+        for (const double b : y[t]) wins += a > b ? 1.0 : a == b ? 0.5 : 0.0;
+      }
+      sum += wins / static_cast<double>(x[t].size() * y[t].size());
+    }
+    EXPECT_EQ(probability_of_improvement(x, y), sum / 3) << trial;
+  }
+}
+
 TEST(ScoreStatistics, ThePerformanceProfileIsTheFractionOfRunsAboveEachThreshold) {
   const std::vector<double> profile = performance_profile(TaskScores{{0.1, 0.5}, {0.9}}, {0.0, 0.5, 0.95});
   ASSERT_EQ(profile.size(), 3u);

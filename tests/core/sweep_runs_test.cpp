@@ -105,6 +105,40 @@ TEST(SweepRuns, OutOfRangeAndOversizedRunsAreLeftOutAndARootMustBeADirectory) {
   EXPECT_THROW(read_sweep_runs(root + "/arena/dqn/seed1/eval.json"), UsageError);
 }
 
+// A run file that is a link would put its target (any file this user reads) into report.md; directory names
+// a sweep never makes (a newline, 240 characters) went raw into the Markdown and figure names; a damaged
+// file's megabyte-long first line went whole into the report.
+TEST(SweepRuns, LinkedRunFilesOddDirectoryNamesAndLongReasonsAreLeftOutShort) {
+  ScratchDir dir;
+  const std::string root = dir.file("sweep");
+  add_run(root, "arena", "dqn", 1, 1, "1");
+  add_run(root, "arena", "dqn", 2, 1, "1");
+  add_run(root, "arena", "dqn", 3, 1, "1");
+  write_text(dir.file("secret"), "SECRET_TOKEN=hunter2\nsecond line\n");
+  fs::remove(root + "/arena/dqn/seed1/progress.csv");
+  fs::create_symlink(dir.file("secret"), root + "/arena/dqn/seed1/progress.csv");
+  fs::remove(root + "/arena/dqn/seed2/eval.json");
+  fs::create_symlink(dir.file("secret"), root + "/arena/dqn/seed2/eval.json");
+  write_text(root + "/arena/dqn/seed3/config.yaml", "algo: " + std::string(1 << 19, 'p') + "\nsteps: 2000\nseed: 3\n");
+  add_run(root, "x\n# Injected", "dqn", 1, 1, "1");
+  add_run(root, std::string(240, 'e'), "dqn", 1, 1, "1");
+  add_run(root, "arena", "dqn@a b", 1, 1, "1");
+  const SweepRuns sweep = read_sweep_runs(root);
+  EXPECT_EQ(sweep.finished, 0U);
+  ASSERT_EQ(sweep.skipped.size(), 6U);
+  const std::string odd = ": is not a directory name a sweep makes (letters, digits, '_', '.', '-')";
+  EXPECT_EQ(sweep.skipped[0],
+            "arena/dqn/seed1: arena/dqn/seed1/progress.csv: is a symbolic link; a run's files are its own");
+  EXPECT_EQ(sweep.skipped[1],
+            "arena/dqn/seed2: arena/dqn/seed2/eval.json: is a symbolic link; a run's files are its own");
+  EXPECT_EQ(sweep.skipped[2].rfind("arena/dqn/seed3: arena/dqn/seed3/config.yaml: is algo ppp", 0), 0U);
+  EXPECT_EQ(sweep.skipped[2].size(), std::string("arena/dqn/seed3: ").size() + 300);
+  EXPECT_EQ(sweep.skipped[3], "arena/dqn@a b" + odd);
+  EXPECT_EQ(sweep.skipped[4], std::string(100, 'e') + odd);
+  EXPECT_EQ(sweep.skipped[5], "x\\n# Injected" + odd);
+  for (const std::string& line : sweep.skipped) EXPECT_EQ(line.find("SECRET_TOKEN"), std::string::npos) << line;
+}
+
 // The bounds hold before anything is read, and what was found before a refusal is still said.
 TEST(SweepRuns, TooManyRunsOrProgressBytesAreRefusedAfterNamingWhatWasFound) {
   ScratchDir dir;
