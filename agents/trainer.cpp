@@ -39,8 +39,9 @@ namespace {
 
 // Throws UsageError naming the first setting in which `now` differs from the run's stored config.
 void check_same_config(const RunDir& run, const std::string& now) {
-  const std::optional<ConfigDifference> d = config_difference(read_file(run.config_path(), kMaxConfigFileBytes),
-                                                              run.config_path(), now, "the resolved config", {"steps"});
+  const std::optional<ConfigDifference> d =
+      config_difference(read_file(run.config_path(), kMaxConfigFileBytes), run.config_path(), now,
+                        "the resolved config", {"steps", "device"});  // checkpoints load on any
   if (d) {
     throw UsageError(
         fmt::format("--run-dir {}: holds a run with another config (stored '{}', now '{}'); rerun "
@@ -367,6 +368,7 @@ struct Trainer::State {
 
   // Writes what makes the directory a run (the scenario copy, config.yaml); from here on it is kept.
   void commit_run() {
+    check_run_dir();  // the directory claimed is still the one at the path: nothing is written elsewhere
     if (resume) {
       truncate_progress(run().progress_path(), loop->steps() * world_size());
       remove_staging_leftovers(run().checkpoints_path());

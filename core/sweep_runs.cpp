@@ -183,13 +183,30 @@ std::map<std::string, double> read_eval(const fs::path& file, const std::string&
   return eval;
 }
 
-/// Reads one run directory; nothing when it has not finished: no eval.json, or one from fewer steps than the
+/// The sweep root's runs exceed a bound: the report stops (unlike a damaged run, which is left out).
+class SweepTooLarge : public UsageError {
+ public:
+  using UsageError::UsageError;
+};
+
+/// Reads one run directory (its parsed table's estimated memory added to `table_bytes`); nothing when it has
+/// not finished: no eval.json, or one from fewer steps than the
 /// run's total (a run resumed to a larger total keeps its old eval.json until it ends); then `unfinished`
 /// names it.
-std::optional<SweepRun> read_run(const fs::path& path, const std::string& dir, std::string* unfinished) {
+std::optional<SweepRun> read_run(const fs::path& path, const std::string& dir, std::string* unfinished,
+                                 std::uintmax_t* table_bytes) {
   const RunIdentity id = read_identity(path, dir);
   check_not_a_link(path / "progress.csv", dir);
-  SweepRun run{dir, read_csv_numbers((path / "progress.csv").string(), kMaxRunProgressBytes), std::nan(""), {}};
+  const std::string progress = (path / "progress.csv").string();
+  const std::string text = read_file(progress, kMaxRunProgressBytes);
+  *table_bytes += csv_table_bytes(text);
+  if (*table_bytes > kMaxSweepTableBytes) {
+    throw SweepTooLarge(
+        fmt::format("its progress tables would take more than {} of memory (at {}); report on a "
+                    "smaller sweep",
+                    format_bytes(kMaxSweepTableBytes), dir));
+  }
+  SweepRun run{dir, parse_csv_numbers(text, progress), std::nan(""), {}};
   check_progress(run.progress, dir);
   const fs::path eval = path / "eval.json";
   check_not_a_link(eval, dir);
@@ -215,7 +232,8 @@ SweepRuns read_sweep_runs(const std::string& root, const std::function<void(cons
   SweepRuns sweep;
   Findings findings(&sweep, on_skipped);
   std::size_t seen = 0;
-  std::uintmax_t bytes = 0;  // of the progress files read: the tables are kept in memory
+  std::uintmax_t bytes = 0;        // of the progress files read: the tables are kept in memory
+  std::uintmax_t table_bytes = 0;  // their estimated memory
   std::vector<std::string> links;
   const auto has_run_file = [](const fs::path& seed, std::error_code& error) {
     for (const char* file : {"config.yaml", "eval.json", "progress.csv"}) {
@@ -264,13 +282,15 @@ SweepRuns read_sweep_runs(const std::string& root, const std::function<void(cons
                                          format_bytes(kMaxRunProgressBytes)));
           }
           std::string unfinished;
-          std::optional<SweepRun> run = read_run(seed, dir, &unfinished);
+          std::optional<SweepRun> run = read_run(seed, dir, &unfinished, &table_bytes);
           if (!run) {
             sweep.unfinished.push_back(unfinished);
             continue;
           }
           sweep.envs[env.filename().string()][algo.filename().string()].push_back(std::move(*run));
           ++sweep.finished;
+        } catch (const SweepTooLarge& e) {
+          throw UsageError(fmt::format("{}: {}", root, e.what()));
         } catch (const std::exception& e) {  // ivrl's errors and the filesystem's (a permission, say)
           findings.skip(dir, e.what());
         }
@@ -281,6 +301,11 @@ SweepRuns read_sweep_runs(const std::string& root, const std::function<void(cons
     findings.skip(link, "is a symbolic link (a report reads only the sweep's own directories)");
   }
   return sweep;
+}
+
+std::uintmax_t csv_table_bytes(std::string_view text) {
+  const auto rows = static_cast<std::uintmax_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  return 4 * static_cast<std::uintmax_t>(text.size()) + 64 * rows;
 }
 
 double last_finite_value(const CsvTable& table, const std::string& column) {

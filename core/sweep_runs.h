@@ -36,10 +36,17 @@ struct SweepRuns {
   std::size_t finished = 0;
 };
 
-/// The most progress.csv bytes read from one root in all (the tables are kept in memory, ~9x the bytes at
-/// worst), and from one run (what ivrl-sweep --export copies).
+/// The most progress.csv bytes read from one root in all (the tables are kept in memory: kMaxSweepTableBytes
+/// bounds that), and from one run (what ivrl-sweep --export copies).
 inline constexpr std::uintmax_t kMaxSweepProgressBytes = std::uintmax_t{256} << 20;
 inline constexpr std::uintmax_t kMaxRunProgressBytes = std::uintmax_t{64} << 20;
+/// The most memory the parsed progress tables of one root may take, as estimated from each file before it is
+/// parsed (a row costs ~64 bytes besides its values: a damaged file of short rows takes 30x its size).
+inline constexpr std::uintmax_t kMaxSweepTableBytes = std::uintmax_t{2} << 30;
+
+/// An upper bound of the memory parse_csv_numbers takes for `text`: 8 bytes per value (a value and its comma
+/// take at least 2 bytes of text) and 64 per row.
+std::uintmax_t csv_table_bytes(std::string_view text);
 
 /// The largest magnitude a value a report averages may have (scores, kills, tics, health, ammo and needs
 /// weights are far below it): a run with a larger one is damaged, not an outlier to average into infinity.
@@ -48,7 +55,7 @@ inline constexpr double kMaxReportedMagnitude = 1e12;
 /// Every ENV/ALGO/seedS run directory under `root` (directories without config.yaml, progress.csv or eval.json
 /// are not runs); `on_skipped` (if given) is told each damaged run as it is found, so what was found before a
 /// refusal is still said. Throws UsageError when `root` is not a directory that can be listed or holds more
-/// than kMaxSweepCells runs or kMaxSweepProgressBytes of progress files.
+/// than kMaxSweepCells runs, kMaxSweepProgressBytes of progress files or tables of kMaxSweepTableBytes.
 SweepRuns read_sweep_runs(const std::string& root, const std::function<void(const std::string&)>& on_skipped = {});
 
 /// Throws UsageError naming `dir`/progress.csv and the line unless `table` is a run's progress: env_steps

@@ -139,6 +139,23 @@ TEST(SweepRuns, LinkedRunFilesOddDirectoryNamesAndLongReasonsAreLeftOutShort) {
   for (const std::string& line : sweep.skipped) EXPECT_EQ(line.find("SECRET_TOKEN"), std::string::npos) << line;
 }
 
+// A table's memory is bounded from its text before it is parsed: 8 bytes per value (each takes 2 bytes of
+// text or more) and 64 per row (a row's vector and its end offset), so a damaged file of short rows, ~30x its
+// size in memory, counts as such against kMaxSweepTableBytes.
+TEST(SweepRuns, ATablesMemoryIsBoundedFromItsText) {
+  EXPECT_EQ(csv_table_bytes("env_steps,score\n1,2\n"), 4U * 20 + 64U * 3);
+  const std::string short_rows = "env_steps\n" + [] {
+    std::string rows;
+    for (int i = 0; i < 1000; ++i) rows += "0\n";
+    return rows;
+  }();
+  const CsvTable table = parse_csv_numbers(short_rows, "p.csv");
+  const std::uintmax_t used = table.rows.size() * (sizeof(std::vector<double>) + 16 + sizeof(double)) +
+                              table.row_ends.size() * sizeof(std::size_t);
+  EXPECT_GE(csv_table_bytes(short_rows), used);
+  EXPECT_LT(kMaxSweepProgressBytes * 4, kMaxSweepTableBytes);  // valid tables of long rows fit both bounds
+}
+
 // The bounds hold before anything is read, and what was found before a refusal is still said.
 TEST(SweepRuns, TooManyRunsOrProgressBytesAreRefusedAfterNamingWhatWasFound) {
   ScratchDir dir;
