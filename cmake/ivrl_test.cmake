@@ -14,5 +14,20 @@ function(ivrl_add_test name)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   ivrl_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # Sanitized code runs several times slower: its tests, and the tools they start, get three times as long.
+  if(IVRL_SANITIZE)
+    set(timeout 900)
+  else()
+    set(timeout 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout})
+endfunction()
+
+# ivrl_add_learning_test(NAME ...): as ivrl_add_test, for a test that checks learning (a fixed seed reaching a
+# stated return). Not built with the sanitizers: it checks learning, not memory, and its code paths are the
+# unit tests' (scripts/test.sh runs it in the release pass).
+function(ivrl_add_learning_test name)
+  if(NOT IVRL_SANITIZE)
+    ivrl_add_test(${name} ${ARGN})
+  endif()
 endfunction()

@@ -29,9 +29,11 @@ if ((${#missing[@]} > 0)); then
     sudo=(sudo)
   fi
   echo "setup.sh: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  # A fresh machine's apt-daily may hold dpkg's lock for a while: wait for it rather than fail. (sudo drops
+  # exported variables: DEBIAN_FRONTEND goes through env.)
+  apt=(env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600)
+  "${sudo[@]}" "${apt[@]}" update -qq
+  "${sudo[@]}" "${apt[@]}" install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
 # CI (CI=true) treats warnings as errors; local builds only warn.

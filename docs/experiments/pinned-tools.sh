@@ -12,7 +12,7 @@ if [[ $# -ne 2 ]]; then
   exit 2
 fi
 commit=$1
-out=$2
+out=$(realpath -m -- "$2")  # a relative DIR is the caller's, not the repository root's
 cd "$(dirname "$0")/../.."
 if ! full=$(git rev-parse --verify --quiet "$commit^{commit}"); then
   echo "pinned-tools.sh: '$commit' is not a commit of this repository; fetch it or check the name" >&2

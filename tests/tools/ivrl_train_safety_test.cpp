@@ -93,6 +93,7 @@ TEST_F(IvrlTrainSafety, MalformedEnvironmentVariablesAreRefusedBeforeTheRunDirec
 TEST_F(IvrlTrainSafety, ScenarioNamesCannotChooseWhereTheRunIsWritten) {
   const std::string cwd = dir_.file("cwd");
   fs::create_directories(cwd);
+  fs::remove_all("/tmp/ivrl-absolute-escape");  // a kept machine's earlier run must not fail this one
   for (const std::string name : {"\"../../../escaped\"", "\"/tmp/ivrl-absolute-escape\"", "\"a/b\"", "\"..\""}) {
     const std::string file = scenario("bad.yaml", "name: defend_the_center", "name: " + name);
     const CommandResult result =

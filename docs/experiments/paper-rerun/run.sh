@@ -7,6 +7,7 @@
 # The tuned grid runs on its pinned build only (its cells must stay comparable): build it with
 # `docs/experiments/pinned-tools.sh cba4053 DIR`, then `IVRL_BIN=DIR run.sh tuned`. The paper grid runs on any.
 set -uo pipefail
+[[ -n ${IVRL_BIN:-} ]] && IVRL_BIN=$(realpath -m -- "$IVRL_BIN")  # relative to the caller's directory
 cd "$(dirname "$0")/../../.." || exit 2
 bin=${IVRL_BIN:-build/release/tools}
 root=${IVRL_RERUN_ROOT:-runs/paper-rerun}
