@@ -347,7 +347,8 @@ AcMetrics ActorCriticAgent::step(const Batch& batch, bool clipped, double ent_co
   const std::int64_t size = batch.obs.size(0);
   // A recurrent batch splits into whole env sequences; a memoryless one into runs of samples.
   const std::int64_t units = recurrent() ? batch.sequences() : size;
-  const int chunks = static_cast<int>(std::min<std::int64_t>(config_.update_chunks, units));
+  // Chunks run on the CPU's torch threads; on a GPU they would queue on one stream and only add launches.
+  const int chunks = device_.is_cuda() ? 1 : static_cast<int>(std::min<std::int64_t>(config_.update_chunks, units));
   const std::vector<torch::Tensor> params = network().parameters();
   std::vector<LossTerms> terms(static_cast<std::size_t>(chunks));
   networks::compute_chunked_gradients(params, chunks, [&](int c) {

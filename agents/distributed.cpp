@@ -10,6 +10,7 @@
 #include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
 #endif
 #include <torch/torch.h>
+#include <torch/version.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -125,12 +126,20 @@ WorldPlace world_place_from(const std::function<const char*(const char*)>& looku
   return place;
 }
 
+// What ProcessGroupGloo/NCCL derive from: c10d::ProcessGroup in LibTorch 1.x, c10d::Backend from 2.0 (the
+// collectives used here exist on both; only 1.13 is built and tested here).
+#if TORCH_VERSION_MAJOR >= 2
+using Collectives = c10d::Backend;
+#else
+using Collectives = c10d::ProcessGroup;
+#endif
+
 struct ProcessGroup::Impl {
   WorldPlace place;
   ProcessGroupOptions options;
   c10::intrusive_ptr<c10d::TCPStore> store;
-  c10::intrusive_ptr<c10d::ProcessGroup> control;  ///< Gloo: flags, sums, bytes (CPU tensors)
-  c10::intrusive_ptr<c10d::ProcessGroup> data;     ///< the backend's: gradients and parameters
+  c10::intrusive_ptr<Collectives> control;  ///< Gloo: flags, sums, bytes (CPU tensors)
+  c10::intrusive_ptr<Collectives> data;     ///< the backend's: gradients and parameters
   double gradient_seconds = 0;
   std::vector<std::int64_t> checked_layout;  ///< the gradient layout the ranks last agreed on
 

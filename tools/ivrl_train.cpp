@@ -109,6 +109,7 @@ int train(const tools::TrainFlags& flags, const RunFlags& run, const std::vector
   // Everything the flags name is validated before the run directory is claimed (and before ranks start).
   const agents::WorldPlace place = agents::world_place_from([](const char* name) { return std::getenv(name); });
   const torch::Device device = networks::device_for_rank(networks::resolve_device(config.device), place.local_rank);
+  networks::make_current(device);
   const WorldFlags world = world_flags(run, device);
   networks::configure_torch(config.torch_threads);
   config.env.scenario_text = envs::scenario_text_of(config.env);  // the scenario file is read once, here

@@ -55,7 +55,14 @@ TEST(Device, RanksSpreadOverTheGpus_CUDA) {
     const torch::Device device = device_for_rank(torch::kCUDA, rank);
     EXPECT_TRUE(device.is_cuda());
     EXPECT_EQ(device.index(), rank % gpus) << rank;
+    make_current(device);
+    EXPECT_EQ(torch::ones({1}, torch::kCUDA).device().index(), rank % gpus) << rank;  // plain "cuda" lands there
   }
+  make_current({torch::kCUDA, 0});
+}
+
+TEST(Device, MakingTheCpuCurrentChangesNothing) {
+  EXPECT_NO_THROW(make_current(torch::kCPU));
 }
 
 TEST(Device, ResolvesAndComputes_CUDA) {

@@ -126,7 +126,7 @@ TEST_F(IvrlBench, UnwritableJsonIsBadInputAndNamesThePath) {
 
 TEST_F(IvrlBench, TrainWithAnAlgoTimesARealLoopAndSaysWhereTheTimeGoes) {
   const CommandResult result =
-      run("train --algo ppo --env cartpole --loop-steps 2048 --warmup 256 --loop-repeats 2 "
+      run("train --algo ppo --env cartpole --device cpu --loop-steps 2048 --warmup 256 --loop-repeats 2 "
           "--set ac.n_steps=32 --set num_envs=4 --json " +
           dir_.file("loop.json"));
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -87,9 +87,10 @@ TEST_F(IvrlTrainResume, HalfRunPlusResumeGivesBitIdenticalParameters) {
   int case_index = 0;
   for (const auto& [algo, extra] : cases) {
     const std::string name = algo + std::to_string(case_index++);
-    const std::string common = "--algo " + algo + " --env cartpole --steps 3000 --seed 7 " + extra +
-                               " --set torch_threads=1 --set checkpoint_interval=700 --set eval_interval=1000 "
-                               "--set eval_periodic_episodes=2 --set eval_episodes=1 --set log_interval=500";
+    const std::string common =
+        "--algo " + algo + " --env cartpole --steps 3000 --seed 7 " + extra +
+        " --device cpu --set torch_threads=1 --set checkpoint_interval=700 --set eval_interval=1000 "
+        "--set eval_periodic_episodes=2 --set eval_episodes=1 --set log_interval=500";
     const std::string a = dir_.file(name + "-whole");
     const std::string b = dir_.file(name + "-halves");
     ASSERT_EQ(run(common + " --run-dir " + a).exit_code, 0) << algo;
@@ -195,6 +196,20 @@ TEST_F(IvrlTrainResume, LatestAlwaysLoadsAfterSigkillAtRandomMoments) {
   }
   EXPECT_GE(checked, 7);
   EXPECT_GT(last_steps, 0);
+}
+
+// Checkpoints load on any device: a run may resume on another one (a GPU run finished on the CPU); the
+// device is not compared with the stored config.
+TEST_F(IvrlTrainResume, ARunResumesOnAnotherDevice) {
+  const std::string run_dir = dir_.file("run");
+  const std::string common =
+      "--algo ppo --env cartpole --steps 512 --set ac.n_steps=32 --set num_envs=4 "
+      "--set eval_interval=0 --set eval_episodes=1 --run-dir " +
+      run_dir;
+  ASSERT_EQ(run(common + " --device cpu --stop-at 256").exit_code, 0);
+  const CommandResult second = run(common + " --device auto");
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_TRUE(fs::exists(run_dir + "/eval.json"));
 }
 
 TEST_F(IvrlTrainResume, DamagedMissingOrForeignCheckpointsAreOneLineErrors) {
