@@ -34,6 +34,7 @@ stop_children() {
     pkill -P "$pid" 2> /dev/null  # the ivrl-bench that a background rate_of runs
     kill "$pid" 2> /dev/null
   done
+  pkill -TERM -P $$ 2> /dev/null  # and the $(...) subshells: with_busy_core's stops its busy process
 }
 trap stop_children EXIT
 trap 'stop_children; exit 130' INT TERM
@@ -89,7 +90,10 @@ with_busy_core() {  # runs "$@" beside one process that keeps a core busy
   yes > /dev/null &
   local busy=$!
   children+=("$busy")
+  # Called in $(...): a subshell, whose children the script's own trap does not know; this one stops it.
+  trap 'kill "$busy" 2> /dev/null; exit 130' INT TERM
   "$@"
+  trap - INT TERM
   kill "$busy"
   wait "$busy" 2> /dev/null
 }

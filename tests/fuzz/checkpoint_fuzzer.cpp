@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "agents/checkpoint.h"
 #include "agents/training_loop.h"
@@ -59,6 +60,12 @@ struct Harness {
     if (::mkdtemp(base.data()) == nullptr) std::abort();
     dir = base;
   }
+  ~Harness() {  // at a normal end (the time limit); a crash keeps it, with the input that crashed
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+  Harness(const Harness&) = delete;
+  Harness& operator=(const Harness&) = delete;
 };
 
 // A checkpoint that loads must also train on: a few more agent steps from its state (acting, the buffer,
