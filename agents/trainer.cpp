@@ -17,6 +17,7 @@
 #include "agents/training_loop.h"
 #include "agents/world_row.h"
 #include "core/config.h"
+#include "core/crc32c.h"
 #include "core/csv_reader.h"
 #include "core/csv_writer.h"
 #include "core/files.h"
@@ -36,6 +37,16 @@ namespace ivrl::agents {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A CRC-32C of `tensors`' bytes, in order (on the CPU: a CUDA tensor is copied).
+std::uint32_t crc_of(const std::vector<torch::Tensor>& tensors) {
+  std::uint32_t crc = 0;
+  for (const torch::Tensor& t : tensors) {
+    const torch::Tensor bytes = t.detach().to(torch::kCPU).contiguous();
+    crc = crc32c(bytes.data_ptr(), static_cast<std::size_t>(bytes.numel()) * bytes.element_size(), crc);
+  }
+  return crc;
+}
 
 // Throws UsageError naming the first setting in which `now` differs from the run's stored config.
 void check_same_config(const RunDir& run, const std::string& now) {
@@ -330,6 +341,21 @@ struct Trainer::State {
     check_checkpoints_directory(run());
   }
 
+  // Throws Error (exit 1) on every rank unless all hold rank 0's parameters (a CRC-32C of what they must
+  // hold alike): every update applies the same averaged gradient, so a difference is a fault (a rank's
+  // hardware, or settings that differ outside the compared config), and a checkpoint of it would resume wrong.
+  void check_ranks_alike() {
+    const std::string mine = fmt::format("{:08x}", crc_of(loop->replicated_tensors()));
+    std::string first = mine;
+    group()->broadcast_bytes(first);
+    if (group()->any(mine != first)) {
+      throw Error(fmt::format("rank {}: the ranks' parameters differ at step {} (this rank's CRC-32C {}, rank 0's "
+                              "{}); checkpoints/latest was not written: rerun to resume from the last one",
+                              rank(), loop->steps() * world_size(), mine, first),
+                  kExitFailure);
+    }
+  }
+
   // checkpoints/latest with every rank's state (rank 0 writes it).
   void write_latest() {
     if (group() == nullptr) {
@@ -337,6 +363,7 @@ struct Trainer::State {
       write_checkpoint(latest, *loop, texts, meta());
       return;
     }
+    check_ranks_alike();
     std::string mine;
     if (!leader()) {
       Archive archive;

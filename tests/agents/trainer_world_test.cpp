@@ -237,6 +237,23 @@ TEST(TrainerWorld, ARankWithAnotherConfigIsRefusedAndRank0LeavesNoRun) {
   EXPECT_FALSE(fs::exists(run + "/config.yaml"));
 }
 
+// Ranks that drift apart (here rank 1 steps with another learning rate, set past the config the ranks
+// compare) are caught before checkpoints/latest is written: its resume would have given other parameters
+// on every rank than those trained.
+TEST(TrainerWorld, RanksWhoseParametersDifferStopBeforeACheckpoint) {
+  ScratchDir scratch;
+  const std::string run = scratch.file("run");
+  const int port = free_local_port();
+  const std::vector<int> codes = run_ranks(2, [&](int rank) {
+    TrainSession s = session("a2c", run);
+    if (rank == 1) s.config.ac.lr = 0.01;  // the config text stays the shared one
+    return train_rank(std::move(s), rank, port);
+  });
+  EXPECT_EQ(codes, (std::vector<int>{kExitFailure, kExitFailure}));
+  EXPECT_FALSE(fs::exists(run + "/checkpoints/latest"));
+  EXPECT_FALSE(fs::exists(run + "/model.pt"));
+}
+
 // --stop-at is not part of the config, yet a rank that stopped alone would leave the others in a collective
 // it never joins (Gloo then aborted the process): it is compared like the config.
 TEST(TrainerWorld, RanksWithAnotherStopAtAreRefused) {
