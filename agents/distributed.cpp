@@ -246,6 +246,10 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
     impl_->data = impl_->control;
 #ifdef USE_C10D_NCCL
     if (options.backend == DistBackend::kNccl) {
+      // Without blocking wait, NCCL's wait() returns at once and a dead peer hangs the next host read for
+      // ever instead of failing within the timeout (both names: LibTorch 1.x and 2.x; a user's setting wins).
+      ::setenv("NCCL_BLOCKING_WAIT", "1", 0);
+      ::setenv("TORCH_NCCL_BLOCKING_WAIT", "1", 0);
       auto nccl = c10d::ProcessGroupNCCL::Options::create();
       nccl->timeout = options.timeout;
       impl_->data = c10::make_intrusive<c10d::ProcessGroupNCCL>(

@@ -391,6 +391,23 @@ struct Trainer::State {
       fmt::print(stderr, "ivrl-train: {} ranks, each {} agent steps on {} env(s); gradients averaged over the ranks\n",
                  world_size(), format_count(c.steps), c.num_envs);
     }
+    print_note_without_updates();
+  }
+
+  // A run too short for its first update trains nothing: said, not refused (a smoke test may want exactly
+  // that).
+  void print_note_without_updates() const {
+    const TrainConfig& c = config();
+    const bool dqn = is_dqn_family(c.algo);
+    // The first update: at the vector step that reaches learning_starts, or after one full rollout.
+    const std::int64_t first = dqn ? std::max<std::int64_t>(c.dqn.learning_starts, 1) : c.ac.n_steps * c.num_envs;
+    if (c.steps >= first) return;
+    fmt::print(stderr,
+               "ivrl-train: note: {} agent steps end before the first update (after {}: {}); the network will not "
+               "learn\n",
+               format_count(c.steps), format_count(first),
+               dqn ? fmt::format("dqn.learning_starts {}", c.dqn.learning_starts)
+                   : fmt::format("ac.n_steps {} x num_envs {}", c.ac.n_steps, c.num_envs));
   }
 
   // Writes what makes the directory a run (the scenario copy, config.yaml); from here on it is kept.

@@ -37,6 +37,26 @@ TEST_F(IvrlTrain, WritesTheRunDirectory) {
   EXPECT_NE(slurp(run + "/eval.json").find("\"score_mean\": "), std::string::npos);
   expect_bad_input("--algo iv-dqn --env cartpole --run-dir " + run,
                    "holds a run with another config (stored 'seed: 3'");
+  EXPECT_EQ(result.err.find("note:"), std::string::npos) << result.err;  // it updated from step 100
+}
+
+// A run that ends before its first update trains nothing: it runs (a smoke test may want that), but says so.
+TEST_F(IvrlTrain, ARunTooShortForItsFirstUpdateSaysSo) {
+  const CommandResult dqn =
+      run("--algo dqn --env cartpole --steps 300 --set eval_episodes=1 --run-dir " + dir_.file("dqn"));
+  ASSERT_EQ(dqn.exit_code, 0) << dqn.err;
+  EXPECT_NE(dqn.err.find("ivrl-train: note: 300 agent steps end before the first update (after 1,000: "
+                         "dqn.learning_starts 1000); the network will not learn"),
+            std::string::npos)
+      << dqn.err;
+  const CommandResult a2c =
+      run("--algo a2c --env cartpole --steps 40 --set num_envs=4 --set ac.n_steps=16 "
+          "--set eval_episodes=1 --run-dir " +
+          dir_.file("a2c"));
+  ASSERT_EQ(a2c.exit_code, 0) << a2c.err;
+  EXPECT_NE(a2c.err.find("note: 40 agent steps end before the first update (after 64: ac.n_steps 16 x num_envs 4)"),
+            std::string::npos)
+      << a2c.err;
 }
 
 TEST_F(IvrlTrain, TrainsAnActorCriticWithItsOwnColumns) {
