@@ -85,6 +85,9 @@ void Game::reset(std::uint64_t seed) {
     const ItemSpawn& spawn = scenario_->items[i];
     items_[i] = Item{spawn.kind, spawn.position, true, 0, item_class(spawn.kind).health, -1};
   }
+  // The scenario's monsters are cleared before the player's random start looks for a free spot (it used to
+  // avoid where the previous episode left them: a seed did not fix the episode); placed after it.
+  for (Monster& m : monsters_) m = Monster{};
   if (start.random_start) {
     Vec2 spot;
     if (find_free_spot(player_.radius, 0, &spot)) player_.pos = spot;
@@ -95,10 +98,7 @@ void Game::reset(std::uint64_t seed) {
   }
   if (start.random_angle) player_.angle = rng_.uniform(-kPi, kPi);
   effects_.fill(Effect{});
-  for (std::size_t slot = 0; slot < monsters_.size(); ++slot) {
-    monsters_[slot] = Monster{};
-    spawn_monster(static_cast<int>(slot), false);
-  }
+  for (std::size_t slot = 0; slot < monsters_.size(); ++slot) spawn_monster(static_cast<int>(slot), false);
   for (int s = 0; s < static_cast<int>(scenario_->item_spawners.size()); ++s) {
     for (int k = 0; k < scenario_->item_spawners[static_cast<std::size_t>(s)].initial; ++k) spawn_item(s);
   }
@@ -205,13 +205,14 @@ void Game::update_monster_spawners() {
     const int entry = dynamic_monster_entry();
     if (entry < 0) continue;
     Monster& m = monsters_[static_cast<std::size_t>(entry)];
-    const int lives = m.lives;
+    const Monster before = m;
     place_monster(m, spawner.monster);
     if (!spot_is_free(m.pos, monster_class(m.kind).radius, entry)) {
       // ZDoom's Spawn removes a thing that does not fit (a wall, another monster, the player): none this period.
-      m = Monster{};
-      m.lives = lives;
-      if (entry + 1 == static_cast<int>(monsters_.size()) && lives == 0) monsters_.pop_back();
+      // The entry stays as it was: a new one is dropped, a reused one stays dead and reusable (made idle, it
+      // was lost to the spawner for the rest of the episode).
+      m = before;
+      if (entry + 1 == static_cast<int>(monsters_.size()) && before.lives == 0) monsters_.pop_back();
       continue;
     }
     m.spawner = s;

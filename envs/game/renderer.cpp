@@ -107,8 +107,10 @@ void Renderer::set_window(int x0, int y0, int x1, int y1) {
 }
 
 int Renderer::shade_level(double distance, int light) const {
-  // Doom-like diminishing light: full sector light up close, darker with distance, never black.
-  const double brightness = std::clamp(light / 255.0 * (1.3 - distance / 1500.0), 0.1, 1.0);
+  // Doom-like diminishing light: full sector light up close, darker with distance, never black. The falloff
+  // stays at or above 0 (and 0 for a NaN), so light 0 at an infinite distance is 0, not 0 x -inf = NaN.
+  const double falloff = std::max(0.0, 1.3 - distance / 1500.0);
+  const double brightness = std::clamp(light / 255.0 * falloff, 0.1, 1.0);
   return static_cast<int>(brightness * (kShadeLevels - 1) + 0.5);
 }
 
@@ -202,7 +204,8 @@ void Renderer::draw_flats(const Game& game, const Camera& camera, std::uint8_t* 
     const double offset = y + 0.5 - horizon_;
     const bool is_floor = offset > 0;
     const double height = is_floor ? camera.eye_z - surfaces.floor_height : surfaces.ceiling_height - camera.eye_z;
-    const double dist = height * focal_ / std::abs(offset);
+    // An odd height puts a row's centre on the horizon (offset 0): half a pixel away instead, not infinity.
+    const double dist = height * focal_ / std::max(std::abs(offset), 0.5);
     const auto& lut = shade_[static_cast<std::size_t>(shade_level(dist, surfaces.light))];
     const std::size_t row = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x0_);
     for (int c = 0; c < kPlanes<Channels>; ++c) {

@@ -22,6 +22,7 @@ namespace {
 // cells of 128 units), and at most this many walls, monsters and items.
 constexpr double kMaxCoordinate = kMaxPointCoordinate;
 constexpr std::size_t kMaxWalls = 16384;
+constexpr double kMinWallLength = 1.0 / 65536;  // Doom's fixed-point step
 // Bounds on what the walls cost (not only their number): the grid's construction, and the walls one cell holds.
 constexpr std::uint64_t kMaxGridCellTests = std::uint64_t{1} << 24U;
 constexpr std::size_t kMaxWallsPerCell = 2048;
@@ -90,7 +91,12 @@ void read_wall_item(YamlReader& item, std::vector<Wall>& walls) {
     Wall wall = style;
     wall.a = points[i];
     wall.b = points[(i + 1) % n];
-    if (wall.a == wall.b) item.fail(fmt::format("wall from ({}, {}) has zero length", wall.a.x, wall.a.y));
+    // Shorter than Doom's fixed-point step (1/65536): its squared length underflows, and sliding along it
+    // divides by zero (the player's position became NaN).
+    if (!(length(wall.b - wall.a) >= kMinWallLength)) {
+      item.fail(fmt::format("wall from ({}, {}) to ({}, {}) is shorter than {} (1/65536); give its ends apart",
+                            wall.a.x, wall.a.y, wall.b.x, wall.b.y, kMinWallLength));
+    }
     walls.push_back(wall);
   }
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/rng.h"
 #include "envs/gray.h"
 #include "envs/registry.h"
@@ -105,6 +107,27 @@ TEST(Renderer, RendersAnyResolution) {
         240.F);
   }
   EXPECT_THROW(Renderer(make_assets(), with_buffers(4, 4)), std::invalid_argument);
+}
+
+// With light 0 and an odd height the horizon row's distance was infinite and its shade 0 x -inf = NaN, cast
+// to an index far out of the shade table (a segfault).
+TEST(Renderer, ADarkMapAtAnOddHeightRendersWithFiniteDepths) {
+  Game game(
+      parse_scenario("name: dark\nbuttons: [ATTACK]\nmap:\n  light: 0\n  walls:\n"
+                     "    - loop: [[-256, -256], [256, -256], [256, 256], [-256, 256]]\n"
+                     "player: {position: [0, 0]}\nutilities: [{name: kills, quantity: kills}]\n",
+                     "dark.yaml"));
+  game.reset(0);
+  for (const PixelFormat format : {PixelFormat::kGray8, PixelFormat::kRgb24}) {
+    for (auto [w, h] : {std::pair{160, 121}, std::pair{161, 121}, std::pair{9, 9}}) {
+      RenderOptions options = with_buffers(w, h);
+      options.format = format;
+      Renderer renderer(make_assets(), options);
+      std::vector<std::uint8_t> frame(renderer.frame_bytes());
+      renderer.render(game, frame.data());
+      for (const float d : renderer.depth()) ASSERT_TRUE(std::isfinite(d)) << w << "x" << h;
+    }
+  }
 }
 
 // Plays Defend the Center with random actions in two envs, one told to render only `window`, and checks that

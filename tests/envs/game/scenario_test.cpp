@@ -117,6 +117,10 @@ TEST(Scenario, WallsThatCostTooMuchAreRefused) {
             std::string::npos)
       << stacked;
   EXPECT_EQ(error_of(with(room, room + back_and_forth("[-100, -190]", "[-100, 250]", 2049))), "");  // 2048: allowed
+  // A wall of 1e-200 units: its squared length underflowed to 0 and sliding along it made the player NaN.
+  const std::string tiny = error_of(with(room, room + "\n    - line: [[100, 0], [100, 1e-200]]"));
+  EXPECT_NE(tiny.find("wall from (100, 0) to (100, 1e-200) is shorter than"), std::string::npos) << tiny;
+  EXPECT_EQ(error_of(with(room, room + "\n    - line: [[100, 0], [100, 0.001]]")), "");
 }
 
 // The keys of the standard scenarios: spawners, position boxes, start spots, a damaging floor.

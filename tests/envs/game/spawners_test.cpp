@@ -58,6 +58,62 @@ TEST(MonsterSpawner, SpawnsOnItsScheduleInsideItsBoxUpToItsCap) {
   EXPECT_EQ(game.monsters_alive(), 4);
 }
 
+// A spawn that does not fit (here where the player stands) skips its period. On a reused entry it used to
+// leave the entry idle, not dead: never reusable, so after a few such periods the spawner spawned no more.
+TEST(MonsterSpawner, ASpawnThatDoesNotFitSkipsItsPeriodAndTheSpawnerGoesOn) {
+  Game game(testing::room(
+      "[]", 50,
+      "monster_spawners:\n  - {class: ZombieMan, position_box: [[500, -100], [500, 100]], angle: 180, speed: 0,\n"
+      "     first_tic: 0, period_tics: 10, max_alive: 1}\n"));
+  game.reset(3);
+  game.mutable_player().health = 1000000;
+  game.mutable_player().pos = {500, 0};  // |y| < 36 does not fit: about a third of the spawns
+  int spawned = 0;
+  for (int period = 0; period < 300; ++period) {
+    hold(game, TicInput{}, 10);
+    for (int i = 0; i < static_cast<int>(game.monsters().size()); ++i) {
+      if (!game.alive(i)) continue;
+      game.damage_monster(i, 1000, kTargetPlayer);
+      ++spawned;
+    }
+  }
+  EXPECT_GT(spawned, 150);  // about 0.64 x 300
+  EXPECT_LT(spawned, 250);
+  EXPECT_LE(game.monsters().size(), 3U);
+}
+
+// A random start looked for a free spot among the monsters where the previous episode left them: the same
+// seed gave another episode after another one (and a resumed run could not replay its episode).
+TEST(PlayerStart, ARandomStartDependsOnTheSeedAloneNotOnThePreviousEpisode) {
+  std::string monsters;
+  for (int i = 0; i < 8; ++i) {
+    monsters += std::string(i > 0 ? ", " : "") + "{class: Demon, position: [" + std::to_string(-120 + 34 * i) + ", " +
+                std::to_string(i % 2 == 0 ? -90 : 90) + "]}";
+  }
+  const auto scenario = parse_scenario(
+      "name: crowd\nbuttons: [ATTACK]\nmap:\n  walls:\n    - loop: [[-160, -160], [160, -160], [160, 160], "
+      "[-160, 160]]\nplayer: {random_start: true}\nmonsters: [" +
+          monsters + "]\nutilities: [{name: kills, quantity: kills}]\n",
+      "crowd.yaml");
+  for (const std::uint64_t seed : {7U, 8U, 9U}) {
+    Game played(scenario);
+    played.reset(1);
+    played.mutable_player().health = 1000000;
+    hold(played, TicInput{}, 300);  // the demons chase the player elsewhere
+    played.reset(seed);
+    Game fresh(scenario);
+    fresh.reset(seed);
+    EXPECT_EQ(played.player().pos.x, fresh.player().pos.x) << seed;
+    EXPECT_EQ(played.player().pos.y, fresh.player().pos.y) << seed;
+    EXPECT_EQ(played.player().angle, fresh.player().angle) << seed;
+    hold(played, TicInput{}, 100);
+    hold(fresh, TicInput{}, 100);
+    for (std::size_t i = 0; i < fresh.monsters().size(); ++i) {
+      EXPECT_EQ(played.monsters()[i].pos.x, fresh.monsters()[i].pos.x) << seed << " " << i;
+    }
+  }
+}
+
 TEST(ItemSpawner, PlacesTheInitialItemsThenOneEveryPeriodUpToItsCap) {
   const auto scenario = testing::room("[]", 50,
                                       "item_spawners:\n  - {class: Medikit, initial: 5, first_tic: 10, "
