@@ -125,7 +125,12 @@ void Game::player_move(const TicInput& input) {
       if (wall >= 0) {
         const Wall& w = map().walls()[static_cast<std::size_t>(wall)];
         const Vec2 along = (w.b - w.a) * (1.0 / w.length);
-        const Vec2 slide = along * dot(velocity, along);
+        Vec2 slide = along * dot(velocity, along);
+        // No longer per axis than a direct move (kMaxMove, below the player's width): only where the slide
+        // lands is checked, and a longer one could pass a thin wall (a diagonal knockback along a 22.5° wall
+        // made (36, 15)).
+        const double longest = std::max(std::abs(slide.x), std::abs(slide.y));
+        if (longest > kMaxMove) slide = slide * (kMaxMove / longest);
         if (player_try_move(player_.pos + slide)) {
           player_.pos += slide;
           player_.vel = slide;

@@ -221,7 +221,8 @@ MonsterSpawn read_monster(YamlReader& m, bool respawns) {
     spawn.angle = degrees_to_radians(m.number("angle", 0, -360, 360));
   }
   spawn.health = m.integer("health", cls.health, 1, 1000000);
-  spawn.speed = m.number("speed", cls.speed, 0, 1000);
+  // At most the class's radius: a chase step is checked where it lands, so a longer one could pass a wall.
+  spawn.speed = m.number("speed", cls.speed, 0, cls.radius);
   spawn.passive = m.boolean("passive", false);
   spawn.ends_episode = m.boolean("ends_episode", false);
   if (!respawns && m.has("respawn")) m.fail("a spawner's monsters do not respawn; remove 'respawn'");

@@ -102,6 +102,25 @@ TEST(Player, WallStopsAndSlides) {
   EXPECT_GT(p.pos.y, 150);  // slid north along the wall
 }
 
+// Only where a slide lands is checked: one longer than a direct move per axis (a diagonal knockback of
+// (30, 30) along a 22.5° wall slid (36.2, 15.0)) could pass a thin wall. It is shortened along the wall.
+TEST(Player, ASlideIsNoLongerPerAxisThanADirectMove) {
+  Game game(
+      parse_scenario("name: slide\nbuttons: [ATTACK]\nmap:\n  walls:\n"
+                     "    - loop: [[-1024, -1024], [1024, -1024], [1024, 1024], [-1024, 1024]]\n"
+                     // a slab whose south face is y = 30 + x tan 22.5° (closed: inside and outside stay as they are)
+                     "    - loop: [[-300, -94.264068], [300, 154.264068], [300, 160.264068], [-300, -88.264068]]\n"
+                     "player: {position: [0, 0]}\nutilities: [{name: kills, quantity: kills}]\n",
+                     "slide.yaml"));
+  game.reset(0);
+  game.mutable_player().vel = {30, 30};
+  const Vec2 before = game.player().pos;
+  game.tick(TicInput{});
+  const Vec2 moved = game.player().pos - before;
+  EXPECT_NEAR(moved.x, 30, 1e-9);                                       // was 36.2
+  EXPECT_NEAR(moved.y, 30 * std::tan(degrees_to_radians(22.5)), 1e-6);  // along the wall
+}
+
 TEST(Player, CornerStopsThePlayer) {
   Game game(room());
   game.reset(0);

@@ -59,6 +59,11 @@ TEST(Scenario, BadValuesAreRejected) {
             std::string::npos);
   EXPECT_NE(error_of(with("quantity: health", "quantity: mana")).find("utilities[1].quantity: 'mana' is unknown"),
             std::string::npos);
+  // A chase step longer than the monster's radius could land past a thin wall (a Demon at 200 bit the player
+  // through one): at most the radius, 30 for a Demon.
+  const std::string fast = error_of(with("position: [200, 0]", "position: [200, 0], speed: 200"));
+  EXPECT_NE(fast.find("monsters[0].speed: '200' is not a number in [0, 30]"), std::string::npos) << fast;
+  EXPECT_EQ(error_of(with("position: [200, 0]", "position: [200, 0], speed: 30")), "");
 }
 
 TEST(Scenario, InconsistentPlacementsAreRejected) {
