@@ -46,12 +46,14 @@ struct Player {
   int turn_held = 0;  ///< consecutive tics a turn button has been held
   Weapon weapon = Weapon::kPistol;
   WeaponPhase phase = WeaponPhase::kReady;
-  int frame = 0;         ///< frame of the firing sequence
-  int frame_tics = 0;    ///< tics left in the current weapon frame
-  int refire = 0;        ///< shots in the current held burst after the first
-  int flash_tics = 0;    ///< muzzle flash still visible
-  int damage_taken = 0;  ///< health lost this episode
-  int shots_fired = 0;   ///< bullets used this episode
+  int frame = 0;       ///< frame of the firing sequence
+  int frame_tics = 0;  ///< tics left in the current weapon frame
+  int refire = 0;      ///< shots in the current held burst after the first
+  int flash_tics = 0;  ///< muzzle flash still visible
+  /// Health lost this episode: 64 bits, since medikits refill what it counts (an untimed episode of 2M tics
+  /// beside poison vials passed 2^31).
+  std::int64_t damage_taken = 0;
+  int shots_fired = 0;  ///< bullets used this episode
 };
 
 enum class MonsterState { kIdle, kChase, kMelee, kRanged, kPain, kDead };

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "envs/game/game.h"
 #include "tests/envs/game/scenario_fixture.h"
@@ -119,6 +121,15 @@ TEST(Player, ASlideIsNoLongerPerAxisThanADirectMove) {
   const Vec2 moved = game.player().pos - before;
   EXPECT_NEAR(moved.x, 30, 1e-9);                                       // was 36.2
   EXPECT_NEAR(moved.y, 30 * std::tan(degrees_to_radians(22.5)), 1e-6);  // along the wall
+}
+
+// Medikits refill what damage_taken counts: in a long untimed episode it passed INT_MAX (signed overflow).
+TEST(Player, TheHealthLostIsCountedPastTwoToTheThirtyOne) {
+  Game game(room());
+  game.reset(0);
+  game.mutable_player().damage_taken = std::numeric_limits<std::int32_t>::max() - 5;
+  game.damage_player(30, game.player().pos);
+  EXPECT_EQ(game.player().damage_taken, std::int64_t{std::numeric_limits<std::int32_t>::max()} + 25);
 }
 
 TEST(Player, CornerStopsThePlayer) {
