@@ -151,6 +151,14 @@ void check_monster_placement(const YamlReader& reader, const Map& map, const Mon
   const std::string name(monster_class(spawn.kind).name);
   check_placement(reader, map, spawn.position, radius, name);
   if (spawn.in_box) check_placement(reader, map, spawn.box_high, radius, name);
+  // A respawn ring is checked at 64 points around it (a ring past the walls brought the monster back in the
+  // void, where it stayed for the rest of the episode).
+  if (spawn.respawn.enabled && spawn.respawn.place == RespawnPlace::kRing) {
+    for (int k = 0; k < 64; ++k) {
+      const Vec2 p = spawn.respawn.ring_center + direction(2 * kPi * k / 64) * spawn.respawn.ring_radius;
+      check_placement(reader, map, p, radius, name + "'s respawn ring point");
+    }
+  }
 }
 
 RespawnRule read_respawn(YamlReader& reader) {

@@ -72,6 +72,13 @@ TEST(Scenario, InconsistentPlacementsAreRejected) {
       std::string::npos);
   EXPECT_NE(error_of(with("position: [200, 0]", "position: [1010, 0]")).find("Demon at (1010, 0) overlaps a wall"),
             std::string::npos);
+  // A respawn ring past the walls brought the monster back in the void for good.
+  const std::string ring = error_of(with(
+      "position: [200, 0]", "position: [200, 0], respawn: {delay: 10, place: ring, center: [0, 0], radius: 1100}"));
+  EXPECT_NE(ring.find("Demon's respawn ring point at (1100, 0) is outside the map's walls"), std::string::npos) << ring;
+  EXPECT_EQ(error_of(with("position: [200, 0]",
+                          "position: [200, 0], respawn: {delay: 10, place: ring, center: [0, 0], radius: 900}")),
+            "");
   EXPECT_NE(error_of(with("player: {position: [0, 0]", "player: {position: [-3000, 0]"))
                 .find("the player at (-3000, 0) is outside"),
             std::string::npos);
