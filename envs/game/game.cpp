@@ -302,9 +302,16 @@ void Game::nightmare_respawn(std::size_t slot) {
 void Game::update_random_spawns() {
   const RandomSpawns& spawns = scenario_->random_spawns;
   if (!spawns.enabled || tic_ < spawns.start_tic || (tic_ - spawns.start_tic) % spawns.period_tics != 0) return;
+  // max_monsters counts the random spawns alive (the entries' capacity also holds the spawners' shares, which
+  // random spawns could otherwise take).
+  int alive_now = 0;
+  for (std::size_t i = scenario_->monsters.size(); i < monsters_.size(); ++i) {
+    alive_now += monsters_[i].spawner < 0 && alive(static_cast<int>(i)) ? 1 : 0;
+  }
   for (int k = 0; k < kNumMonsterKinds; ++k) {
     const double probability = spawns.probability[static_cast<std::size_t>(k)];
     if (probability <= 0 || rng_.uniform() >= probability) continue;  // classes not listed draw nothing
+    if (alive_now >= spawns.max_monsters) continue;                   // after the draw: the RNG's sequence is as before
     const auto kind = static_cast<MonsterKind>(k);
     const int index = dynamic_monster_entry();
     if (index < 0) continue;
@@ -321,6 +328,7 @@ void Game::update_random_spawns() {
     spawn.health = monster_class(kind).health;
     spawn.speed = monster_class(kind).speed;
     place_monster(*entry, spawn);
+    ++alive_now;
   }
 }
 

@@ -114,6 +114,24 @@ TEST(PlayerStart, ARandomStartDependsOnTheSeedAloneNotOnThePreviousEpisode) {
   }
 }
 
+// max_monsters bounds the random spawns alive; the entries reserved for a spawner (here one that has not
+// started yet) were theirs to take too.
+TEST(RandomSpawns, AtMostMaxMonstersAreAliveBesideASpawnersShare) {
+  Game game(testing::room("[]", 50,
+                          "random_spawns: {start_tic: 0, period_tics: 5, max_monsters: 2, min_player_distance: 100, "
+                          "probability: {ZombieMan: 1}}\n"
+                          "monster_spawners:\n  - {class: DoomImp, position_box: [[500, -300], [500, 300]], speed: 0,\n"
+                          "     first_tic: 100000, period_tics: 10, max_alive: 3}\n"));
+  game.reset(2);
+  game.mutable_player().health = 1000000;
+  int most = 0;
+  for (int t = 0; t < 200; ++t) {
+    game.tick(TicInput{});
+    most = std::max(most, game.monsters_alive());
+  }
+  EXPECT_EQ(most, 2);
+}
+
 TEST(ItemSpawner, PlacesTheInitialItemsThenOneEveryPeriodUpToItsCap) {
   const auto scenario = testing::room("[]", 50,
                                       "item_spawners:\n  - {class: Medikit, initial: 5, first_tic: 10, "
