@@ -9,6 +9,8 @@
 #ifdef USE_C10D_NCCL
 #include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
 #endif
+#include <signal.h>
+
 #include <torch/torch.h>
 #include <torch/version.h>
 
@@ -189,6 +191,10 @@ ProcessGroup::ProcessGroup(const WorldPlace& place, const ProcessGroupOptions& o
   // c10d also logs its failures through glog, several lines each; they come back here as exceptions and
   // leave as one-line errors, so its log keeps only fatal lines.
   FLAGS_minloglevel = std::max(FLAGS_minloglevel, static_cast<std::int32_t>(google::GLOG_FATAL));
+  // A peer that dies closes its sockets: a write to one must fail (EPIPE, then this rank's one-line error),
+  // not kill this process with SIGPIPE (it did, now and then, in ProcessGroup.ARankThatDies...).
+  struct sigaction on_pipe {};
+  if (::sigaction(SIGPIPE, nullptr, &on_pipe) == 0 && on_pipe.sa_handler == SIG_DFL) ::signal(SIGPIPE, SIG_IGN);
   impl_->place = place;
   impl_->options = options;
   try {

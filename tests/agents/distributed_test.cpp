@@ -5,6 +5,7 @@
 
 #include "agents/distributed.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -347,6 +348,11 @@ TEST(ProcessGroup, ARankThatDiesEndsTheOtherWithinTheTimeout) {
   });
   EXPECT_EQ(codes[0], kExitFailure);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  // Rank 0 ran in this process: a write to the dead peer's socket is an error there, not a SIGPIPE death
+  // (1 run in 15 died of it).
+  struct sigaction on_pipe {};
+  ASSERT_EQ(::sigaction(SIGPIPE, nullptr, &on_pipe), 0);
+  EXPECT_EQ(on_pipe.sa_handler, SIG_IGN);
 }
 
 }  // namespace
