@@ -22,6 +22,16 @@ namespace {
 // About 50 µs of spinning before a worker sleeps: longer than the gap between two VectorEnv steps, far
 // shorter than a training update, so workers never burn a core while torch runs.
 constexpr int kSpinIterations = 20000;
+
+// Tells the workers waiting on `wake` to stop (under `mutex`) and joins every one of `threads`.
+void stop_and_join(std::mutex& mutex, bool& stop, std::condition_variable& wake, std::vector<std::thread>& threads) {
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    stop = true;
+  }
+  wake.notify_all();
+  for (std::thread& thread : threads) thread.join();
+}
 }  // namespace
 
 ThreadPool::ThreadPool(int num_threads) : num_threads_(num_threads) {
@@ -37,12 +47,7 @@ ThreadPool::ThreadPool(int num_threads) : num_threads_(num_threads) {
   } catch (const std::system_error& e) {
     // The workers already started wait on wake_: stop and join them, or unwinding would destroy it under
     // them (a hang) and then joinable threads (std::terminate).
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    for (std::thread& thread : threads_) thread.join();
+    stop_and_join(mutex_, stop_, wake_, threads_);
     throw IoError(fmt::format("cannot start {} threads ({} started): {}; lower the thread count, or raise the "
                               "process or memory limits",
                               num_threads - 1, threads_.size(), e.what()),
@@ -51,12 +56,7 @@ ThreadPool::ThreadPool(int num_threads) : num_threads_(num_threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  wake_.notify_all();
-  for (std::thread& thread : threads_) thread.join();
+  stop_and_join(mutex_, stop_, wake_, threads_);
 }
 
 void ThreadPool::run_task(int worker) {
